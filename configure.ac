@@ -1,0 +1,98 @@
+# eoskit: configure-time choice of the equation of state, SWIFT-style.
+AC_PREREQ([2.69])
+AC_INIT([eoskit], [0.1.0], [https://github.com/eoskit/eoskit/issues], [eoskit])
+AC_CONFIG_SRCDIR([src/equation_of_state.h])
+AC_CONFIG_AUX_DIR([build-aux])
+AC_CONFIG_MACRO_DIR([m4])
+AM_INIT_AUTOMAKE([1.16 foreign subdir-objects parallel-tests color-tests -Wall -Werror])
+AM_SILENT_RULES([yes])
+
+AC_PROG_CC
+AC_PROG_CXX
+AM_PROG_AR
+LT_INIT([shared static])
+AC_LANG([C++])
+EOSKIT_CXX17
+PKG_PROG_PKG_CONFIG
+
+# ---------------------------------------------------------------------------
+# The equation of state (exactly one; spelled as SWIFT spells it).
+AC_ARG_WITH([equation-of-state],
+  [AS_HELP_STRING([--with-equation-of-state=<EoS>],
+    [equation of state: ideal-gas, isothermal-gas or planetary @<:@default: ideal-gas@:>@])],
+  [with_eos="$withval"], [with_eos="ideal-gas"])
+case "$with_eos" in
+  ideal-gas)      EOS_MACRO=EOS_IDEAL_GAS;      EOS_DIR=ideal_gas ;;
+  isothermal-gas) EOS_MACRO=EOS_ISOTHERMAL_GAS; EOS_DIR=isothermal ;;
+  planetary)      EOS_MACRO=EOS_PLANETARY;      EOS_DIR=planetary ;;
+  *) AC_MSG_ERROR([unknown equation of state '$with_eos': valid choices for --with-equation-of-state are ideal-gas, isothermal-gas, planetary]) ;;
+esac
+AC_SUBST([EOS_MACRO])
+AC_SUBST([EOS_NAME], [$with_eos])
+AM_CONDITIONAL([EOS_IS_IDEAL_GAS], [test "$with_eos" = ideal-gas])
+AM_CONDITIONAL([EOS_IS_ISOTHERMAL_GAS], [test "$with_eos" = isothermal-gas])
+AM_CONDITIONAL([EOS_IS_PLANETARY], [test "$with_eos" = planetary])
+
+# The adiabatic index.
+AC_ARG_WITH([adiabatic-index],
+  [AS_HELP_STRING([--with-adiabatic-index=<gamma>],
+    [adiabatic index of gases: 5/3, 7/5, 4/3 or 2 @<:@default: 5/3@:>@])],
+  [with_gamma="$withval"], [with_gamma="5/3"])
+case "$with_gamma" in
+  5/3) GAMMA_MACRO=HYDRO_GAMMA_5_3 ;;
+  7/5) GAMMA_MACRO=HYDRO_GAMMA_7_5 ;;
+  4/3) GAMMA_MACRO=HYDRO_GAMMA_4_3 ;;
+  2)   GAMMA_MACRO=HYDRO_GAMMA_2_1 ;;
+  *) AC_MSG_ERROR([unknown adiabatic index '$with_gamma': valid choices for --with-adiabatic-index are 5/3, 7/5, 4/3, 2]) ;;
+esac
+AC_SUBST([GAMMA_MACRO])
+AC_SUBST([GAMMA_NAME], [$with_gamma])
+
+# The dimension of the SPH driver (the EoS itself does not depend on it).
+AC_ARG_WITH([hydro-dimension],
+  [AS_HELP_STRING([--with-hydro-dimension=<dim>],
+    [dimension of the SPH driver: 1, 2 or 3 @<:@default: 3@:>@])],
+  [with_dim="$withval"], [with_dim="3"])
+case "$with_dim" in
+  1|2|3) ;;
+  *) AC_MSG_ERROR([unknown hydro dimension '$with_dim': valid choices for --with-hydro-dimension are 1, 2, 3]) ;;
+esac
+AC_SUBST([HYDRO_DIMENSION], [$with_dim])
+
+# ---------------------------------------------------------------------------
+# Libraries.  Each one is found through pkg-config (or an explicit prefix) and
+# then checked by compiling and linking, so a broken install is caught here.
+EOSKIT_FIND_LIBRARY([hdf5], [HDF5], [hdf5], [hdf5.h], [hdf5], [H5Fopen],
+                    [libhdf5-dev], [h5cc])
+EOSKIT_FIND_LIBRARY([gsl], [GSL], [gsl], [gsl/gsl_errno.h], [gsl], [gsl_strerror],
+                    [libgsl-dev], [gsl-config])
+PKG_CHECK_MODULES([YAML_CPP], [yaml-cpp >= 0.6], [],
+  [AC_MSG_ERROR([yaml-cpp (the YAML parameter-file parser) was not found: install it with 'apt-get install libyaml-cpp-dev'])])
+EOSKIT_CHECK_HEADER_ONLY([CLI/CLI.hpp], [CLI11 (the command-line parser)], [libcli11-dev])
+PKG_CHECK_MODULES([GTEST], [gtest_main >= 1.10], [],
+  [AC_MSG_ERROR([GoogleTest (the test framework) was not found: install it with 'apt-get install libgtest-dev'])])
+
+# The C compiler used by the C-compatibility test (strict C99).
+AC_SUBST([C99_STRICT_FLAGS], ["-std=c99 -Wall -Wextra -pedantic -Werror"])
+
+AC_CONFIG_HEADERS([config.h])
+AC_CONFIG_FILES([
+  Makefile
+  src/Makefile
+  src/eoskit_config.h
+  tests/Makefile
+  examples/Makefile
+  doc/Makefile
+  eoskit.pc
+])
+AC_OUTPUT
+
+AC_MSG_NOTICE([
+  eoskit $PACKAGE_VERSION configured:
+    equation of state : $with_eos ($EOS_MACRO)
+    adiabatic index   : $with_gamma
+    hydro dimension   : $with_dim
+    HDF5              : $HDF5_CFLAGS $HDF5_LIBS
+    GSL               : $GSL_CFLAGS $GSL_LIBS
+    yaml-cpp          : $YAML_CPP_LIBS
+])

@@ -1,0 +1,1 @@
+dist_doc_DATA = architecture.md parameters.md tables.md

@@ -1,0 +1,1 @@
+EXTRA_DIST = EoSTables/get_eos_tables.sh EoSTables/README.md

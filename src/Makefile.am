@@ -1,0 +1,52 @@
+# eoskit library, headers and the eoskit program.
+AM_CPPFLAGS = -I$(top_builddir)/src -I$(top_srcdir)/src \
+  $(HDF5_CFLAGS) $(GSL_CFLAGS) $(YAML_CPP_CFLAGS)
+AM_CXXFLAGS = -Wall -Wextra
+
+lib_LTLIBRARIES = libeoskit.la
+libeoskit_la_SOURCES = \
+  eos/errors.cpp eos/units.cpp eos/parameters.cpp eos/eos_init.cpp \
+  eos/ideal_gas_thermal.cpp tables/table_reader.cpp
+# Exactly one module's C++ side is built: the configured one.
+if EOS_IS_IDEAL_GAS
+libeoskit_la_SOURCES += equation_of_state/ideal_gas/init.cpp
+endif
+if EOS_IS_ISOTHERMAL_GAS
+libeoskit_la_SOURCES += equation_of_state/isothermal/init.cpp
+endif
+if EOS_IS_PLANETARY
+libeoskit_la_SOURCES += equation_of_state/planetary/init.cpp
+endif
+EXTRA_libeoskit_la_SOURCES = \
+  equation_of_state/ideal_gas/init.cpp equation_of_state/isothermal/init.cpp \
+  equation_of_state/planetary/init.cpp
+libeoskit_la_LIBADD = $(YAML_CPP_LIBS) $(GSL_LIBS) $(HDF5_LIBS)
+libeoskit_la_LDFLAGS = -version-info 0:0:0
+
+# The C-compatible headers, installed under $(includedir)/eoskit.
+nobase_pkginclude_HEADERS = \
+  equation_of_state.h eos.h eos_errno.h adiabatic_index.h inline.h \
+  equation_of_state/ideal_gas/equation_of_state.h \
+  equation_of_state/ideal_gas/ideal_gas_kernels.h \
+  equation_of_state/isothermal/equation_of_state.h \
+  equation_of_state/planetary/equation_of_state.h \
+  equation_of_state/planetary/ideal_gas.h \
+  equation_of_state/planetary/materials.def
+nodist_pkginclude_HEADERS = eoskit_config.h
+
+noinst_HEADERS = \
+  eos/error.hpp eos/report.hpp eos/module.hpp eos/state.hpp eos/units.hpp \
+  eos/parameters.hpp eos/functions.hpp eos/ideal_gas_thermal.hpp tables/table_reader.hpp \
+  equation_of_state/planetary/registry.hpp \
+  cli/commands.hpp cli/probe.hpp
+
+# The subcommands, shared by the program and the tests.
+noinst_LTLIBRARIES = libeoskit_cli.la
+libeoskit_cli_la_SOURCES = cli/probe.cpp cli/eval.cpp cli/info.cpp
+
+bin_PROGRAMS = eoskit
+eoskit_SOURCES = cli/eoskit.cpp
+eoskit_LDADD = libeoskit_cli.la libeoskit.la
+
+EXTRA_DIST = eoskit_config.h.in
+DISTCLEANFILES = eoskit_config.h

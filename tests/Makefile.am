@@ -1,0 +1,30 @@
+# make check: unit tests of the configured EoS, the parameter reader, the CLI,
+# and the C-compatibility programs.
+AM_CPPFLAGS = -I$(top_builddir)/src -I$(top_srcdir)/src $(GTEST_CFLAGS) $(YAML_CPP_CFLAGS) \
+  -DEOSKIT_TEST_DATA_DIR='"$(abs_srcdir)/data"' -DEOSKIT_SOURCE_DIR='"$(abs_top_srcdir)"'
+AM_CXXFLAGS = -Wall -Wextra
+LDADD = $(top_builddir)/src/libeoskit_cli.la $(top_builddir)/src/libeoskit.la $(GTEST_LIBS)
+
+check_PROGRAMS = test_gas_eos test_parameters test_cli test_table_reader
+test_gas_eos_SOURCES = test_gas_eos.cc test_util.hpp
+test_parameters_SOURCES = test_parameters.cc test_util.hpp
+test_cli_SOURCES = test_cli.cc test_util.hpp
+test_table_reader_SOURCES = test_table_reader.cc
+
+dist_check_SCRIPTS = test_c_compat.sh test_eoskit_program.sh test_get_eos_tables.sh \
+  test_configure_errors.sh
+TESTS = $(check_PROGRAMS) $(dist_check_SCRIPTS)
+
+EXTRA_DIST = c_hydro.c data/swift_parameter_example.yml
+
+AM_TESTS_ENVIRONMENT = \
+  top_builddir='$(abs_top_builddir)'; top_srcdir='$(abs_top_srcdir)'; \
+  srcdir='$(abs_srcdir)'; CC='$(CC)'; CXX='$(CXX)'; \
+  C99_STRICT_FLAGS='$(C99_STRICT_FLAGS)'; MAKE='$(MAKE)'; \
+  EOSKIT_EOS='$(EOS_NAME)'; EOSKIT_GAMMA='$(GAMMA_NAME)'; \
+  EOSKIT_TABLE_MIRROR="$${EOSKIT_TABLE_MIRROR:-$(abs_top_srcdir)/../shared/eos_tables}"; \
+  export top_builddir top_srcdir srcdir CC CXX C99_STRICT_FLAGS MAKE EOSKIT_EOS \
+    EOSKIT_GAMMA EOSKIT_TABLE_MIRROR;
+
+clean-local:
+	rm -rf stage c-compat-work
