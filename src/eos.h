@@ -1,0 +1,85 @@
+/* eoskit: the library's C entry points (initialisation, units, printing).
+ *
+ * The kernels in equation_of_state.h read the global `eos` that eos_init()
+ * fills; call eos_init() once before any gas_*() function and eos_clean() at
+ * the end.  Everything here has C linkage and returns an eos_status code
+ * where it can fail (see eos_errno.h for the error handler). */
+#ifndef EOSKIT_EOS_H
+#define EOSKIT_EOS_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "eos_errno.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* SWIFT's InternalUnitSystem: the five base units in cgs. */
+struct eos_unit_system {
+  double UnitMass_in_cgs;
+  double UnitLength_in_cgs;
+  double UnitVelocity_in_cgs;
+  double UnitCurrent_in_cgs;
+  double UnitTemp_in_cgs;
+};
+
+/* Quantities the library converts between internal units and SI. */
+enum eos_quantity {
+  eos_quantity_mass = 0,
+  eos_quantity_length,
+  eos_quantity_time,
+  eos_quantity_velocity,
+  eos_quantity_temperature,
+  eos_quantity_density,          /* kg/m^3 */
+  eos_quantity_specific_energy,  /* J/kg */
+  eos_quantity_pressure,         /* Pa */
+  eos_quantity_specific_entropy, /* J/K/kg */
+  eos_quantity_count
+};
+
+/* Options of eos_init_with_options(); zero-initialise, then set what you need. */
+struct eos_init_options {
+  /* SWIFT-style YAML parameter file (EoS: and InternalUnitSystem: are read,
+   * other sections ignored); NULL: defaults and SI internal units. */
+  const char *parameter_file;
+  /* Planetary: folder in which tables are found by their standard names when
+   * the parameter file names no path; NULL: none. */
+  const char *table_directory;
+  /* Planetary: the MaterialIDs the run contains.  Only these materials are
+   * built or loaded.  NULL: the EoS:planetary_use_* flags decide. */
+  const int *material_ids;
+  size_t num_material_ids;
+  /* Non-zero: report on stderr what is loaded and how long it took. */
+  int verbose;
+};
+
+/* Initialises the configured equation of state from a parameter file (NULL
+ * for the defaults).  Returns EOS_SUCCESS or an error code. */
+int eos_init(const char *parameter_file);
+
+/* As eos_init(), with the options above. */
+int eos_init_with_options(const struct eos_init_options *options);
+
+/* Non-zero once eos_init*() has succeeded (and until eos_clean()). */
+int eos_is_initialised(void);
+
+/* Prints the equation of state, its parameters and the units to `stream`. */
+void eos_print(FILE *stream);
+
+/* Frees everything eos_init*() allocated; the EoS may then be initialised
+ * again. */
+void eos_clean(void);
+
+/* The internal unit system in use (SI until eos_init*() sets it). */
+const struct eos_unit_system *eos_internal_units(void);
+
+/* Factor f with  value_SI = f * value_internal  for quantity q. */
+double eos_internal_to_si(enum eos_quantity q);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* EOSKIT_EOS_H */

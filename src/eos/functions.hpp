@@ -1,0 +1,66 @@
+/* eoskit: the configured module's functions behind one C++ signature,
+ * f(a, b, mat_id), so that tools (eoskit info/eval, tests, benchmarks) can
+ * walk them as a table.  The non-planetary builds ignore mat_id. */
+#ifndef EOSKIT_EOS_FUNCTIONS_HPP
+#define EOSKIT_EOS_FUNCTIONS_HPP
+
+#include "equation_of_state.h"
+
+namespace eoskit {
+
+#if defined(EOS_PLANETARY)
+#define EOSKIT_CALL(fn, a, b, mat) fn(a, b, (enum eos_planetary_material_id)(mat))
+/* Planetary entropies are physical specific entropies. */
+#define EOSKIT_ENTROPY "s"
+#else
+#define EOSKIT_CALL(fn, a, b, mat) ((void)(mat), fn(a, b))
+/* SWIFT's entropic function A = P / rho^gamma. */
+#define EOSKIT_ENTROPY "A"
+#endif
+
+/* What a function's two arguments are. */
+enum class Inputs { rho_u, rho_entropy, rho_P, rho_T, P_T };
+
+/* What a function returns. */
+enum class Output { u, P, c, T, entropy, s, rho };
+
+struct Function {
+  const char *name;  /* SWIFT's name */
+  const char *label; /* e.g. "P(rho,u)" */
+  Inputs inputs;
+  Output output;
+  float (*call)(float a, float b, int mat_id);
+};
+
+#define EOSKIT_FN(fn, label, in, out) \
+  {#fn, label, in, out, [](float a, float b, int m) -> float { return EOSKIT_CALL(fn, a, b, m); }}
+
+inline const Function functions[] = {
+    EOSKIT_FN(gas_pressure_from_internal_energy, "P(rho,u)", Inputs::rho_u, Output::P),
+    EOSKIT_FN(gas_soundspeed_from_internal_energy, "c(rho,u)", Inputs::rho_u, Output::c),
+    EOSKIT_FN(gas_temperature_from_internal_energy, "T(rho,u)", Inputs::rho_u, Output::T),
+    EOSKIT_FN(gas_entropy_from_internal_energy, EOSKIT_ENTROPY "(rho,u)", Inputs::rho_u,
+              Output::entropy),
+    EOSKIT_FN(gas_specific_entropy_from_internal_energy, "s(rho,u)", Inputs::rho_u,
+              Output::s),
+    EOSKIT_FN(gas_internal_energy_from_entropy, "u(rho," EOSKIT_ENTROPY ")",
+              Inputs::rho_entropy, Output::u),
+    EOSKIT_FN(gas_pressure_from_entropy, "P(rho," EOSKIT_ENTROPY ")", Inputs::rho_entropy,
+              Output::P),
+    EOSKIT_FN(gas_soundspeed_from_entropy, "c(rho," EOSKIT_ENTROPY ")", Inputs::rho_entropy,
+              Output::c),
+    EOSKIT_FN(gas_entropy_from_pressure, EOSKIT_ENTROPY "(rho,P)", Inputs::rho_P,
+              Output::entropy),
+    EOSKIT_FN(gas_internal_energy_from_pressure, "u(rho,P)", Inputs::rho_P, Output::u),
+    EOSKIT_FN(gas_soundspeed_from_pressure, "c(rho,P)", Inputs::rho_P, Output::c),
+    EOSKIT_FN(gas_pressure_from_density_and_temperature, "P(rho,T)", Inputs::rho_T,
+              Output::P),
+    EOSKIT_FN(gas_density_from_pressure_and_temperature, "rho(P,T)", Inputs::P_T,
+              Output::rho),
+};
+
+#undef EOSKIT_FN
+
+}  // namespace eoskit
+
+#endif /* EOSKIT_EOS_FUNCTIONS_HPP */

@@ -1,0 +1,28 @@
+/* eoskit: the library's own state behind the C entry points. */
+#ifndef EOSKIT_EOS_STATE_HPP
+#define EOSKIT_EOS_STATE_HPP
+
+#include <string>
+
+#include "eos.h"
+#include "units.hpp"
+
+namespace eoskit {
+
+struct LibraryState {
+  bool initialised = false;
+  UnitSystem units;
+  eos_unit_system base_units = UnitSystem().base();
+  std::string parameter_file = "(defaults)";
+};
+
+LibraryState &state();
+
+/* eos_init_with_options() in C++: throws eoskit::Error. */
+void init(const eos_init_options &options);
+/* What eos_print() prints. */
+std::string describe();
+
+}  // namespace eoskit
+
+#endif /* EOSKIT_EOS_STATE_HPP */

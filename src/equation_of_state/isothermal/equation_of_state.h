@@ -1,0 +1,114 @@
+/* eoskit: the isothermal-gas equation of state
+ * (--with-equation-of-state=isothermal-gas).
+ *
+ * As in SWIFT, the internal energy is fixed, u = u_iso
+ * (EoS:isothermal_internal_energy, internal units), whatever u, A or P is
+ * passed in; pressures and sound speeds follow from the ideal-gas relations
+ * at u_iso, and temperature is T(u_iso) for every density. */
+#ifndef EOSKIT_ISOTHERMAL_EQUATION_OF_STATE_H
+#define EOSKIT_ISOTHERMAL_EQUATION_OF_STATE_H
+
+#include "../../eos.h"
+#include "../ideal_gas/ideal_gas_kernels.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+struct eos_parameters {
+  struct ideal_gas_thermal_params idg;
+  float isothermal_internal_energy; /* u_iso */
+};
+
+/* The parameters eos_init() fills (defined in the library). */
+extern struct eos_parameters eos;
+
+#ifdef __cplusplus
+}
+#endif
+
+/* u = u_iso. */
+EOS_INLINE float gas_internal_energy_from_entropy(float density, float entropy) {
+  (void)density;
+  (void)entropy;
+  return eos.isothermal_internal_energy;
+}
+
+/* P = (gamma-1) u_iso rho. */
+EOS_INLINE float gas_pressure_from_entropy(float density, float entropy) {
+  (void)entropy;
+  return ideal_gas_pressure_from_internal_energy(density, eos.isothermal_internal_energy);
+}
+
+/* A = (gamma-1) u_iso rho^(1-gamma). */
+EOS_INLINE float gas_entropy_from_pressure(float density, float pressure) {
+  (void)pressure;
+  return ideal_gas_entropy_from_internal_energy(density, eos.isothermal_internal_energy);
+}
+
+/* c_s = sqrt(gamma (gamma-1) u_iso). */
+EOS_INLINE float gas_soundspeed_from_entropy(float density, float entropy) {
+  (void)entropy;
+  return ideal_gas_soundspeed_from_internal_energy(density, eos.isothermal_internal_energy);
+}
+
+/* A = (gamma-1) u_iso rho^(1-gamma). */
+EOS_INLINE float gas_entropy_from_internal_energy(float density, float u) {
+  (void)u;
+  return ideal_gas_entropy_from_internal_energy(density, eos.isothermal_internal_energy);
+}
+
+/* P = (gamma-1) u_iso rho. */
+EOS_INLINE float gas_pressure_from_internal_energy(float density, float u) {
+  (void)u;
+  return ideal_gas_pressure_from_internal_energy(density, eos.isothermal_internal_energy);
+}
+
+/* u = u_iso. */
+EOS_INLINE float gas_internal_energy_from_pressure(float density, float pressure) {
+  (void)density;
+  (void)pressure;
+  return eos.isothermal_internal_energy;
+}
+
+/* c_s = sqrt(gamma (gamma-1) u_iso). */
+EOS_INLINE float gas_soundspeed_from_internal_energy(float density, float u) {
+  (void)u;
+  return ideal_gas_soundspeed_from_internal_energy(density, eos.isothermal_internal_energy);
+}
+
+/* c_s = sqrt(gamma (gamma-1) u_iso). */
+EOS_INLINE float gas_soundspeed_from_pressure(float density, float pressure) {
+  (void)pressure;
+  return ideal_gas_soundspeed_from_internal_energy(density, eos.isothermal_internal_energy);
+}
+
+/* T = (gamma-1) mu m_p u_iso / k_B. */
+EOS_INLINE float gas_temperature_from_internal_energy(float density, float u) {
+  (void)u;
+  return ideal_gas_temperature_from_internal_energy(density, eos.isothermal_internal_energy,
+                                              &eos.idg);
+}
+
+/* P = (gamma-1) u_iso rho: the gas is at T(u_iso) whatever T is asked. */
+EOS_INLINE float gas_pressure_from_density_and_temperature(float density,
+                                                           float temperature) {
+  (void)temperature;
+  return ideal_gas_pressure_from_internal_energy(density, eos.isothermal_internal_energy);
+}
+
+/* rho = P / ((gamma-1) u_iso), the inverse of the pressure above. */
+EOS_INLINE float gas_density_from_pressure_and_temperature(float pressure,
+                                                           float temperature) {
+  (void)temperature;
+  return pressure * hydro_one_over_gamma_minus_one / eos.isothermal_internal_energy;
+}
+
+/* s = c_v [ln(T(u_iso) / 1 K) - (gamma-1) ln(rho / 1 kg m^-3)]. */
+EOS_INLINE float gas_specific_entropy_from_internal_energy(float density, float u) {
+  (void)u;
+  return ideal_gas_specific_entropy_from_internal_energy(
+      density, eos.isothermal_internal_energy, &eos.idg);
+}
+
+#endif /* EOSKIT_ISOTHERMAL_EQUATION_OF_STATE_H */

@@ -1,0 +1,163 @@
+/* eoskit: the planetary multi-material equation of state
+ * (--with-equation-of-state=planetary).
+ *
+ * SWIFT's functions with a trailing MaterialID.  The material is looked up
+ * once (ID -> loaded slot) and the family's kernel is called through one
+ * dispatch macro, EOS_PLANETARY_DISPATCH; there is no per-function switch
+ * over materials.  A material that eos_init() did not load gives NaN, so a
+ * missing material can never pass for a number. */
+#ifndef EOSKIT_PLANETARY_EQUATION_OF_STATE_H
+#define EOSKIT_PLANETARY_EQUATION_OF_STATE_H
+
+#include <math.h>
+
+#include "../../eos.h"
+#include "ideal_gas.h"
+
+/* MaterialIDs, SWIFT's numbering, from the registry. */
+enum eos_planetary_material_id {
+#define EOS_MATERIAL(id, symbol, family, name, key, file, version, source) \
+  eos_planetary_id_##symbol = id,
+#include "materials.def"
+#undef EOS_MATERIAL
+};
+
+/* Every MaterialID is below this (type * 100 + index, type <= 9). */
+#define eos_planetary_max_id 1000
+
+/* Material families: each has its own kernels and parameter struct. */
+enum eos_planetary_family {
+  eos_family_none = 0, /* slot 0: the material is not loaded */
+  eos_family_idg
+};
+
+/* One loaded material: its family and the data its kernels read. */
+struct eos_material {
+  int family;
+  int mat_id;
+  union {
+    struct idg_params idg;
+  } p;
+};
+
+#define eos_planetary_max_loaded 64
+
+struct eos_parameters {
+  /* MaterialID -> index into material[]; 0 means not loaded. */
+  unsigned char slot[eos_planetary_max_id];
+  /* material[0] is the sentinel of unloaded IDs (family none). */
+  struct eos_material material[eos_planetary_max_loaded + 1];
+  int num_loaded;
+};
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The parameters eos_init() fills (defined in the library). */
+extern struct eos_parameters eos;
+
+#ifdef __cplusplus
+}
+#endif
+
+/* The loaded material of an ID (the unloaded sentinel for any other ID). */
+EOS_INLINE const struct eos_material *eos_planetary_material(int mat_id) {
+  const unsigned int id = (unsigned int)mat_id;
+  return &eos.material[id < (unsigned int)eos_planetary_max_id ? eos.slot[id] : 0];
+}
+
+/* The single dispatch: family kernel <family>_<kernel>(args..., params). */
+#define EOS_PLANETARY_DISPATCH(kernel, mat_id, a, b)            \
+  do {                                                         \
+    const struct eos_material *m_ = eos_planetary_material(mat_id); \
+    switch (m_->family) {                                      \
+      case eos_family_idg:                                     \
+        return idg_##kernel(a, b, &m_->p.idg);                 \
+      default:                                                 \
+        return (float)NAN;                                     \
+    }                                                          \
+  } while (0)
+
+/* u(rho, s). */
+EOS_INLINE float gas_internal_energy_from_entropy(
+    float density, float entropy, enum eos_planetary_material_id mat_id) {
+  EOS_PLANETARY_DISPATCH(internal_energy_from_entropy, mat_id, density, entropy);
+}
+
+/* P(rho, s). */
+EOS_INLINE float gas_pressure_from_entropy(float density, float entropy,
+                                           enum eos_planetary_material_id mat_id) {
+  EOS_PLANETARY_DISPATCH(pressure_from_entropy, mat_id, density, entropy);
+}
+
+/* s(rho, P). */
+EOS_INLINE float gas_entropy_from_pressure(float density, float pressure,
+                                           enum eos_planetary_material_id mat_id) {
+  EOS_PLANETARY_DISPATCH(entropy_from_pressure, mat_id, density, pressure);
+}
+
+/* c_s(rho, s). */
+EOS_INLINE float gas_soundspeed_from_entropy(float density, float entropy,
+                                             enum eos_planetary_material_id mat_id) {
+  EOS_PLANETARY_DISPATCH(soundspeed_from_entropy, mat_id, density, entropy);
+}
+
+/* s(rho, u). */
+EOS_INLINE float gas_entropy_from_internal_energy(
+    float density, float u, enum eos_planetary_material_id mat_id) {
+  EOS_PLANETARY_DISPATCH(entropy_from_internal_energy, mat_id, density, u);
+}
+
+/* P(rho, u). */
+EOS_INLINE float gas_pressure_from_internal_energy(
+    float density, float u, enum eos_planetary_material_id mat_id) {
+  EOS_PLANETARY_DISPATCH(pressure_from_internal_energy, mat_id, density, u);
+}
+
+/* u(rho, P). */
+EOS_INLINE float gas_internal_energy_from_pressure(
+    float density, float pressure, enum eos_planetary_material_id mat_id) {
+  EOS_PLANETARY_DISPATCH(internal_energy_from_pressure, mat_id, density, pressure);
+}
+
+/* c_s(rho, u). */
+EOS_INLINE float gas_soundspeed_from_internal_energy(
+    float density, float u, enum eos_planetary_material_id mat_id) {
+  EOS_PLANETARY_DISPATCH(soundspeed_from_internal_energy, mat_id, density, u);
+}
+
+/* c_s(rho, P). */
+EOS_INLINE float gas_soundspeed_from_pressure(float density, float pressure,
+                                              enum eos_planetary_material_id mat_id) {
+  EOS_PLANETARY_DISPATCH(soundspeed_from_pressure, mat_id, density, pressure);
+}
+
+/* T(rho, u). */
+EOS_INLINE float gas_temperature_from_internal_energy(
+    float density, float u, enum eos_planetary_material_id mat_id) {
+  EOS_PLANETARY_DISPATCH(temperature_from_internal_energy, mat_id, density, u);
+}
+
+/* P(rho, T). */
+EOS_INLINE float gas_pressure_from_density_and_temperature(
+    float density, float temperature, enum eos_planetary_material_id mat_id) {
+  EOS_PLANETARY_DISPATCH(pressure_from_density_and_temperature, mat_id, density,
+                         temperature);
+}
+
+/* rho(P, T). */
+EOS_INLINE float gas_density_from_pressure_and_temperature(
+    float pressure, float temperature, enum eos_planetary_material_id mat_id) {
+  EOS_PLANETARY_DISPATCH(density_from_pressure_and_temperature, mat_id, pressure,
+                         temperature);
+}
+
+/* The physical specific entropy s(rho, u): in the planetary build this is
+ * the same as gas_entropy_from_internal_energy(). */
+EOS_INLINE float gas_specific_entropy_from_internal_energy(
+    float density, float u, enum eos_planetary_material_id mat_id) {
+  return gas_entropy_from_internal_energy(density, u, mat_id);
+}
+
+#endif /* EOSKIT_PLANETARY_EQUATION_OF_STATE_H */

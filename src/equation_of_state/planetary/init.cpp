@@ -1,0 +1,115 @@
+/* eoskit: initialisation of the planetary module.
+ *
+ * Builds only the materials the run contains (eos_init_options.material_ids)
+ * or, when those are not known, the ones flagged EoS:planetary_use_<name>. */
+#include <algorithm>
+#include <set>
+#include <sstream>
+
+#include "eos/error.hpp"
+#include "eos/ideal_gas_thermal.hpp"
+#include "eos/module.hpp"
+#include "eos/parameters.hpp"
+#include "eos/units.hpp"
+#include "equation_of_state.h"
+#include "registry.hpp"
+
+extern "C" {
+struct eos_parameters eos;
+}
+
+namespace eoskit::module {
+
+namespace {
+
+UnitSystem init_units;
+
+std::set<int> requested_materials(const Parameters &params, const eos_init_options &options) {
+  std::set<int> ids;
+  if (options.material_ids) {
+    std::ostringstream unknown;
+    for (size_t i = 0; i < options.num_material_ids; ++i) {
+      const int id = options.material_ids[i];
+      if (planetary::find_material(id))
+        ids.insert(id);
+      else
+        unknown << (unknown.tellp() > 0 ? ", " : "") << id;
+    }
+    if (unknown.tellp() > 0) {
+      std::ostringstream known;
+      for (const auto &e : planetary::registry) known << " " << e.id;
+      throw Error(EOS_EMATERIAL, "unknown planetary MaterialID(s): " + unknown.str() +
+                                     " (known IDs:" + known.str() + ")");
+    }
+    return ids;
+  }
+  for (const auto &e : planetary::registry)
+    if (params.get_flag(std::string("EoS:planetary_use_") + e.symbol, false)) ids.insert(e.id);
+  return ids;
+}
+
+eos_material build_material(const planetary::RegistryEntry &entry, const Parameters &params,
+                            const UnitSystem &units) {
+  eos_material m{};
+  m.mat_id = entry.id;
+  const std::string family = entry.family;
+  if (family == "idg") {
+    m.family = eos_family_idg;
+    m.p.idg.thermal = make_ideal_gas_thermal(params, units);
+    return m;
+  }
+  throw Error(EOS_EMATERIAL, std::string("material ") + std::to_string(entry.id) + " (" +
+                                 entry.name + ") has family '" + entry.family +
+                                 "', which this build does not know");
+}
+
+}  // namespace
+
+void init(const Parameters &params, const UnitSystem &units, const eos_init_options &options) {
+  const std::set<int> ids = requested_materials(params, options);
+  if (ids.size() > eos_planetary_max_loaded)
+    throw Error(EOS_EINVAL, "too many planetary materials requested (" +
+                                std::to_string(ids.size()) + ", at most " +
+                                std::to_string(eos_planetary_max_loaded) + ")");
+  eos = eos_parameters{};
+  int slot = 0;
+  for (const int id : ids) {
+    ++slot;
+    eos.material[slot] = build_material(*planetary::find_material(id), params, units);
+    eos.slot[id] = (unsigned char)slot;
+    if (options.verbose)
+      std::fprintf(stderr, "eoskit: loaded material %d (%s)\n", id,
+                   planetary::find_material(id)->name);
+  }
+  eos.num_loaded = slot;
+  init_units = units;
+}
+
+void print(std::ostream &out) {
+  out << "Planetary materials loaded: " << eos.num_loaded << "\n";
+  for (int s = 1; s <= eos.num_loaded; ++s) {
+    const eos_material &m = eos.material[s];
+    const auto *e = planetary::find_material(m.mat_id);
+    out << "  " << m.mat_id << " " << e->name << " [" << e->family << "]\n";
+    if (m.family == eos_family_idg) {
+      std::ostringstream sub;
+      print_ideal_gas_thermal(sub, m.p.idg.thermal, init_units);
+      std::string line;
+      std::istringstream lines(sub.str());
+      while (std::getline(lines, line)) out << "    " << line << "\n";
+    }
+  }
+}
+
+void clean() { eos = eos_parameters{}; }
+
+std::vector<MaterialInfo> materials() {
+  std::vector<MaterialInfo> out;
+  for (const auto &e : planetary::registry) {
+    const bool loaded = eos.slot[e.id] != 0;
+    out.push_back({e.id, e.name, e.family, e.source, 1., 1e5, loaded});
+  }
+  return out;
+}
+
+}  // namespace eoskit::module
