@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# eoskit: the whole test suite, every EoS configuration.
+#
+# Builds each configuration out of tree under build/check/<name> (ideal gas
+# with each adiabatic index, isothermal gas, planetary), runs `make check` in
+# each, runs `make distcheck` once, and ends with one summary line
+#   N passed, N failed, N skipped
+# over all configurations.  Exits non-zero if anything failed.
+# Options: -j N (parallel make jobs, default: number of cores),
+#          --no-distcheck, --only NAME (one configuration, e.g. planetary).
+set -uo pipefail
+top=$(cd "$(dirname "$0")" && pwd)
+jobs=$(nproc 2>/dev/null || echo 2)
+distcheck=1
+only=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    -j) jobs=$2; shift 2 ;;
+    --no-distcheck) distcheck=0; shift ;;
+    --only) only=$2; shift 2 ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    *) echo "check.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+
+"$top/tools/ensure-deps.sh" || exit 1
+if [ ! -x "$top/configure" ] || [ "$top/configure.ac" -nt "$top/configure" ]; then
+  (cd "$top" && autoreconf -fi) >"$top/build-autoreconf.log" 2>&1 ||
+    { cat "$top/build-autoreconf.log"; echo "0 passed, 1 failed"; exit 1; }
+fi
+
+# name|configure arguments
+configs=(
+  "ideal-gas-5_3|--with-equation-of-state=ideal-gas --with-adiabatic-index=5/3"
+  "ideal-gas-7_5|--with-equation-of-state=ideal-gas --with-adiabatic-index=7/5"
+  "ideal-gas-4_3|--with-equation-of-state=ideal-gas --with-adiabatic-index=4/3"
+  "ideal-gas-2|--with-equation-of-state=ideal-gas --with-adiabatic-index=2"
+  "isothermal-gas|--with-equation-of-state=isothermal-gas"
+  "planetary|--with-equation-of-state=planetary"
+)
+
+passed=0 failed=0 skipped=0
+summary=()
+count() { # sums one Automake count (PASS, FAIL, ...) from a test-suite.log
+  awk -v k="$2" '$1 == "#" && $2 == k":" { s += $3 } END { print s + 0 }' "$1"
+}
+for entry in "${configs[@]}"; do
+  name=${entry%%|*}
+  args=${entry#*|}
+  [ -n "$only" ] && [ "$only" != "$name" ] && continue
+  dir="$top/build/check/$name"
+  mkdir -p "$dir"
+  log="$dir/check.log"
+  echo "=== $name: configure $args"
+  # shellcheck disable=SC2086
+  if ! (cd "$dir" && "$top/configure" $args >"$log" 2>&1 && make -j"$jobs" >>"$log" 2>&1); then
+    tail -n 30 "$log"
+    echo "=== $name: BUILD FAILED (see $log)"
+    failed=$((failed + 1)); summary+=("$name: build failed"); continue
+  fi
+  (cd "$dir" && make -j"$jobs" check >>"$log" 2>&1)
+  suite="$dir/tests/test-suite.log"
+  if [ ! -f "$suite" ]; then
+    tail -n 30 "$log"; failed=$((failed + 1)); summary+=("$name: make check did not run"); continue
+  fi
+  p=$(count "$suite" PASS); f=$(($(count "$suite" FAIL) + $(count "$suite" ERROR) + $(count "$suite" XPASS)))
+  s=$(count "$suite" SKIP)
+  grep -E '^(PASS|FAIL|SKIP|ERROR|XFAIL|XPASS):' "$log" | sed "s/^/  /"
+  [ "$f" -gt 0 ] && { echo "--- failures in $name:"; cat "$suite"; }
+  passed=$((passed + p)); failed=$((failed + f)); skipped=$((skipped + s))
+  summary+=("$name: $p passed, $f failed, $s skipped")
+done
+
+if [ "$distcheck" = 1 ] && [ -z "$only" ]; then
+  dir="$top/build/check/distcheck"
+  mkdir -p "$dir"
+  echo "=== make distcheck (default configuration)"
+  if (cd "$dir" && "$top/configure" >"$dir/distcheck.log" 2>&1 &&
+      make -j"$jobs" distcheck >>"$dir/distcheck.log" 2>&1); then
+    passed=$((passed + 1)); summary+=("distcheck: passed")
+  else
+    tail -n 40 "$dir/distcheck.log"; failed=$((failed + 1)); summary+=("distcheck: FAILED")
+  fi
+fi
+
+echo "=== summary"
+for line in "${summary[@]}"; do echo "  $line"; done
+echo "$passed passed, $failed failed, $skipped skipped"
+[ "$failed" -eq 0 ]

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# eoskit: set up and run the main job on the built-in default.
+# Installs missing Debian packages (as root), bootstraps, builds the default
+# configuration (ideal gas, gamma = 5/3) under build/default, then shows
+# `eoskit info` and evaluates a few states with `eoskit eval`.
+set -euo pipefail
+top=$(cd "$(dirname "$0")" && pwd)
+"$top/tools/ensure-deps.sh"
+if [ ! -x "$top/configure" ] || [ "$top/configure.ac" -nt "$top/configure" ]; then
+  (cd "$top" && autoreconf -fi >/dev/null 2>&1)
+fi
+dir="$top/build/default"
+mkdir -p "$dir"
+cd "$dir"
+[ -f Makefile ] || "$top/configure" "$@" >configure.log 2>&1 ||
+  { tail -n 20 configure.log; exit 1; }
+make -j"$(nproc 2>/dev/null || echo 2)" >make.log 2>&1 || { tail -n 30 make.log; exit 1; }
+echo "\$ eoskit info"
+./src/eoskit info
+echo
+echo "\$ printf '0 1.225 2.1e5\n0 1e-3 1e7\n0 1e3 1e4\n' | eoskit eval   # MAT_ID RHO U -> MAT_ID RHO U P C_S T S (SI)"
+printf '0 1.225 2.1e5\n0 1e-3 1e7\n0 1e3 1e4\n' | ./src/eoskit eval

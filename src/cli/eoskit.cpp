@@ -1,0 +1,44 @@
+/* eoskit: the command-line program. */
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "commands.hpp"
+#include "eoskit_config.h"
+
+int main(int argc, char **argv) {
+  CLI::App app{"eoskit " EOSKIT_VERSION
+               ": SWIFT-style equations of state for SPH (configured: " EOSKIT_EOS_NAME
+               ", gamma = " EOSKIT_GAMMA_NAME ")"};
+  app.set_version_flag("--version", std::string("eoskit ") + EOSKIT_VERSION + " (" +
+                                        EOSKIT_EOS_NAME + ", gamma " + EOSKIT_GAMMA_NAME +
+                                        ")");
+  app.require_subcommand(1);
+
+  eoskit::cli::InfoOptions info;
+  auto *info_cmd = app.add_subcommand(
+      "info", "Show the configured EoS, gamma, units, and every material with its functions");
+  info_cmd->add_option("--params", info.params, "SWIFT-style YAML parameter file")
+      ->check(CLI::ExistingFile);
+  info_cmd->add_option("--tables", info.tables, "Folder holding the EoS tables")
+      ->check(CLI::ExistingDirectory);
+
+  eoskit::cli::EvalOptions eval;
+  auto *eval_cmd = app.add_subcommand(
+      "eval",
+      "Read 'MAT_ID RHO U' lines (SI: kg/m^3, J/kg) from standard input and print "
+      "'MAT_ID RHO U P C_S T S' (SI: Pa, m/s, K, J/K/kg)");
+  eval_cmd->add_option("--params", eval.params, "SWIFT-style YAML parameter file")
+      ->check(CLI::ExistingFile);
+  eval_cmd->add_option("--tables", eval.tables, "Folder holding the EoS tables")
+      ->check(CLI::ExistingDirectory);
+  eval_cmd->footer(
+      "Blank lines and '#' comments are ignored; MAT_ID is 0 in the non-planetary builds.\n"
+      "A malformed line is reported on stderr with its line number and makes the exit\n"
+      "status non-zero, but every good line is still answered.");
+
+  CLI11_PARSE(app, argc, argv);
+
+  if (*info_cmd) return eoskit::cli::run_info(std::cout, std::cerr, info);
+  if (*eval_cmd) return eoskit::cli::run_eval(std::cin, std::cout, std::cerr, eval);
+  return 2;
+}

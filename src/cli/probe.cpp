@@ -1,0 +1,57 @@
+#include "probe.hpp"
+
+#include <cmath>
+
+#include "eos/functions.hpp"
+
+namespace eoskit {
+
+std::vector<ProbeResult> probe_material(const MaterialInfo &m) {
+  const int id = m.id;
+  const float rho = float(m.rho_ref_si / eos_internal_to_si(eos_quantity_density));
+  const float u = float(m.u_ref_si / eos_internal_to_si(eos_quantity_specific_energy));
+  auto find = [](const char *name) -> const Function & {
+    for (const auto &f : functions)
+      if (std::string(f.name) == name) return f;
+    throw std::logic_error(name);
+  };
+  const float P = find("gas_pressure_from_internal_energy").call(rho, u, id);
+  const float c = find("gas_soundspeed_from_internal_energy").call(rho, u, id);
+  const float T = find("gas_temperature_from_internal_energy").call(rho, u, id);
+  const float A = find("gas_entropy_from_internal_energy").call(rho, u, id);
+
+  std::vector<ProbeResult> out;
+  for (const auto &f : functions) {
+    float a = rho, b = u;
+    switch (f.inputs) {
+      case Inputs::rho_u: break;
+      case Inputs::rho_entropy: b = A; break;
+      case Inputs::rho_P: b = P; break;
+      case Inputs::rho_T: b = T; break;
+      case Inputs::P_T: a = P; b = T; break;
+    }
+    const double v = f.call(a, b, id);
+    double expected = NAN;
+    switch (f.output) {
+      case Output::u: expected = u; break;
+      case Output::P: expected = P; break;
+      case Output::c: expected = c; break;
+      case Output::T: expected = T; break;
+      case Output::entropy: expected = A; break;
+      case Output::rho: expected = rho; break;
+      case Output::s: break;
+    }
+    ProbeResult r{std::isfinite(v), v, 0.};
+    if (r.ok && std::isfinite(expected)) {
+      r.rel_err = std::fabs(v - expected) / std::fmax(std::fabs(expected), 1e-30);
+      r.ok = r.rel_err < 1e-4;
+    }
+    if (f.output == Output::P || f.output == Output::c || f.output == Output::T ||
+        f.output == Output::rho)
+      r.ok = r.ok && v > 0.;
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace eoskit

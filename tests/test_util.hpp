@@ -1,0 +1,57 @@
+/* eoskit tests: small shared helpers. */
+#ifndef EOSKIT_TEST_UTIL_HPP
+#define EOSKIT_TEST_UTIL_HPP
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+#include "eos.h"
+
+namespace eoskit::test {
+
+/* Float precision: the kernels work in float, so tolerances are counted in
+ * units of FLT_EPSILON (1.19e-7), one per rounded operation. */
+constexpr double flt_eps = 1.1920929e-7;
+
+inline double rel_err(double got, double want) {
+  if (got == want) return 0.;
+  return std::fabs(got - want) / std::fmax(std::fabs(want), 1e-300);
+}
+
+/* A temporary file holding `text`, removed when the object goes. */
+class TempFile {
+ public:
+  explicit TempFile(const std::string &text, const std::string &suffix = ".yml") {
+    char tmpl[] = "/tmp/eoskit-test-XXXXXX";
+    const int fd = mkstemp(tmpl);
+    if (fd < 0) std::abort();
+    close(fd);
+    path_ = std::string(tmpl) + suffix;
+    std::rename(tmpl, path_.c_str());
+    std::ofstream(path_) << text;
+  }
+  ~TempFile() { std::remove(path_.c_str()); }
+  const std::string &path() const { return path_; }
+  const char *c_str() const { return path_.c_str(); }
+
+ private:
+  std::string path_;
+};
+
+/* Initialises the EoS from YAML text (plus material IDs for planetary). */
+inline int init_from_yaml(const std::string &yaml, const int *ids = nullptr, size_t n = 0) {
+  TempFile f(yaml);
+  eos_init_options o{};
+  o.parameter_file = f.c_str();
+  o.material_ids = ids;
+  o.num_material_ids = n;
+  return eos_init_with_options(&o);
+}
+
+}  // namespace eoskit::test
+
+#endif /* EOSKIT_TEST_UTIL_HPP */
