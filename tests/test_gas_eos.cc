@@ -138,6 +138,12 @@ TEST_F(GasEos, PressureAndTemperatureRoundTrips) {
     const float T = CALL(gas_temperature_from_internal_energy, rho, u);
     EXPECT_LE(rel_err(CALL(gas_pressure_from_density_and_temperature, rho, T), P), tol);
     EXPECT_LE(rel_err(CALL(gas_density_from_pressure_and_temperature, P, T), rho), tol);
+#if defined(EOS_PLANETARY)
+    EXPECT_LE(rel_err(gas_density_from_pressure_and_internal_energy(P, u, 1.f, 2.f,
+                                                                    eos_planetary_id_idg_def),
+                      rho),
+              tol);
+#endif
   }
 }
 

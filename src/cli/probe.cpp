@@ -15,10 +15,10 @@ std::vector<ProbeResult> probe_material(const MaterialInfo &m) {
       if (std::string(f.name) == name) return f;
     throw std::logic_error(name);
   };
-  const float P = find("gas_pressure_from_internal_energy").call(rho, u, id);
-  const float c = find("gas_soundspeed_from_internal_energy").call(rho, u, id);
-  const float T = find("gas_temperature_from_internal_energy").call(rho, u, id);
-  const float A = find("gas_entropy_from_internal_energy").call(rho, u, id);
+  const float P = find("gas_pressure_from_internal_energy").call(rho, u, rho, id);
+  const float c = find("gas_soundspeed_from_internal_energy").call(rho, u, rho, id);
+  const float T = find("gas_temperature_from_internal_energy").call(rho, u, rho, id);
+  const float A = find("gas_entropy_from_internal_energy").call(rho, u, rho, id);
 
   std::vector<ProbeResult> out;
   for (const auto &f : functions) {
@@ -29,8 +29,9 @@ std::vector<ProbeResult> probe_material(const MaterialInfo &m) {
       case Inputs::rho_P: b = P; break;
       case Inputs::rho_T: b = T; break;
       case Inputs::P_T: a = P; b = T; break;
+      case Inputs::P_u: a = P; break;
     }
-    const double v = f.call(a, b, id);
+    const double v = f.call(a, b, rho, id);
     double expected = NAN;
     switch (f.output) {
       case Output::u: expected = u; break;

@@ -19,7 +19,7 @@ namespace eoskit {
 #endif
 
 /* What a function's two arguments are. */
-enum class Inputs { rho_u, rho_entropy, rho_P, rho_T, P_T };
+enum class Inputs { rho_u, rho_entropy, rho_P, rho_T, P_T, P_u };
 
 /* What a function returns. */
 enum class Output { u, P, c, T, entropy, s, rho };
@@ -29,11 +29,14 @@ struct Function {
   const char *label; /* e.g. "P(rho,u)" */
   Inputs inputs;
   Output output;
-  float (*call)(float a, float b, int mat_id);
+  /* rho_hint: a density near the answer, used by rho(P, u) only. */
+  float (*call)(float a, float b, float rho_hint, int mat_id);
 };
 
-#define EOSKIT_FN(fn, label, in, out) \
-  {#fn, label, in, out, [](float a, float b, int m) -> float { return EOSKIT_CALL(fn, a, b, m); }}
+#define EOSKIT_FN(fn, label, in, out)                                 \
+  {#fn, label, in, out, [](float a, float b, float, int m) -> float { \
+     return EOSKIT_CALL(fn, a, b, m);                                  \
+   }}
 
 inline const Function functions[] = {
     EOSKIT_FN(gas_pressure_from_internal_energy, "P(rho,u)", Inputs::rho_u, Output::P),
@@ -41,8 +44,10 @@ inline const Function functions[] = {
     EOSKIT_FN(gas_temperature_from_internal_energy, "T(rho,u)", Inputs::rho_u, Output::T),
     EOSKIT_FN(gas_entropy_from_internal_energy, EOSKIT_ENTROPY "(rho,u)", Inputs::rho_u,
               Output::entropy),
+#if !defined(EOS_PLANETARY) /* planetary entropies already are specific entropies */
     EOSKIT_FN(gas_specific_entropy_from_internal_energy, "s(rho,u)", Inputs::rho_u,
               Output::s),
+#endif
     EOSKIT_FN(gas_internal_energy_from_entropy, "u(rho," EOSKIT_ENTROPY ")",
               Inputs::rho_entropy, Output::u),
     EOSKIT_FN(gas_pressure_from_entropy, "P(rho," EOSKIT_ENTROPY ")", Inputs::rho_entropy,
@@ -57,6 +62,13 @@ inline const Function functions[] = {
               Output::P),
     EOSKIT_FN(gas_density_from_pressure_and_temperature, "rho(P,T)", Inputs::P_T,
               Output::rho),
+#if defined(EOS_PLANETARY)
+    {"gas_density_from_pressure_and_internal_energy", "rho(P,u)", Inputs::P_u, Output::rho,
+     [](float P, float u, float rho_hint, int m) -> float {
+       return gas_density_from_pressure_and_internal_energy(
+           P, u, rho_hint, rho_hint, (enum eos_planetary_material_id)m);
+     }},
+#endif
 };
 
 #undef EOSKIT_FN

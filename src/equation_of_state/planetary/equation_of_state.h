@@ -79,6 +79,18 @@ EOS_INLINE const struct eos_material *eos_planetary_material(int mat_id) {
     }                                                          \
   } while (0)
 
+/* The same for the four-argument kernels. */
+#define EOS_PLANETARY_DISPATCH4(kernel, mat_id, a, b, c, d)       \
+  do {                                                         \
+    const struct eos_material *m_ = eos_planetary_material(mat_id); \
+    switch (m_->family) {                                      \
+      case eos_family_idg:                                     \
+        return idg_##kernel(a, b, c, d, &m_->p.idg);           \
+      default:                                                 \
+        return (float)NAN;                                     \
+    }                                                          \
+  } while (0)
+
 /* u(rho, s). */
 EOS_INLINE float gas_internal_energy_from_entropy(
     float density, float entropy, enum eos_planetary_material_id mat_id) {
@@ -151,6 +163,18 @@ EOS_INLINE float gas_density_from_pressure_and_temperature(
     float pressure, float temperature, enum eos_planetary_material_id mat_id) {
   EOS_PLANETARY_DISPATCH(density_from_pressure_and_temperature, mat_id, pressure,
                          temperature);
+}
+
+/* rho(P, u): the density at which the material has pressure P at internal
+ * energy u (SWIFT's semantics).  Where several densities give P, the root
+ * nearest rho_ref is chosen (the search starts there); rho_sph, the
+ * particle's SPH density, is returned unchanged where no density can give P
+ * (P or u non-positive). */
+EOS_INLINE float gas_density_from_pressure_and_internal_energy(
+    float pressure, float u, float rho_ref, float rho_sph,
+    enum eos_planetary_material_id mat_id) {
+  EOS_PLANETARY_DISPATCH4(density_from_pressure_and_internal_energy, mat_id, pressure, u,
+                          rho_ref, rho_sph);
 }
 
 /* The physical specific entropy s(rho, u): in the planetary build this is

@@ -102,4 +102,13 @@ EOS_INLINE float idg_density_from_pressure_and_temperature(
                                                          &p->thermal);
 }
 
+/* rho = P / ((gamma-1) u): unique, so rho_ref and rho_sph are not needed. */
+EOS_INLINE float idg_density_from_pressure_and_internal_energy(
+    float pressure, float u, float rho_ref, float rho_sph, const struct idg_params *p) {
+  (void)rho_ref;
+  (void)rho_sph;
+  (void)p;
+  return pressure * hydro_one_over_gamma_minus_one / u;
+}
+
 #endif /* EOSKIT_PLANETARY_IDEAL_GAS_H */
