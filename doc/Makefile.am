@@ -1,1 +1,1 @@
-dist_doc_DATA = architecture.md parameters.md tables.md
+dist_doc_DATA = architecture.md parameters.md tables.md tillotson.md

@@ -15,11 +15,14 @@ if EOS_IS_ISOTHERMAL_GAS
 libeoskit_la_SOURCES += equation_of_state/isothermal/init.cpp
 endif
 if EOS_IS_PLANETARY
-libeoskit_la_SOURCES += equation_of_state/planetary/init.cpp
+libeoskit_la_SOURCES += equation_of_state/planetary/init.cpp \
+  equation_of_state/planetary/locate_table.cpp \
+  equation_of_state/planetary/tillotson_build.cpp
 endif
 EXTRA_libeoskit_la_SOURCES = \
   equation_of_state/ideal_gas/init.cpp equation_of_state/isothermal/init.cpp \
-  equation_of_state/planetary/init.cpp
+  equation_of_state/planetary/init.cpp equation_of_state/planetary/locate_table.cpp \
+  equation_of_state/planetary/tillotson_build.cpp
 libeoskit_la_LIBADD = $(YAML_CPP_LIBS) $(GSL_LIBS) $(HDF5_LIBS)
 libeoskit_la_LDFLAGS = -version-info 0:0:0
 
@@ -31,13 +34,14 @@ nobase_pkginclude_HEADERS = \
   equation_of_state/isothermal/equation_of_state.h \
   equation_of_state/planetary/equation_of_state.h \
   equation_of_state/planetary/ideal_gas.h \
+  equation_of_state/planetary/tillotson.h \
   equation_of_state/planetary/materials.def
 nodist_pkginclude_HEADERS = eoskit_config.h
 
 noinst_HEADERS = \
   eos/error.hpp eos/report.hpp eos/module.hpp eos/state.hpp eos/units.hpp \
   eos/parameters.hpp eos/functions.hpp eos/ideal_gas_thermal.hpp tables/table_reader.hpp \
-  equation_of_state/planetary/registry.hpp \
+  equation_of_state/planetary/registry.hpp equation_of_state/planetary/builders.hpp \
   cli/commands.hpp cli/probe.hpp
 
 # The subcommands, shared by the program and the tests.

@@ -10,6 +10,12 @@ test_gas_eos_SOURCES = test_gas_eos.cc test_util.hpp
 test_parameters_SOURCES = test_parameters.cc test_util.hpp
 test_cli_SOURCES = test_cli.cc test_util.hpp
 test_table_reader_SOURCES = test_table_reader.cc
+# Planetary-only tests.
+if EOS_IS_PLANETARY
+check_PROGRAMS += test_tillotson
+endif
+EXTRA_PROGRAMS = test_tillotson
+test_tillotson_SOURCES = test_tillotson.cc test_util.hpp
 
 dist_check_SCRIPTS = test_c_compat.sh test_eoskit_program.sh test_get_eos_tables.sh \
   test_configure_errors.sh

@@ -13,6 +13,8 @@
 
 #include "../../eos.h"
 #include "ideal_gas.h"
+#include "tillotson.h"
+#define EOSKIT_PLANETARY_HAVE_TILLOTSON 1
 
 /* MaterialIDs, SWIFT's numbering, from the registry. */
 enum eos_planetary_material_id {
@@ -28,7 +30,8 @@ enum eos_planetary_material_id {
 /* Material families: each has its own kernels and parameter struct. */
 enum eos_planetary_family {
   eos_family_none = 0, /* slot 0: the material is not loaded */
-  eos_family_idg
+  eos_family_idg,
+  eos_family_Til
 };
 
 /* One loaded material: its family and the data its kernels read. */
@@ -37,6 +40,7 @@ struct eos_material {
   int mat_id;
   union {
     struct idg_params idg;
+    struct Til_params Til;
   } p;
 };
 
@@ -74,6 +78,8 @@ EOS_INLINE const struct eos_material *eos_planetary_material(int mat_id) {
     switch (m_->family) {                                      \
       case eos_family_idg:                                     \
         return idg_##kernel(a, b, &m_->p.idg);                 \
+      case eos_family_Til:                                     \
+        return Til_##kernel(a, b, &m_->p.Til);                 \
       default:                                                 \
         return (float)NAN;                                     \
     }                                                          \
@@ -86,6 +92,8 @@ EOS_INLINE const struct eos_material *eos_planetary_material(int mat_id) {
     switch (m_->family) {                                      \
       case eos_family_idg:                                     \
         return idg_##kernel(a, b, c, d, &m_->p.idg);           \
+      case eos_family_Til:                                     \
+        return Til_##kernel(a, b, c, d, &m_->p.Til);           \
       default:                                                 \
         return (float)NAN;                                     \
     }                                                          \

@@ -3,6 +3,7 @@
  * Builds only the materials the run contains (eos_init_options.material_ids)
  * or, when those are not known, the ones flagged EoS:planetary_use_<name>. */
 #include <algorithm>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -12,6 +13,7 @@
 #include "eos/parameters.hpp"
 #include "eos/units.hpp"
 #include "equation_of_state.h"
+#include "builders.hpp"
 #include "registry.hpp"
 
 extern "C" {
@@ -23,6 +25,8 @@ namespace eoskit::module {
 namespace {
 
 UnitSystem init_units;
+/* Owns the arrays (cold curves, tables) the loaded materials point into. */
+std::vector<std::unique_ptr<planetary::MaterialStorage>> storages;
 
 std::set<int> requested_materials(const Parameters &params, const eos_init_options &options) {
   std::set<int> ids;
@@ -48,14 +52,19 @@ std::set<int> requested_materials(const Parameters &params, const eos_init_optio
   return ids;
 }
 
-eos_material build_material(const planetary::RegistryEntry &entry, const Parameters &params,
-                            const UnitSystem &units) {
+eos_material build_material(const planetary::BuildContext &ctx) {
+  const planetary::RegistryEntry &entry = ctx.entry;
   eos_material m{};
   m.mat_id = entry.id;
   const std::string family = entry.family;
   if (family == "idg") {
     m.family = eos_family_idg;
-    m.p.idg.thermal = make_ideal_gas_thermal(params, units);
+    m.p.idg.thermal = make_ideal_gas_thermal(ctx.params, ctx.units);
+    return m;
+  }
+  if (family == "Til") {
+    m.family = eos_family_Til;
+    storages.push_back(planetary::build_tillotson(ctx, m.p.Til));
     return m;
   }
   throw Error(EOS_EMATERIAL, std::string("material ") + std::to_string(entry.id) + " (" +
@@ -71,11 +80,14 @@ void init(const Parameters &params, const UnitSystem &units, const eos_init_opti
     throw Error(EOS_EINVAL, "too many planetary materials requested (" +
                                 std::to_string(ids.size()) + ", at most " +
                                 std::to_string(eos_planetary_max_loaded) + ")");
-  eos = eos_parameters{};
+  clean();
   int slot = 0;
   for (const int id : ids) {
     ++slot;
-    eos.material[slot] = build_material(*planetary::find_material(id), params, units);
+    const planetary::BuildContext ctx{*planetary::find_material(id), params, units,
+                                      options.table_directory ? options.table_directory : "",
+                                      options.verbose != 0};
+    eos.material[slot] = build_material(ctx);
     eos.slot[id] = (unsigned char)slot;
     if (options.verbose)
       std::fprintf(stderr, "eoskit: loaded material %d (%s)\n", id,
@@ -101,13 +113,29 @@ void print(std::ostream &out) {
   }
 }
 
-void clean() { eos = eos_parameters{}; }
+void clean() {
+  eos = eos_parameters{};
+  storages.clear();
+}
+
+/* A typical state of a loaded material (SI), where every function is
+ * well defined and its inverses unique: the probe state of eoskit info. */
+void reference_state(const eos_material &m, double &rho_si, double &u_si) {
+  rho_si = 1.;
+  u_si = 1e5;
+  if (m.family == eos_family_Til) {
+    rho_si = 1.2 * m.p.Til.rho_0 * init_units.to_si(eos_quantity_density);
+    u_si = 0.5 * m.p.Til.u_iv * init_units.to_si(eos_quantity_specific_energy);
+  }
+}
 
 std::vector<MaterialInfo> materials() {
   std::vector<MaterialInfo> out;
   for (const auto &e : planetary::registry) {
-    const bool loaded = eos.slot[e.id] != 0;
-    out.push_back({e.id, e.name, e.family, e.source, 1., 1e5, loaded});
+    const int slot = eos.slot[e.id];
+    MaterialInfo info{e.id, e.name, e.family, e.source, 1., 1e5, slot != 0};
+    if (slot) reference_state(eos.material[slot], info.rho_ref_si, info.u_ref_si);
+    out.push_back(info);
   }
   return out;
 }

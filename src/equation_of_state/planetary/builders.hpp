@@ -1,0 +1,52 @@
+/* eoskit: building planetary materials (the cold path behind init.cpp).
+ *
+ * Each family has one builder that validates its parameters or table, does
+ * all preparation (cold curves, isentropes, log tables), converts to
+ * internal units and fills the family's C parameter struct.  Arrays the C
+ * struct points into are owned by the returned MaterialStorage, which lives
+ * until eos_clean(). */
+#ifndef EOSKIT_PLANETARY_BUILDERS_HPP
+#define EOSKIT_PLANETARY_BUILDERS_HPP
+
+#include <memory>
+#include <string>
+
+#include "equation_of_state.h"
+#include "registry.hpp"
+
+namespace eoskit {
+class Parameters;
+class UnitSystem;
+}  // namespace eoskit
+
+namespace eoskit::planetary {
+
+struct MaterialStorage {
+  virtual ~MaterialStorage() = default;
+};
+
+struct BuildContext {
+  const RegistryEntry &entry;
+  const Parameters &params;
+  const UnitSystem &units;
+  std::string table_directory; /* "" when none was given */
+  bool verbose;
+};
+
+/* The table file of a table material: EoS:planetary_<key>_table_file if set
+ * (relative paths as given), else <table_directory>/<standard file name>.
+ * A missing file is an error naming the key, every path tried and the
+ * get_eos_tables.sh line that fetches it. */
+std::string locate_table(const BuildContext &ctx);
+
+#if defined(EOSKIT_PLANETARY_HAVE_TILLOTSON)
+std::unique_ptr<MaterialStorage> build_tillotson(const BuildContext &ctx, Til_params &out);
+#endif
+#if defined(EOSKIT_PLANETARY_HAVE_TABLES)
+std::unique_ptr<MaterialStorage> build_hm80(const BuildContext &ctx, HM80_params &out);
+std::unique_ptr<MaterialStorage> build_sesame(const BuildContext &ctx, SESAME_params &out);
+#endif
+
+}  // namespace eoskit::planetary
+
+#endif /* EOSKIT_PLANETARY_BUILDERS_HPP */

@@ -1,0 +1,670 @@
+/* eoskit: the Tillotson family (MaterialIDs 100-104 and the custom 190-199),
+ * in the planetary kernel signature f(a, b, params).  See doc/tillotson.md.
+ *
+ * P(rho, u) is SWIFT's formula, evaluated in float exactly as SWIFT does
+ * (same branches, the water/ice taper for eta_zero < eta < eta_min, the
+ * P_min floor).  Everything else is computed in double from the same
+ * formula and its analytic derivatives, so that the family is
+ * thermodynamically consistent:
+ *   c_s^2 = dP/drho|_u + (P / rho^2) dP/du|_rho        (floored at c_s_min)
+ *   u_cold(rho):  du/drho = P(rho, u) / rho^2,  u_cold(rho_0) = 0
+ *   T = (u - u_cold(rho)) / C_V,  floored at 0 (as SWIFT)
+ *   isentropes:  du = (P / rho^2) drho at constant s, labelled by the
+ *   temperature T_0 they have at rho_0:  s = C_V ln(T_0 / 1 K).
+ * The cold curve and the isentropes are tabulated by the library
+ * (tillotson_build.cpp) and interpolated here with cubic / bicubic Hermite
+ * interpolation using the exact derivatives at the nodes.
+ *
+ * Input policy (every kernel returns a finite value for finite input):
+ * rho <= 0 is read as a tiny positive density, u < 0 as u = 0 in P(rho, u)
+ * and its derivatives (the formula has a pole at u = -u_0 eta^2), results
+ * are clamped to +-FLT_MAX.  No allocation, no I/O, no abort. */
+#ifndef EOSKIT_PLANETARY_TILLOTSON_H
+#define EOSKIT_PLANETARY_TILLOTSON_H
+
+#include <float.h>
+#include <stddef.h>
+#include <math.h>
+
+#include "../../inline.h"
+
+/* One Tillotson material, internal units.  The arrays belong to the library
+ * (kept alive until eos_clean). */
+struct Til_params {
+  /* SWIFT's parameters. */
+  float rho_0, a, b, A, B, u_0, u_iv, u_cv, alpha, beta;
+  float eta_min, eta_zero, P_min, C_V;
+  float rho_cold_min, rho_cold_max, rho_min, rho_max;
+  int mat_id;
+  /* Sound-speed floor (see doc/tillotson.md). */
+  double c_s_min;
+  /* ln(1 K in internal temperature units): s = C_V (y - log_T_ref). */
+  double log_T_ref;
+  /* Cold curve: nodes x_i = cold_x0 + i cold_dx (x = ln rho), values u and
+   * du/dx = P / rho. */
+  int cold_n;
+  double cold_x0, cold_dx, cold_inv_dx;
+  const double *cold_u, *cold_ux;
+  /* Isentropes: node (i, j) at x_i = isen_x0 + i isen_dx, y_j = isen_y0 +
+   * j isen_dy with y = ln(T_0) (internal units); isen[4 (i ny + j) + k] for
+   * k = 0..3: u, du/dx, du/dy, d2u/dxdy. */
+  int isen_nx, isen_ny;
+  double isen_x0, isen_dx, isen_inv_dx, isen_y0, isen_dy, isen_inv_dy;
+  const double *isen;
+  /* Diagnostics of the build (milliseconds), not read by the kernels. */
+  double build_ms_cold_curve, build_ms_isentropes;
+};
+
+/* ------------------------------------------------------------------------ */
+/* Small helpers (double).                                                  */
+
+/* Clamps to the finite float range (NaN stays NaN). */
+static inline float til_to_float(double x) {
+  if (x > (double)FLT_MAX) return FLT_MAX;
+  if (x < -(double)FLT_MAX) return -FLT_MAX;
+  return (float)x;
+}
+
+/* The smallest density the double formulas use: below it (and for rho <= 0)
+ * rho is read as this.  Far below any physical density, far above
+ * underflow of eta^2. */
+static inline double til_rho_floor(const struct Til_params *m) {
+  return 1e-30 * (double)m->rho_0;
+}
+
+/* ln rho for the tables, with the same floor. */
+static inline double til_log_rho(const struct Til_params *m, double rho) {
+  const double r = rho > til_rho_floor(m) ? rho : til_rho_floor(m);
+  return log(r);
+}
+
+/* SWIFT's P(rho, u) in double with its analytic derivatives dP/drho|_u and
+ * dP/du|_rho (either pointer may be NULL).  Branches as SWIFT: cold/condensed
+ * if eta > 1 or u < u_iv, hot/expanded if eta < 1 and u > u_cv, else the
+ * linear blend in u (whose u-derivative includes (P_e - P_c) / (u_cv -
+ * u_iv)); taper factor f(eta) on P_c; floor P_min (derivatives 0 there). */
+static inline double til_P_d(const struct Til_params *m, double rho, double u,
+                             double *dPdrho, double *dPdu) {
+  const double rho_0 = m->rho_0, a = m->a, b = m->b, A = m->A, B = m->B;
+  const double u_0 = m->u_0, u_iv = m->u_iv, u_cv = m->u_cv;
+  const double alpha = m->alpha, beta = m->beta;
+  const double eta_min = m->eta_min, eta_zero = m->eta_zero;
+  double Pc, Pc_r, Pc_u, Pe, Pe_r, Pe_u, P, P_r, P_u;
+  if (!(rho > til_rho_floor(m))) rho = til_rho_floor(m);
+  if (!(u > 0.)) u = 0.;
+  {
+    const double eta = rho / rho_0;
+    const double mu = eta - 1.;
+    const double nu = 1. / eta - 1.;
+    const double wm1 = u / (u_0 * eta * eta); /* w - 1 */
+    const double w = wm1 + 1.;
+    const double wi = 1. / w;
+    const double wi2 = wi * wi;
+    /* dw/drho = -2 (w - 1) / rho, dw/du = (w - 1) / u = 1 / (u_0 eta^2). */
+    const double bru = b * rho * u;
+
+    /* Condensed or cold: P_c0 and the taper factor f. */
+    const double Pc0 = (a + b * wi) * rho * u + A * mu + B * mu * mu;
+    const double Pc0_r = (a + b * wi) * u + 2. * b * u * wm1 * wi2 + (A + 2. * B * mu) / rho_0;
+    const double Pc0_u = (a + b * wi) * rho - b * rho * wm1 * wi2;
+    if (eta < eta_zero) {
+      Pc = Pc_r = Pc_u = 0.;
+    } else if (eta < eta_min) {
+      const double D = eta_min - eta_zero;
+      const double f = (eta - eta_zero) / D;
+      Pc = Pc0 * f;
+      Pc_r = Pc0_r * f + Pc0 / (D * rho_0);
+      Pc_u = Pc0_u * f;
+    } else {
+      Pc = Pc0;
+      Pc_r = Pc0_r;
+      Pc_u = Pc0_u;
+    }
+
+    /* Expanded and hot: P_e = a rho u + G E_a, G = b rho u / w + A mu E_b. */
+    {
+      const double Eb = exp(-beta * nu);
+      const double Ea = exp(-alpha * nu * nu);
+      /* d nu / drho = -1 / (rho eta). */
+      const double G = bru * wi + A * mu * Eb;
+      const double G_r = b * u * wi + 2. * b * u * wm1 * wi2 + A * Eb / rho_0 +
+                         A * mu * beta * Eb / (rho * eta);
+      const double G_u = b * rho * wi - b * rho * wm1 * wi2;
+      const double Ea_r = 2. * alpha * nu * Ea / (rho * eta);
+      Pe = a * rho * u + G * Ea;
+      Pe_r = a * u + G_r * Ea + G * Ea_r;
+      Pe_u = a * rho + G_u * Ea;
+    }
+
+    if (1. < eta || u < u_iv) {
+      P = Pc;
+      P_r = Pc_r;
+      P_u = Pc_u;
+    } else if (eta < 1. && u_cv < u) {
+      P = Pe;
+      P_r = Pe_r;
+      P_u = Pe_u;
+    } else {
+      const double D = u_cv - u_iv;
+      P = ((u - u_iv) * Pe + (u_cv - u) * Pc) / D;
+      P_r = ((u - u_iv) * Pe_r + (u_cv - u) * Pc_r) / D;
+      P_u = ((u - u_iv) * Pe_u + (u_cv - u) * Pc_u + Pe - Pc) / D;
+    }
+  }
+  if (!(P >= (double)m->P_min)) {
+    P = m->P_min;
+    P_r = P_u = 0.;
+  }
+  if (dPdrho) *dPdrho = P_r;
+  if (dPdu) *dPdu = P_u;
+  return P;
+}
+
+/* ------------------------------------------------------------------------ */
+/* Bracketed root finding (Brent's method), double.                         */
+
+enum til_root_kind {
+  til_root_u_from_P = 0,   /* x = u:       P(rho, x) - target */
+  til_root_rho_from_PT,    /* x = ln rho:  P(rho, u_cold(rho) + C_V T) - target */
+  til_root_rho_from_Pu,    /* x = ln rho:  P(rho, u) - target */
+  til_root_isen_cell       /* x in [0, 1]: cubic Hermite in a cell - target */
+};
+
+struct til_root_ctx {
+  const struct Til_params *mat;
+  int kind;
+  double rho, u, T, target;
+  double F0, G0, F1, G1, h; /* the cubic of til_root_isen_cell */
+};
+
+/* Iteration bound of til_brent (each iteration is one evaluation). */
+#define TIL_BRENT_MAX_ITER 100
+
+static inline double til_u_cold_d(const struct Til_params *m, double rho);
+
+/* Cubic Hermite on [0, 1]: values F0, F1, slopes h G0, h G1. */
+static inline double til_hermite(double F0, double G0, double F1, double G1, double h,
+                                 double t) {
+  const double t2 = t * t, omt = 1. - t;
+  return (1. + 2. * t) * omt * omt * F0 + t * omt * omt * h * G0 + t2 * (3. - 2. * t) * F1 +
+         t2 * (t - 1.) * h * G1;
+}
+
+static inline double til_residual(const struct til_root_ctx *c, double x) {
+  const struct Til_params *m = c->mat;
+  switch (c->kind) {
+    case til_root_u_from_P:
+      return til_P_d(m, c->rho, x, NULL, NULL) - c->target;
+    case til_root_rho_from_PT: {
+      const double r = exp(x);
+      return til_P_d(m, r, til_u_cold_d(m, r) + (double)m->C_V * c->T, NULL, NULL) - c->target;
+    }
+    case til_root_rho_from_Pu:
+      return til_P_d(m, exp(x), c->u, NULL, NULL) - c->target;
+    default:
+      return til_hermite(c->F0, c->G0, c->F1, c->G1, c->h, x) - c->target;
+  }
+}
+
+/* A root of the residual in [a, b], where fa = f(a) and fb = f(b) have
+ * opposite signs (or one is 0), to |dx| <= 2 DBL_EPSILON |x| + xtol, in at
+ * most TIL_BRENT_MAX_ITER evaluations (Brent 1973: inverse quadratic /
+ * secant steps safeguarded by bisection). */
+static inline double til_brent(const struct til_root_ctx *ctx, double a, double b, double fa,
+                               double fb, double xtol) {
+  double c, fc, d, e;
+  int it;
+  if (fa == 0.) return a;
+  if (fb == 0.) return b;
+  c = a;
+  fc = fa;
+  d = e = b - a;
+  for (it = 0; it < TIL_BRENT_MAX_ITER; ++it) {
+    double tol, mid;
+    if ((fb > 0.) == (fc > 0.)) {
+      c = a;
+      fc = fa;
+      d = e = b - a;
+    }
+    if (fabs(fc) < fabs(fb)) {
+      a = b;
+      b = c;
+      c = a;
+      fa = fb;
+      fb = fc;
+      fc = fa;
+    }
+    tol = 2. * DBL_EPSILON * fabs(b) + 0.5 * xtol;
+    mid = 0.5 * (c - b);
+    if (fabs(mid) <= tol || fb == 0.) return b;
+    if (fabs(e) < tol || fabs(fa) <= fabs(fb)) {
+      d = e = mid;
+    } else {
+      double p, q, r;
+      const double s = fb / fa;
+      if (a == c) {
+        p = 2. * mid * s;
+        q = 1. - s;
+      } else {
+        q = fa / fc;
+        r = fb / fc;
+        p = s * (2. * mid * q * (q - r) - (b - a) * (r - 1.));
+        q = (q - 1.) * (r - 1.) * (s - 1.);
+      }
+      if (p > 0.)
+        q = -q;
+      else
+        p = -p;
+      if (2. * p < fmin(3. * mid * q - fabs(tol * q), fabs(e * q))) {
+        e = d;
+        d = p / q;
+      } else {
+        d = e = mid;
+      }
+    }
+    a = b;
+    fa = fb;
+    b += fabs(d) > tol ? d : (mid > 0. ? tol : -tol);
+    fb = til_residual(ctx, b);
+  }
+  return b;
+}
+
+/* ------------------------------------------------------------------------ */
+/* Cold curve.                                                              */
+
+/* u_cold(rho): cubic Hermite in x = ln rho on the tabulated nodes; outside
+ * the table, linear in ln rho with the end slope P / rho (C1). */
+static inline double til_u_cold_d(const struct Til_params *m, double rho) {
+  const double x = til_log_rho(m, rho);
+  const double q = (x - m->cold_x0) * m->cold_inv_dx;
+  const int n = m->cold_n;
+  if (!(q > 0.)) return m->cold_u[0] + m->cold_ux[0] * (x - m->cold_x0);
+  if (!(q < (double)(n - 1)))
+    return m->cold_u[n - 1] + m->cold_ux[n - 1] * (x - (m->cold_x0 + (n - 1) * m->cold_dx));
+  {
+    const int i = (int)q;
+    const double t = q - i;
+    return til_hermite(m->cold_u[i], m->cold_ux[i], m->cold_u[i + 1], m->cold_ux[i + 1],
+                       m->cold_dx, t);
+  }
+}
+
+/* ------------------------------------------------------------------------ */
+/* Isentrope table.                                                         */
+
+/* Value F and y-derivative G of the isentrope j at x (Hermite in x inside
+ * the table, linear in x outside it). */
+static inline void til_isen_column(const struct Til_params *m, double x, int j, double *F,
+                                   double *G) {
+  const int nx = m->isen_nx, ny = m->isen_ny;
+  const double q = (x - m->isen_x0) * m->isen_inv_dx;
+  if (!(q > 0.) || !(q < (double)(nx - 1))) {
+    const int i = q > 0. ? nx - 1 : 0;
+    const double *n0 = m->isen + 4 * ((long)i * ny + j);
+    const double dx = x - (m->isen_x0 + i * m->isen_dx);
+    *F = n0[0] + n0[1] * dx;
+    *G = n0[2] + n0[3] * dx;
+    return;
+  }
+  {
+    const int i = (int)q;
+    const double t = q - i, t2 = t * t, omt = 1. - t, h = m->isen_dx;
+    const double A0 = (1. + 2. * t) * omt * omt, A1 = t2 * (3. - 2. * t);
+    const double C0 = t * omt * omt * h, C1 = t2 * (t - 1.) * h;
+    const double *n0 = m->isen + 4 * ((long)i * ny + j);
+    const double *n1 = n0 + 4 * ny;
+    *F = A0 * n0[0] + C0 * n0[1] + A1 * n1[0] + C1 * n1[1];
+    *G = A0 * n0[2] + C0 * n0[3] + A1 * n1[2] + C1 * n1[3];
+  }
+}
+
+/* u on the isentrope y at x = ln rho (bicubic Hermite).  y below the table
+ * is read as its first isentrope; above it, u grows as exp(y) with the end
+ * logarithmic slope. */
+static inline double til_isen_u(const struct Til_params *m, double x, double y) {
+  const int ny = m->isen_ny;
+  const double q = (y - m->isen_y0) * m->isen_inv_dy;
+  double F0, G0, F1, G1;
+  if (!(q > 0.)) {
+    til_isen_column(m, x, 0, &F0, &G0);
+    return F0;
+  }
+  if (!(q < (double)(ny - 1))) {
+    const double dy = y - (m->isen_y0 + (ny - 1) * m->isen_dy);
+    til_isen_column(m, x, ny - 1, &F1, &G1);
+    if (F1 > 0. && G1 > 0.) {
+      const double e = (G1 / F1) * dy;
+      return F1 * exp(e < 700. ? e : 700.);
+    }
+    return F1 + G1 * dy;
+  }
+  {
+    const int j = (int)q;
+    til_isen_column(m, x, j, &F0, &G0);
+    til_isen_column(m, x, j + 1, &F1, &G1);
+    return til_hermite(F0, G0, F1, G1, m->isen_dy, q - j);
+  }
+}
+
+/* The isentrope label y with til_isen_u(x, y) = u: binary search over the
+ * isentropes (<= log2(ny) + 1 steps), then Brent on the cell's cubic. */
+static inline double til_isen_y(const struct Til_params *m, double x, double u) {
+  const int ny = m->isen_ny;
+  double F0, G0, F1, G1;
+  int lo = 0, hi = ny - 1;
+  til_isen_column(m, x, 0, &F0, &G0);
+  if (!(u > F0)) return m->isen_y0;
+  til_isen_column(m, x, ny - 1, &F1, &G1);
+  if (!(u < F1)) {
+    const double y_end = m->isen_y0 + (ny - 1) * m->isen_dy;
+    if (F1 > 0. && G1 > 0.) return y_end + log(u / F1) / (G1 / F1);
+    return G1 > 0. ? y_end + (u - F1) / G1 : y_end;
+  }
+  while (hi - lo > 1) {
+    const int mid = (lo + hi) / 2;
+    double Fm, Gm;
+    til_isen_column(m, x, mid, &Fm, &Gm);
+    if (Fm <= u)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  {
+    struct til_root_ctx c;
+    double t;
+    til_isen_column(m, x, lo, &F0, &G0);
+    til_isen_column(m, x, hi, &F1, &G1);
+    c.mat = m;
+    c.kind = til_root_isen_cell;
+    c.rho = c.u = c.T = 0.;
+    c.target = u;
+    c.F0 = F0;
+    c.G0 = G0;
+    c.F1 = F1;
+    c.G1 = G1;
+    c.h = m->isen_dy;
+    t = til_brent(&c, 0., 1., F0 - u, F1 - u, 1e-15);
+    return m->isen_y0 + (lo + t) * m->isen_dy;
+  }
+}
+
+/* ------------------------------------------------------------------------ */
+/* The double-precision functions the float kernels round.                  */
+
+/* c_s(rho, u) = sqrt(dP/drho|_u + P / rho^2 dP/du|_rho), >= c_s_min. */
+static inline double til_soundspeed_d(const struct Til_params *m, double rho, double u) {
+  double P_r, P_u, c2;
+  const double r = rho > til_rho_floor(m) ? rho : til_rho_floor(m);
+  const double P = til_P_d(m, r, u, &P_r, &P_u);
+  c2 = P_r + P / (r * r) * P_u;
+  if (!(c2 > m->c_s_min * m->c_s_min)) return m->c_s_min;
+  return sqrt(c2);
+}
+
+/* T(rho, u) = (u - u_cold(rho)) / C_V, 0 below the cold curve. */
+static inline double til_temperature_d(const struct Til_params *m, double rho, double u) {
+  const double T = (u - til_u_cold_d(m, rho)) / (double)m->C_V;
+  return T > 0. ? T : 0.;
+}
+
+/* s(rho, u) = C_V (y - ln T_ref), y the isentrope through (rho, u); states
+ * at or below the first tabulated isentrope get its label. */
+static inline double til_entropy_d(const struct Til_params *m, double rho, double u) {
+  return (double)m->C_V * (til_isen_y(m, til_log_rho(m, rho), u) - m->log_T_ref);
+}
+
+/* u(rho, s): inverse of til_entropy_d. */
+static inline double til_internal_energy_from_entropy_d(const struct Til_params *m, double rho,
+                                                        double s) {
+  return til_isen_u(m, til_log_rho(m, rho), s / (double)m->C_V + m->log_T_ref);
+}
+
+/* Number of samples of the hybrid range in til_internal_energy_from_pressure_d. */
+#define TIL_HYBRID_SAMPLES 16
+/* Upward bracket expansions (x16 each) above max(u_cv, u_0). */
+#define TIL_U_EXPANSIONS 40
+
+/* u(rho, P): the smallest u >= 0 with P(rho, u) = P.  P(rho, u) increases
+ * with u on the cold and hot branches; on the hybrid blend it may not, so
+ * [u_iv, u_cv] is sampled.  P <= P(rho, 0): 0.  P above P(rho, u_max): u_max
+ * (u_max = 16^40 max(u_cv, u_0)). */
+static inline double til_internal_energy_from_pressure_d(const struct Til_params *m,
+                                                         double rho, double P) {
+  struct til_root_ctx c;
+  double u_lo = 0., f_lo, u_hi, f_hi;
+  int k;
+  c.mat = m;
+  c.kind = til_root_u_from_P;
+  c.rho = rho;
+  c.u = c.T = 0.;
+  c.target = P;
+  c.F0 = c.G0 = c.F1 = c.G1 = c.h = 0.;
+  f_lo = til_residual(&c, 0.);
+  if (!(f_lo < 0.)) return 0.;
+  /* Candidate bracket ends: u_iv, the hybrid samples, u_cv, then x16. */
+  for (k = 0; k <= TIL_HYBRID_SAMPLES + TIL_U_EXPANSIONS; ++k) {
+    if (k <= TIL_HYBRID_SAMPLES)
+      u_hi = (double)m->u_iv + ((double)m->u_cv - (double)m->u_iv) * k / TIL_HYBRID_SAMPLES;
+    else
+      u_hi = fmax((double)m->u_cv, (double)m->u_0) * pow(16., k - TIL_HYBRID_SAMPLES);
+    if (!(u_hi > u_lo)) continue;
+    f_hi = til_residual(&c, u_hi);
+    if (f_hi >= 0.) return til_brent(&c, u_lo, u_hi, f_lo, f_hi, 1e-300);
+    u_lo = u_hi;
+    f_lo = f_hi;
+  }
+  return u_lo;
+}
+
+/* Samples of the isotherm in til_density_from_pressure_and_temperature_d. */
+#define TIL_ISOTHERM_SAMPLES 64
+
+/* rho(P, T) on [rho_min, rho_max]: the highest density at which the
+ * isotherm P(rho, u_cold(rho) + C_V T) rises through P (the unique one where
+ * the isotherm is monotonic).  P above the whole isotherm: rho_max; below:
+ * rho_min. */
+static inline double til_density_from_pressure_and_temperature_d(const struct Til_params *m,
+                                                                 double P, double T) {
+  struct til_root_ctx c;
+  const double x_lo = log((double)m->rho_min), x_hi = log((double)m->rho_max);
+  const double dx = (x_hi - x_lo) / (TIL_ISOTHERM_SAMPLES - 1);
+  double x1 = x_hi, f1;
+  int k;
+  c.mat = m;
+  c.kind = til_root_rho_from_PT;
+  c.rho = c.u = 0.;
+  c.T = T > 0. ? T : 0.;
+  c.target = P;
+  c.F0 = c.G0 = c.F1 = c.G1 = c.h = 0.;
+  f1 = til_residual(&c, x_hi);
+  if (f1 <= 0.) return m->rho_max;
+  for (k = TIL_ISOTHERM_SAMPLES - 2; k >= 0; --k) {
+    const double x0 = k == 0 ? x_lo : x_lo + k * dx;
+    const double f0 = til_residual(&c, x0);
+    if (f0 <= 0.) return exp(til_brent(&c, x0, x1, f0, f1, 1e-13));
+    x1 = x0;
+    f1 = f0;
+  }
+  return m->rho_min;
+}
+
+/* Outward bracket steps on each side in
+ * til_density_from_pressure_and_internal_energy_d: TIL_RHO_FINE_STEPS steps
+ * of 0.005 in ln rho (+-10%), then steps doubling up to TIL_RHO_EXPANSIONS. */
+#define TIL_RHO_FINE_STEPS 20
+#define TIL_RHO_EXPANSIONS 36
+
+/* rho(P, u), SWIFT's semantics: the density nearest to rho_ref (in ln rho)
+ * with P(rho, u) = P within [rho_min, rho_max]; rho_sph if P <= P_min (every
+ * density on the floor would do) or if there is none. */
+static inline double til_density_from_pressure_and_internal_energy_d(
+    const struct Til_params *m, double P, double u, double rho_ref, double rho_sph) {
+  struct til_root_ctx c;
+  const double x_min = log((double)m->rho_min), x_max = log((double)m->rho_max);
+  double x_r, f_r, best_a = 0., best_b = 0., fa_best = 0., fb_best = 0., best_d = HUGE_VAL;
+  int side;
+  if (!(P > (double)m->P_min)) return rho_sph;
+  c.mat = m;
+  c.kind = til_root_rho_from_Pu;
+  c.rho = c.T = 0.;
+  c.u = u;
+  c.target = P;
+  c.F0 = c.G0 = c.F1 = c.G1 = c.h = 0.;
+  x_r = rho_ref > 0. ? log(rho_ref) : x_min;
+  if (!(x_r > x_min)) x_r = x_min;
+  if (!(x_r < x_max)) x_r = x_max;
+  f_r = til_residual(&c, x_r);
+  if (f_r == 0.) return exp(x_r);
+  for (side = -1; side <= 1; side += 2) {
+    double xa = x_r, fa = f_r, step = 0.005;
+    int k;
+    for (k = 0; k < TIL_RHO_EXPANSIONS; ++k, step *= k > TIL_RHO_FINE_STEPS ? 2. : 1.) {
+      double xb = xa + side * step, fb;
+      if (side < 0 && xb < x_min) xb = x_min;
+      if (side > 0 && xb > x_max) xb = x_max;
+      if (xb == xa) break;
+      fb = til_residual(&c, xb);
+      if ((fa > 0.) != (fb > 0.) || fb == 0.) {
+        const double d = fabs(xa - x_r);
+        if (d < best_d) {
+          best_d = d;
+          best_a = xa;
+          best_b = xb;
+          fa_best = fa;
+          fb_best = fb;
+        }
+        break;
+      }
+      xa = xb;
+      fa = fb;
+    }
+  }
+  if (best_d == HUGE_VAL) return rho_sph;
+  return exp(til_brent(&c, best_a, best_b, fa_best, fb_best, 1e-13));
+}
+
+/* ------------------------------------------------------------------------ */
+/* The kernels (float, internal units).                                     */
+
+/* P(rho, u): SWIFT's formula in float, operation for operation.  u < 0 is
+ * read as 0 and rho <= 0 as FLT_MIN; a non-finite float result (overflow
+ * at extreme input) is recomputed in double and clamped to FLT_MAX. */
+EOS_INLINE float Til_pressure_from_internal_energy(float density, float u,
+                                                   const struct Til_params *mat) {
+  if (!(u > 0.f)) u = 0.f;
+  if (!(density > 0.f)) density = FLT_MIN;
+  {
+    const float eta = density / mat->rho_0;
+    const float eta_sq = eta * eta;
+    const float mu = eta - 1.f;
+    const float nu = 1.f / eta - 1.f;
+    const float w = u / (mat->u_0 * eta_sq) + 1.f;
+    const float w_inv = 1.f / w;
+    float P_c, P_e, P;
+
+    P_c = (mat->a + mat->b * w_inv) * density * u + mat->A * mu + mat->B * mu * mu;
+    if (eta < mat->eta_zero) {
+      P_c = 0.f;
+    } else if (eta < mat->eta_min) {
+      P_c *= (eta - mat->eta_zero) / (mat->eta_min - mat->eta_zero);
+    }
+    P_e = mat->a * density * u +
+          (mat->b * density * u * w_inv + mat->A * mu * expf(-mat->beta * nu)) *
+              expf(-mat->alpha * nu * nu);
+
+    if ((1.f < eta) || (u < mat->u_iv)) {
+      P = P_c;
+    } else if ((eta < 1.f) && (mat->u_cv < u)) {
+      P = P_e;
+    } else {
+      P = ((u - mat->u_iv) * P_e + (mat->u_cv - u) * P_c) / (mat->u_cv - mat->u_iv);
+    }
+    if (P < mat->P_min) P = mat->P_min;
+    if (isfinite(P)) return P;
+  }
+  return til_to_float(til_P_d(mat, density, u, NULL, NULL));
+}
+
+/* c_s(rho, u): the thermodynamic sound speed, in double, >= c_s_min. */
+EOS_INLINE float Til_soundspeed_from_internal_energy(float density, float u,
+                                                     const struct Til_params *mat) {
+  return til_to_float(til_soundspeed_d(mat, density, u));
+}
+
+/* T(rho, u) = (u - u_cold(rho)) / C_V, >= 0. */
+EOS_INLINE float Til_temperature_from_internal_energy(float density, float u,
+                                                      const struct Til_params *mat) {
+  return til_to_float(til_temperature_d(mat, density, u));
+}
+
+/* P(rho, T) = P(rho, u_cold(rho) + C_V T), T < 0 read as 0. */
+EOS_INLINE float Til_pressure_from_density_and_temperature(float density, float T,
+                                                           const struct Til_params *mat) {
+  const double t = T > 0.f ? (double)T : 0.;
+  return Til_pressure_from_internal_energy(
+      density, til_to_float(til_u_cold_d(mat, density) + (double)mat->C_V * t), mat);
+}
+
+/* rho(P, T), see til_density_from_pressure_and_temperature_d. */
+EOS_INLINE float Til_density_from_pressure_and_temperature(float P, float T,
+                                                           const struct Til_params *mat) {
+  return til_to_float(til_density_from_pressure_and_temperature_d(mat, P, T));
+}
+
+/* s(rho, u). */
+EOS_INLINE float Til_entropy_from_internal_energy(float density, float u,
+                                                  const struct Til_params *mat) {
+  return til_to_float(til_entropy_d(mat, density, u));
+}
+
+/* u(rho, s). */
+EOS_INLINE float Til_internal_energy_from_entropy(float density, float entropy,
+                                                  const struct Til_params *mat) {
+  return til_to_float(til_internal_energy_from_entropy_d(mat, density, entropy));
+}
+
+/* P(rho, s). */
+EOS_INLINE float Til_pressure_from_entropy(float density, float entropy,
+                                           const struct Til_params *mat) {
+  return til_to_float(
+      til_P_d(mat, density, til_internal_energy_from_entropy_d(mat, density, entropy), NULL,
+              NULL));
+}
+
+/* c_s(rho, s). */
+EOS_INLINE float Til_soundspeed_from_entropy(float density, float entropy,
+                                             const struct Til_params *mat) {
+  return til_to_float(
+      til_soundspeed_d(mat, density, til_internal_energy_from_entropy_d(mat, density, entropy)));
+}
+
+/* u(rho, P). */
+EOS_INLINE float Til_internal_energy_from_pressure(float density, float P,
+                                                   const struct Til_params *mat) {
+  return til_to_float(til_internal_energy_from_pressure_d(mat, density, P));
+}
+
+/* s(rho, P) = s(rho, u(rho, P)). */
+EOS_INLINE float Til_entropy_from_pressure(float density, float P,
+                                           const struct Til_params *mat) {
+  return til_to_float(
+      til_entropy_d(mat, density, til_internal_energy_from_pressure_d(mat, density, P)));
+}
+
+/* c_s(rho, P) = c_s(rho, u(rho, P)). */
+EOS_INLINE float Til_soundspeed_from_pressure(float density, float P,
+                                              const struct Til_params *mat) {
+  return til_to_float(
+      til_soundspeed_d(mat, density, til_internal_energy_from_pressure_d(mat, density, P)));
+}
+
+/* rho(P, u) near rho_ref, rho_sph when there is none (SWIFT's semantics). */
+EOS_INLINE float Til_density_from_pressure_and_internal_energy(float P, float u, float rho_ref,
+                                                               float rho_sph,
+                                                               const struct Til_params *mat) {
+  return til_to_float(
+      til_density_from_pressure_and_internal_energy_d(mat, P, u, rho_ref, rho_sph));
+}
+
+#endif /* EOSKIT_PLANETARY_TILLOTSON_H */

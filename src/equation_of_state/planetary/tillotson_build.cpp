@@ -1,0 +1,437 @@
+/* eoskit: building a Tillotson material (MaterialIDs 100-104, 190-199).
+ *
+ * Sets SWIFT's parameters (by ID, or from a custom parameter file in SWIFT's
+ * format), validates them, converts them to internal units and tabulates
+ * what the kernels of tillotson.h read: the cold curve and the isentropes,
+ * both integrated in double with GSL's adaptive rk8pd (Prince-Dormand 8(9))
+ * in one pass over each grid, outward from rho_0.  See doc/tillotson.md. */
+#include <array>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+
+#include "builders.hpp"
+#include "eos/error.hpp"
+#include "eos/parameters.hpp"
+#include "eos/units.hpp"
+#include "registry.hpp"
+#include "tillotson.h"
+
+namespace eoskit::planetary {
+
+namespace {
+
+/* SWIFT's parameters, SI, in SWIFT's order (that of the custom file). */
+constexpr int n_par = 18;
+enum {
+  p_rho_0, p_a, p_b, p_A, p_B, p_u_0, p_u_iv, p_u_cv, p_alpha, p_beta,
+  p_eta_min, p_eta_zero, p_P_min, p_C_V, p_rho_cold_min, p_rho_cold_max, p_rho_min, p_rho_max
+};
+const char *const par_name[n_par] = {
+    "rho_0", "a", "b", "A", "B", "u_0", "u_iv", "u_cv", "alpha", "beta",
+    "eta_min", "eta_zero", "P_min", "C_V", "rho_cold_min", "rho_cold_max", "rho_min", "rho_max"};
+const char *const par_unit[n_par] = {
+    "kg/m^3", "-", "-", "Pa", "Pa", "J/kg", "J/kg", "J/kg", "-", "-",
+    "-", "-", "Pa", "J/K/kg", "kg/m^3", "kg/m^3", "kg/m^3", "kg/m^3"};
+
+using TilSI = std::array<double, n_par>;
+
+/* SWIFT's materials (Melosh 2007; Benz & Asphaug 1999 for basalt/ice). */
+bool preset(int id, TilSI &p) {
+  switch (id) {
+    case 100:  // iron
+      p = {7800., 0.5, 1.5, 1.28e11, 1.05e11, 9.5e6, 2.4e6, 8.67e6, 5., 5.,
+           0., 0., 0.01, 449., 100., 1e5, 1., 1e5};
+      return true;
+    case 101:  // granite
+      p = {2680., 0.5, 1.3, 1.8e10, 1.8e10, 1.6e7, 3.5e6, 1.8e7, 5., 5.,
+           0., 0., 0.01, 790., 100., 1e5, 1., 1e5};
+      return true;
+    case 102:  // water
+      p = {998., 0.7, 0.15, 2.18e9, 1.325e10, 7.0e6, 4.19e5, 2.69e6, 10., 5.,
+           0.925, 0.875, 0.01, 4186., 100., 1e5, 1., 1e5};
+      return true;
+    case 103:  // basalt
+      p = {2700., 0.5, 1.5, 2.67e10, 2.67e10, 4.87e8, 4.72e6, 1.82e7, 5., 5.,
+           0., 0., 0.01, 790., 100., 1e5, 1., 1e5};
+      return true;
+    case 104:  // ice
+      p = {1293., 0.3, 0.1, 1.07e10, 6.5e10, 1.0e7, 7.73e5, 3.04e6, 10., 5.,
+           0.925, 0.875, 0., 2093., 100., 1e5, 1., 1e5};
+      return true;
+    default:
+      return false;
+  }
+}
+
+/* Where each parameter came from, for messages. */
+struct Origin {
+  std::string file;            /* empty for the built-in presets */
+  std::array<int, n_par> line{};
+  std::array<std::string, n_par> text{};
+};
+
+[[noreturn]] void bad_value(const Origin &o, int k, const std::string &problem,
+                            const std::string &expected) {
+  std::ostringstream msg;
+  if (!o.file.empty())
+    msg << o.file << ":" << o.line[k] << ": Tillotson parameter " << par_name[k] << " ("
+        << par_unit[k] << ", parameter " << k + 1 << " of " << n_par << ") = '" << o.text[k]
+        << "': ";
+  else
+    msg << "Tillotson parameter " << par_name[k] << ": ";
+  msg << problem << " (expected " << expected << ")";
+  throw Error(EOS_EINVAL, msg.str());
+}
+
+/* Every parameter finite and representable in float, signs and order. */
+void validate(const TilSI &p, const Origin &o) {
+  const double fmax = std::numeric_limits<float>::max();
+  for (int k = 0; k < n_par; ++k)
+    if (!std::isfinite(p[k]) || std::fabs(p[k]) > fmax)
+      bad_value(o, k, "not a finite number in float range", "a finite number, |x| < 3.4e38");
+  auto positive = [&](int k) {
+    if (!(p[k] > 0.)) bad_value(o, k, "not positive", "a number > 0");
+  };
+  auto non_negative = [&](int k) {
+    if (!(p[k] >= 0.)) bad_value(o, k, "negative", "a number >= 0");
+  };
+  positive(p_rho_0);
+  non_negative(p_a);
+  non_negative(p_b);
+  positive(p_A);
+  non_negative(p_B);
+  positive(p_u_0);
+  non_negative(p_u_iv);
+  if (!(p[p_u_cv] > p[p_u_iv])) bad_value(o, p_u_cv, "not above u_iv", "u_cv > u_iv");
+  non_negative(p_alpha);
+  non_negative(p_beta);
+  if (!(p[p_eta_min] >= 0. && p[p_eta_min] <= 1.))
+    bad_value(o, p_eta_min, "outside [0, 1]", "0 <= eta_min <= 1");
+  if (!(p[p_eta_zero] >= 0. && p[p_eta_zero] <= p[p_eta_min]))
+    bad_value(o, p_eta_zero, "outside [0, eta_min]", "0 <= eta_zero <= eta_min");
+  non_negative(p_P_min);
+  positive(p_C_V);
+  positive(p_rho_cold_min);
+  if (!(p[p_rho_cold_max] > p[p_rho_cold_min]))
+    bad_value(o, p_rho_cold_max, "not above rho_cold_min", "rho_cold_max > rho_cold_min");
+  positive(p_rho_min);
+  if (!(p[p_rho_max] > p[p_rho_min]))
+    bad_value(o, p_rho_max, "not above rho_min", "rho_max > rho_min");
+  if (!(p[p_rho_min] < p[p_rho_0]))
+    bad_value(o, p_rho_min, "not below rho_0", "rho_min < rho_0 < rho_max");
+  if (!(p[p_rho_0] < p[p_rho_max]))
+    bad_value(o, p_rho_max, "not above rho_0", "rho_min < rho_0 < rho_max");
+}
+
+/* SWIFT's custom Tillotson file: a 5-line header, then the 18 numbers
+ * (whitespace-separated, SWIFT writes them on 4 lines):
+ *   rho_0 a b A B / u_0 u_iv u_cv alpha beta / eta_min eta_zero P_min C_V /
+ *   rho_cold_min rho_cold_max rho_min rho_max.
+ * After the header, '#' starts a comment to the end of the line. */
+TilSI read_custom(const std::string &path, const std::string &key, Origin &o) {
+  std::ifstream in(path);
+  if (!in)
+    throw Error(EOS_EFILE, "cannot open the Tillotson parameter file '" + path + "' (named by " +
+                               key + "): " + std::strerror(errno));
+  o.file = path;
+  std::string line;
+  int lineno = 0;
+  while (lineno < 5 && std::getline(in, line)) ++lineno;
+  if (lineno < 5)
+    throw Error(EOS_EPARSE, path + ":" + std::to_string(lineno) + ": the file ends inside the " +
+                                "5-line header (expected 5 header lines, then the 18 Tillotson "
+                                "parameters rho_0 a b A B, u_0 u_iv u_cv alpha beta, eta_min "
+                                "eta_zero P_min C_V, rho_cold_min rho_cold_max rho_min rho_max)");
+  TilSI p{};
+  int k = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    std::istringstream words(line);
+    std::string w;
+    while (words >> w) {
+      if (w[0] == '#') break;
+      if (k == n_par)
+        throw Error(EOS_EPARSE, path + ":" + std::to_string(lineno) + ": unexpected value '" + w +
+                                    "' after the " + std::to_string(n_par) +
+                                    " Tillotson parameters (expected nothing more)");
+      o.line[k] = lineno;
+      o.text[k] = w;
+      const char *s = w.c_str();
+      char *end = nullptr;
+      errno = 0;
+      const double v = std::strtod(s, &end);
+      if (end == s || *end != '\0')
+        throw Error(EOS_EPARSE, path + ":" + std::to_string(lineno) + ": Tillotson parameter " +
+                                    par_name[k] + " (" + par_unit[k] + ", parameter " +
+                                    std::to_string(k + 1) + " of " + std::to_string(n_par) +
+                                    ") = '" + w + "': not a number (expected a number)");
+      p[k++] = v;
+    }
+  }
+  if (k < n_par) {
+    std::ostringstream msg;
+    msg << path << ":" << lineno << ": the file ends after " << k << " of the " << n_par
+        << " Tillotson parameters: " << par_name[k] << " (" << par_unit[k]
+        << ") is missing (expected rho_0 a b A B, u_0 u_iv u_cv alpha beta, eta_min eta_zero "
+           "P_min C_V, rho_cold_min rho_cold_max rho_min rho_max after the 5-line header)";
+    throw Error(EOS_EPARSE, msg.str());
+  }
+  return p;
+}
+
+struct TilStorage : MaterialStorage {
+  std::vector<double> cold_u, cold_ux, isen;
+};
+
+/* du/dx = P(rho, u) / rho with x = ln rho (the cold curve). */
+int cold_rhs(double x, const double y[], double f[], void *params) {
+  const auto *m = static_cast<const Til_params *>(params);
+  const double rho = std::exp(x);
+  f[0] = til_P_d(m, rho, y[0], nullptr, nullptr) / rho;
+  return GSL_SUCCESS;
+}
+
+/* The isentrope u and its sensitivity v = du/dy to the label:
+ * du/dx = P / rho, dv/dx = (dP/du) v / rho. */
+int isen_rhs(double x, const double y[], double f[], void *params) {
+  const auto *m = static_cast<const Til_params *>(params);
+  const double rho = std::exp(x);
+  double P_u;
+  f[0] = til_P_d(m, rho, y[0], nullptr, &P_u) / rho;
+  f[1] = P_u * y[1] / rho;
+  return GSL_SUCCESS;
+}
+
+/* Keeps GSL's abort-on-error handler off while we integrate. */
+struct GslHandlerOff {
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  ~GslHandlerOff() { gsl_set_error_handler(old); }
+};
+
+struct Driver {
+  gsl_odeiv2_driver *d;
+  Driver(gsl_odeiv2_system *sys, double h, double eps_abs, double eps_rel)
+      : d(gsl_odeiv2_driver_alloc_y_new(sys, gsl_odeiv2_step_rk8pd, h, eps_abs, eps_rel)) {
+    if (!d) throw Error(EOS_ENOMEM, "Tillotson: cannot allocate the ODE integrator");
+  }
+  ~Driver() { gsl_odeiv2_driver_free(d); }
+  Driver(const Driver &) = delete;
+  Driver &operator=(const Driver &) = delete;
+};
+
+void integration_failed(const RegistryEntry &e, const char *what, double x, int status) {
+  throw Error(EOS_ENOCONV, std::string("Tillotson material ") + std::to_string(e.id) + " (" +
+                               e.name + "): integrating the " + what + " failed at rho = " +
+                               std::to_string(std::exp(x)) + " (internal units): " +
+                               gsl_strerror(status));
+}
+
+/* Accuracy of both integrations (GSL's y-control: per step, |err| <=
+ * eps_abs + eps_rel |y|). */
+constexpr double ode_eps_rel = 1e-12;
+constexpr double ode_eps_abs_per_u0 = 1e-22;
+
+/* Grid sizes (see doc/tillotson.md for the interpolation errors). */
+constexpr int cold_n = 1024;
+constexpr int isen_nx_min = 512;
+constexpr int isen_ny = 320;
+constexpr double isen_T0_min_K = 1e-3;
+constexpr double isen_T0_max_K = 1e9;
+/* c_s floor as a fraction of the bulk sound speed sqrt(A / rho_0). */
+constexpr double c_s_floor_fraction = 1e-4;
+
+/* A uniform grid in x with x_0 (= ln rho_0) on node i0, so that the kink
+ * of the cold curve and of the isentropes at rho_0 (the P_min floor below,
+ * A mu above; eta = 1 switches branches) falls on a node: at least n_min
+ * nodes covering [x_lo, x_hi]. */
+struct Grid {
+  double x_lo, dx;
+  int n, i0;
+};
+Grid aligned_grid(double x_lo, double x_hi, double x_0, int n_min) {
+  Grid g;
+  g.dx = (x_hi - x_lo) / (n_min - 1);
+  g.i0 = (int)std::ceil((x_0 - x_lo) / g.dx - 1e-9);
+  g.x_lo = x_0 - g.i0 * g.dx;
+  g.n = (int)std::ceil((x_hi - g.x_lo) / g.dx - 1e-9) + 1;
+  if (g.n < g.i0 + 1) g.n = g.i0 + 1;
+  return g;
+}
+
+/* The cold curve on cold_n nodes in ln rho over [min(rho_cold_min,
+ * rho_min), max(rho_cold_max, rho_max)]: one pass up from rho_0, one down. */
+void build_cold_curve(const RegistryEntry &e, Til_params &m, TilStorage &st) {
+  const Grid g = aligned_grid(std::log(std::fmin(m.rho_cold_min, m.rho_min)),
+                              std::log(std::fmax(m.rho_cold_max, m.rho_max)),
+                              std::log((double)m.rho_0), cold_n);
+  const double x_lo = g.x_lo, x_0 = std::log((double)m.rho_0);
+  const int n = g.n, i0 = g.i0;
+  m.cold_n = n;
+  m.cold_x0 = x_lo;
+  m.cold_dx = g.dx;
+  m.cold_inv_dx = 1. / g.dx;
+  st.cold_u.assign(n, 0.);
+  st.cold_ux.assign(n, 0.);
+  gsl_odeiv2_system sys = {cold_rhs, nullptr, 1, &m};
+  const double eps_abs = ode_eps_abs_per_u0 * m.u_0;
+  for (int dir = 1; dir >= -1; dir -= 2) {
+    Driver drv(&sys, dir * 1e-3, eps_abs, ode_eps_rel);
+    double x = x_0, y[1] = {0.};
+    for (int i = dir > 0 ? i0 : i0 - 1; i >= 0 && i < n; i += dir) {
+      const double xi = i == i0 ? x_0 : x_lo + i * g.dx;
+      if (xi != x) {
+        const int s = gsl_odeiv2_driver_apply(drv.d, &x, xi, y);
+        if (s != GSL_SUCCESS) integration_failed(e, "cold curve", x, s);
+      }
+      st.cold_u[i] = y[0];
+      st.cold_ux[i] = til_P_d(&m, std::exp(xi), y[0], nullptr, nullptr) / std::exp(xi);
+    }
+  }
+  m.cold_u = st.cold_u.data();
+  m.cold_ux = st.cold_ux.data();
+}
+
+/* The isentropes y_j = ln T_0 (T_0 their temperature at rho_0, so u(rho_0)
+ * = C_V T_0), each integrated up and down from rho_0 over isen_nx nodes in
+ * ln rho on [rho_min, rho_max], with du/dy alongside. */
+void build_isentropes(const RegistryEntry &e, Til_params &m, TilStorage &st,
+                      double K_internal) {
+  const double x_0 = std::log((double)m.rho_0);
+  const Grid g = aligned_grid(std::log((double)m.rho_min), std::log((double)m.rho_max), x_0,
+                              isen_nx_min);
+  const double x_lo = g.x_lo;
+  const int nx = g.n, i0 = g.i0;
+  m.isen_nx = nx;
+  m.isen_ny = isen_ny;
+  m.isen_x0 = x_lo;
+  m.isen_dx = g.dx;
+  m.isen_inv_dx = 1. / g.dx;
+  m.isen_y0 = std::log(isen_T0_min_K * K_internal);
+  m.isen_dy = (std::log(isen_T0_max_K * K_internal) - m.isen_y0) / (isen_ny - 1);
+  m.isen_inv_dy = 1. / m.isen_dy;
+  st.isen.assign(4 * (size_t)nx * isen_ny, 0.);
+  gsl_odeiv2_system sys = {isen_rhs, nullptr, 2, &m};
+  const double eps_abs = ode_eps_abs_per_u0 * m.u_0;
+  for (int j = 0; j < isen_ny; ++j) {
+    const double u0 = (double)m.C_V * std::exp(m.isen_y0 + j * m.isen_dy);
+    for (int dir = 1; dir >= -1; dir -= 2) {
+      Driver drv(&sys, dir * 1e-3, eps_abs, ode_eps_rel);
+      double x = x_0, y[2] = {u0, u0};
+      for (int i = dir > 0 ? i0 : i0 - 1; i >= 0 && i < nx; i += dir) {
+        const double xi = i == i0 ? x_0 : x_lo + i * g.dx;
+        if (xi != x) {
+          const int s = gsl_odeiv2_driver_apply(drv.d, &x, xi, y);
+          if (s != GSL_SUCCESS) integration_failed(e, "isentropes", x, s);
+        }
+        const double rho = std::exp(xi);
+        double P_u;
+        const double P = til_P_d(&m, rho, y[0], nullptr, &P_u);
+        double *n = &st.isen[4 * ((size_t)i * isen_ny + j)];
+        n[0] = y[0];
+        n[1] = P / rho;
+        n[2] = y[1];
+        n[3] = P_u * y[1] / rho;
+      }
+    }
+  }
+  m.isen = st.isen.data();
+}
+
+std::string resolve(const std::string &file, const std::string &dir) {
+  if (file.empty() || file[0] == '/' || dir.empty()) return file;
+  if (std::ifstream(file)) return file;
+  const std::string alt = dir + "/" + file;
+  return std::ifstream(alt) ? alt : file;
+}
+
+}  // namespace
+
+std::unique_ptr<MaterialStorage> build_tillotson(const BuildContext &ctx, Til_params &out) {
+  const RegistryEntry &e = ctx.entry;
+  TilSI p{};
+  Origin origin;
+  if (e.id >= 190 && e.id <= 199) {
+    const std::string key = std::string("EoS:planetary_") + e.key + "_param_file";
+    const std::string file = resolve(
+        ctx.params.get_string(key, "the path of a custom Tillotson parameter file (SWIFT's format)"),
+        ctx.table_directory);
+    p = read_custom(file, key, origin);
+  } else if (!preset(e.id, p)) {
+    throw Error(EOS_EMATERIAL, "material " + std::to_string(e.id) + " (" + e.name +
+                                   ") is not a Tillotson material (expected 100-104 or 190-199)");
+  }
+  validate(p, origin);
+
+  const UnitSystem &u = ctx.units;
+  const double rho_si = u.to_si(eos_quantity_density);
+  const double P_si = u.to_si(eos_quantity_pressure);
+  const double e_si = u.to_si(eos_quantity_specific_energy);
+  const double s_si = u.to_si(eos_quantity_specific_entropy);
+  const double K_internal = 1. / u.to_si(eos_quantity_temperature);
+  Til_params m{};
+  m.mat_id = e.id;
+  m.rho_0 = (float)(p[p_rho_0] / rho_si);
+  m.a = (float)p[p_a];
+  m.b = (float)p[p_b];
+  m.A = (float)(p[p_A] / P_si);
+  m.B = (float)(p[p_B] / P_si);
+  m.u_0 = (float)(p[p_u_0] / e_si);
+  m.u_iv = (float)(p[p_u_iv] / e_si);
+  m.u_cv = (float)(p[p_u_cv] / e_si);
+  m.alpha = (float)p[p_alpha];
+  m.beta = (float)p[p_beta];
+  m.eta_min = (float)p[p_eta_min];
+  m.eta_zero = (float)p[p_eta_zero];
+  m.P_min = (float)(p[p_P_min] / P_si);
+  m.C_V = (float)(p[p_C_V] / s_si);
+  m.rho_cold_min = (float)(p[p_rho_cold_min] / rho_si);
+  m.rho_cold_max = (float)(p[p_rho_cold_max] / rho_si);
+  m.rho_min = (float)(p[p_rho_min] / rho_si);
+  m.rho_max = (float)(p[p_rho_max] / rho_si);
+  m.c_s_min = c_s_floor_fraction * std::sqrt((double)m.A / (double)m.rho_0);
+  m.log_T_ref = std::log(K_internal);
+  {
+    /* The unit conversion must not push a parameter out of float range. */
+    const float conv[] = {m.rho_0, m.A, m.u_0, m.u_cv, m.C_V, m.rho_min, m.rho_max,
+                          m.rho_cold_min, m.rho_cold_max};
+    for (float v : conv)
+      if (!(std::isfinite(v) && v > 0.f))
+        throw Error(EOS_EINVAL, std::string("Tillotson material ") + std::to_string(e.id) +
+                                    ": a parameter leaves the float range in the internal "
+                                    "units (" + ctx.units.describe() + ")");
+  }
+
+  auto st = std::make_unique<TilStorage>();
+  GslHandlerOff gsl_off;
+  const auto t_cold_start = std::chrono::steady_clock::now();
+  build_cold_curve(e, m, *st);
+  const auto t_cold = std::chrono::steady_clock::now();
+  build_isentropes(e, m, *st, K_internal);
+  const auto t_end = std::chrono::steady_clock::now();
+  if (ctx.verbose)
+    std::fprintf(stderr,
+                 "eoskit: Tillotson %d (%s): cold curve %d nodes in %.3f ms, isentropes %dx%d "
+                 "in %.1f ms\n",
+                 e.id, e.name, m.cold_n,
+                 std::chrono::duration<double, std::milli>(t_cold - t_cold_start).count(), m.isen_nx,
+                 isen_ny, std::chrono::duration<double, std::milli>(t_end - t_cold).count());
+  m.build_ms_cold_curve = std::chrono::duration<double, std::milli>(t_cold - t_cold_start).count();
+  m.build_ms_isentropes = std::chrono::duration<double, std::milli>(t_end - t_cold).count();
+  out = m;
+  return st;
+}
+
+}  // namespace eoskit::planetary
