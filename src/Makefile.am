@@ -6,7 +6,8 @@ AM_CXXFLAGS = -Wall -Wextra
 lib_LTLIBRARIES = libeoskit.la
 libeoskit_la_SOURCES = \
   eos/errors.cpp eos/units.cpp eos/parameters.cpp eos/eos_init.cpp \
-  eos/ideal_gas_thermal.cpp tables/table_reader.cpp
+  eos/ideal_gas_thermal.cpp tables/table_reader.cpp \
+  io/ic_reader.cpp io/snapshot_writer.cpp
 # Exactly one module's C++ side is built: the configured one.
 if EOS_IS_IDEAL_GAS
 libeoskit_la_SOURCES += equation_of_state/ideal_gas/init.cpp
@@ -42,6 +43,7 @@ noinst_HEADERS = \
   eos/error.hpp eos/report.hpp eos/module.hpp eos/state.hpp eos/units.hpp \
   eos/parameters.hpp eos/functions.hpp eos/ideal_gas_thermal.hpp tables/table_reader.hpp \
   equation_of_state/planetary/registry.hpp equation_of_state/planetary/builders.hpp \
+  io/hdf5_schema.hpp io/particles.hpp io/ic_reader.hpp io/snapshot_writer.hpp \
   cli/commands.hpp cli/probe.hpp
 
 # The subcommands, shared by the program and the tests.

@@ -1,0 +1,165 @@
+/* eoskit: the HDF5 layout of SWIFT-style initial conditions and snapshots.
+ *
+ * Every group, dataset and attribute name that eoskit reads or writes is named
+ * here and nowhere else (the reader, the writer and the tests use these
+ * constants).  Each particle field carries its SWIFT unit exponents, so a
+ * reader converts it from the file's /Units and a writer records them in the
+ * "U_M exponent", ... attributes that h5py and swiftsimio users read. */
+#ifndef EOSKIT_IO_HDF5_SCHEMA_HPP
+#define EOSKIT_IO_HDF5_SCHEMA_HPP
+
+#include <array>
+
+#include "adiabatic_index.h"
+#include "eoskit_config.h"
+
+namespace eoskit::io::schema {
+
+/* ---- Groups ----------------------------------------------------------- */
+namespace group {
+inline constexpr const char *header = "Header";
+inline constexpr const char *units = "Units";        /* the file's units, in cgs */
+inline constexpr const char *gas = "PartType0";      /* the only particle type eoskit uses */
+inline constexpr const char *type_prefix = "PartType"; /* PartType<N>, for messages */
+inline constexpr const char *parameters = "Parameters"; /* "Section:key" -> value strings */
+inline constexpr const char *cosmology = "Cosmology";   /* written: a non-cosmological run */
+}  // namespace group
+
+/* ---- /Header attributes --------------------------------------------- */
+namespace header {
+/* Read and written. */
+inline constexpr const char *box_size = "BoxSize";            /* scalar or 3 doubles, U_L */
+inline constexpr const char *num_part_total = "NumPart_Total"; /* 6 or 7 (written: 7 uint) */
+inline constexpr const char *num_part_high_word = "NumPart_Total_HighWord"; /* idem */
+inline constexpr const char *flag_entropy_ics = "Flag_Entropy_ICs"; /* first entry: gas */
+inline constexpr const char *dimension = "Dimension";         /* optional on read */
+inline constexpr const char *time = "Time";                   /* optional on read, U_t */
+inline constexpr const char *periodic = "Periodic";           /* optional on read, 0/1 */
+inline constexpr const char *num_files_per_snapshot = "NumFilesPerSnapshot"; /* must be 1 */
+/* Written only. */
+inline constexpr const char *num_part_this_file = "NumPart_ThisFile"; /* 7 long long */
+inline constexpr const char *num_part_types = "NumPartTypes";
+inline constexpr const char *mass_table = "MassTable";
+inline constexpr const char *scale_factor = "Scale-factor";
+inline constexpr const char *redshift = "Redshift";
+inline constexpr const char *code = "Code";
+inline constexpr const char *code_value = "eoskit";
+inline constexpr const char *code_version = "Code Version";
+inline constexpr const char *run_name = "RunName";
+inline constexpr const char *run_name_default = "eoskit";
+inline constexpr const char *output_type = "OutputType";
+inline constexpr const char *output_type_value = "FullVolume";
+inline constexpr const char *equation_of_state = "Equation of state";
+inline constexpr const char *adiabatic_index = "Adiabatic index";
+/* SWIFT's number of particle types (gas, DM, DM background, sinks, stars,
+ * black holes, neutrinos); files with 6 entries (Gadget) are read too. */
+inline constexpr int num_types_written = 7;
+inline constexpr int num_types_gadget = 6;
+}  // namespace header
+
+/* The parameter recording the run's name (SWIFT's key). */
+inline constexpr const char *run_name_parameter = "MetaData:run_name";
+
+/* ---- /Cosmology attributes (written) --------------------------------- */
+namespace cosmology {
+inline constexpr const char *cosmological_run = "Cosmological run";
+}
+
+/* ---- /Units attributes: the five base units, in cgs ------------------ */
+namespace units {
+inline constexpr const char *mass = "Unit mass in cgs (U_M)";
+inline constexpr const char *length = "Unit length in cgs (U_L)";
+inline constexpr const char *time = "Unit time in cgs (U_t)";
+inline constexpr const char *current = "Unit current in cgs (U_I)";
+inline constexpr const char *temperature = "Unit temperature in cgs (U_T)";
+inline constexpr std::array<const char *, 5> all = {mass, length, time, current, temperature};
+}  // namespace units
+
+/* ---- Attributes of every particle dataset (written) ------------------ */
+namespace dataset_attr {
+inline constexpr std::array<const char *, 5> unit_exponents = {
+    "U_M exponent", "U_L exponent", "U_t exponent", "U_I exponent", "U_T exponent"};
+inline constexpr const char *h_scale_exponent = "h-scale exponent";
+inline constexpr const char *a_scale_exponent = "a-scale exponent";
+inline constexpr const char *conversion_factor =
+    "Conversion factor to CGS (not including cosmological corrections)";
+inline constexpr const char *physical_conversion_factor =
+    "Conversion factor to physical CGS (including cosmological corrections)";
+inline constexpr const char *description = "Description";
+}  // namespace dataset_attr
+
+/* ---- Particle fields (/PartType0) ------------------------------------ */
+
+/* Powers of U_M, U_L, U_t, U_I, U_T (the order of units::all). */
+using UnitExponents = std::array<double, 5>;
+
+/* Units of the converted /Header attributes. */
+namespace header {
+inline constexpr UnitExponents box_size_units = {0., 1., 0., 0., 0.};
+inline constexpr UnitExponents time_units = {0., 0., 1., 0., 0.};
+}  // namespace header
+
+enum class Kind { real, integer };
+
+struct Field {
+  const char *name;      /* written; accepted on read */
+  const char *alt_name;  /* also accepted on read (SWIFT's IC spelling), or nullptr */
+  int columns;           /* 1 (N or N x 1 on read) or 3 (N x 3) */
+  Kind kind;
+  UnitExponents units;
+  double a_scale;        /* SWIFT's a-scale exponent (comoving -> physical) */
+  const char *description;
+};
+
+/* SWIFT's entropy variable: the physical specific entropy in the planetary
+ * module, the entropic function A = P / rho^gamma otherwise (eoskit's
+ * gas_entropy_from_internal_energy in each build). */
+#if defined(EOS_PLANETARY)
+inline constexpr UnitExponents entropy_units = {0., 2., -2., 0., -1.};
+inline constexpr const char *entropy_description =
+    "Specific entropies of the particles (gas_entropy_from_internal_energy)";
+#else
+inline constexpr UnitExponents entropy_units = {1. - hydro_gamma_d, 3. * hydro_gamma_d - 1.,
+                                                -2., 0., 0.};
+inline constexpr const char *entropy_description =
+    "Entropic functions A = P / rho^gamma of the particles "
+    "(gas_entropy_from_internal_energy)";
+#endif
+
+namespace field {
+inline constexpr Field coordinates{"Coordinates", nullptr, 3, Kind::real,
+                                   {0., 1., 0., 0., 0.}, 1.,
+                                   "Co-moving positions of the particles"};
+inline constexpr Field velocities{"Velocities", nullptr, 3, Kind::real,
+                                  {0., 1., -1., 0., 0.}, 0.,
+                                  "Peculiar velocities of the particles"};
+inline constexpr Field masses{"Masses", nullptr, 1, Kind::real,
+                              {1., 0., 0., 0., 0.}, 0., "Masses of the particles"};
+inline constexpr Field smoothing_lengths{"SmoothingLengths", "SmoothingLength", 1, Kind::real,
+                                         {0., 1., 0., 0., 0.}, 1.,
+                                         "Co-moving smoothing lengths of the particles"};
+inline constexpr Field internal_energies{"InternalEnergies", "InternalEnergy", 1, Kind::real,
+                                         {0., 2., -2., 0., 0.}, -3. * (hydro_gamma_d - 1.),
+                                         "Specific internal energies of the particles"};
+inline constexpr Field particle_ids{"ParticleIDs", nullptr, 1, Kind::integer,
+                                    {0., 0., 0., 0., 0.}, 0.,
+                                    "Unique IDs of the particles"};
+inline constexpr Field densities{"Densities", "Density", 1, Kind::real,
+                                 {1., -3., 0., 0., 0.}, -3.,
+                                 "Co-moving mass densities of the particles"};
+inline constexpr Field pressures{"Pressures", nullptr, 1, Kind::real,
+                                 {1., -1., -2., 0., 0.}, -3. * hydro_gamma_d,
+                                 "Pressures of the particles (from the equation of state)"};
+inline constexpr Field entropies{"Entropies", nullptr, 1, Kind::real,
+                                 entropy_units, 0., entropy_description};
+inline constexpr Field temperatures{"Temperatures", nullptr, 1, Kind::real,
+                                    {0., 0., 0., 0., 1.}, 0.,
+                                    "Temperatures of the particles (from the equation of state)"};
+inline constexpr Field material_ids{"MaterialIDs", nullptr, 1, Kind::integer,
+                                    {0., 0., 0., 0., 0.}, 0.,
+                                    "Material IDs of the particles (SWIFT's planetary IDs)"};
+}  // namespace field
+
+}  // namespace eoskit::io::schema
+
+#endif /* EOSKIT_IO_HDF5_SCHEMA_HPP */

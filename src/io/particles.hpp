@@ -1,0 +1,33 @@
+/* eoskit: the particles of an SPH run, as read from initial conditions and
+ * written to snapshots (structure of arrays, internal units). */
+#ifndef EOSKIT_IO_PARTICLES_HPP
+#define EOSKIT_IO_PARTICLES_HPP
+
+#include <array>
+#include <cstddef>
+#include <set>
+#include <vector>
+
+namespace eoskit::io {
+
+struct ParticleSet {                         // structure of arrays, INTERNAL units
+  std::vector<std::array<double, 3>> x, v;   // Coordinates, Velocities
+  std::vector<double> m, h, u;               // Masses, SmoothingLength(s), InternalEnergy/ies
+  std::vector<double> rho;                   // Density/Densities if present in the file (else empty)
+  std::vector<long long> id;                 // ParticleIDs
+  std::vector<int> mat_id;                   // MaterialIDs (all 0 if absent in a non-planetary build)
+  // Filled by the driver before a snapshot is written (may be empty: then not written):
+  std::vector<double> P, s, T;               // Pressures, Entropies, Temperatures
+  size_t size() const { return x.size(); }
+};
+
+struct SimHeader { std::array<double, 3> box{}; int dimension = 3; double time = 0; bool periodic = false; bool entropy_ics = false; };
+
+/* The distinct MaterialIDs of the particles (to initialise only those). */
+inline std::set<int> material_ids_present(const ParticleSet &p) {
+  return std::set<int>(p.mat_id.begin(), p.mat_id.end());
+}
+
+}  // namespace eoskit::io
+
+#endif /* EOSKIT_IO_PARTICLES_HPP */

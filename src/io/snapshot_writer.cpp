@@ -1,0 +1,334 @@
+/* eoskit: SWIFT-style HDF5 snapshots (see snapshot_writer.hpp). */
+#include "io/snapshot_writer.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <new>
+#include <utility>
+#include <vector>
+
+#include <hdf5.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include "eos/error.hpp"
+#include "eoskit_config.h"
+#include "io/hdf5_schema.hpp"
+
+namespace eoskit::io {
+
+namespace {
+
+namespace sc = schema;
+
+/* Turns HDF5's automatic error-stack printing off while alive. */
+class QuietHdf5 {
+ public:
+  QuietHdf5() {
+    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
+  ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
+  QuietHdf5(const QuietHdf5 &) = delete;
+  QuietHdf5 &operator=(const QuietHdf5 &) = delete;
+
+ private:
+  H5E_auto2_t func_ = nullptr;
+  void *data_ = nullptr;
+};
+
+/* An HDF5 identifier closed by its own close function. */
+class Handle {
+ public:
+  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  Handle(Handle &&o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
+  Handle &operator=(Handle &&) = delete;
+  Handle(const Handle &) = delete;
+  Handle &operator=(const Handle &) = delete;
+  ~Handle() { close(); }
+  hid_t get() const { return id_; }
+  bool ok() const { return id_ >= 0; }
+  /* Closes now; false if HDF5 reports a failure (e.g. while flushing). */
+  bool close() {
+    const bool good = id_ < 0 || close_(id_) >= 0;
+    id_ = -1;
+    return good;
+  }
+
+ private:
+  hid_t id_;
+  herr_t (*close_)(hid_t);
+};
+
+herr_t collect_error(unsigned, const H5E_error2_t *e, void *data) {
+  auto *out = static_cast<std::string *>(data);
+  if (e->desc && *e->desc) *out = e->desc;
+  return 0;
+}
+
+std::string hdf5_reason() {
+  std::string desc;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, collect_error, &desc);
+  H5Eclear2(H5E_DEFAULT);
+  return desc.empty() ? std::string() : " (HDF5: " + desc + ")";
+}
+
+class Writer {
+ public:
+  Writer(const std::string &path, const std::string &tmp) : path_(path), tmp_(tmp) {}
+
+  [[noreturn]] void fail(const std::string &what) const {
+    throw Error(EOS_EFILE, path_ + ": cannot write the snapshot: " + what + hdf5_reason());
+  }
+  void check(herr_t status, const std::string &what) const {
+    if (status < 0) fail(what);
+  }
+
+  Handle group(hid_t loc, const char *name) const {
+    Handle g(H5Gcreate2(loc, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    if (!g.ok()) fail(std::string("cannot create group /") + name);
+    return g;
+  }
+
+  /* A 1-D attribute of n values (SWIFT writes even single numbers so). */
+  void attr(hid_t obj, const char *name, hid_t file_type, hid_t mem_type, const void *data,
+            size_t n) const {
+    const hsize_t dims[1] = {hsize_t(n)};
+    Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose);
+    if (!space.ok()) fail(std::string("cannot create the dataspace of attribute ") + name);
+    Handle a(H5Acreate2(obj, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    if (!a.ok()) fail(std::string("cannot create attribute ") + name);
+    check(H5Awrite(a.get(), mem_type, data), std::string("cannot write attribute ") + name);
+  }
+  void attr_d(hid_t obj, const char *name, const double *v, size_t n) const {
+    attr(obj, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v, n);
+  }
+  void attr_d(hid_t obj, const char *name, double v) const { attr_d(obj, name, &v, 1); }
+  void attr_f(hid_t obj, const char *name, float v) const {
+    attr(obj, name, H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, &v, 1);
+  }
+  void attr_i(hid_t obj, const char *name, const int *v, size_t n) const {
+    attr(obj, name, H5T_STD_I32LE, H5T_NATIVE_INT, v, n);
+  }
+  void attr_i(hid_t obj, const char *name, int v) const { attr_i(obj, name, &v, 1); }
+
+  /* A scalar fixed-length string, as SWIFT writes them (h5py reads bytes). */
+  void attr_s(hid_t obj, const char *name, const std::string &value) const {
+    Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+    if (!type.ok()) fail(std::string("cannot create the type of attribute ") + name);
+    check(H5Tset_size(type.get(), value.size() + 1),
+          std::string("cannot size attribute ") + name);
+    check(H5Tset_strpad(type.get(), H5T_STR_NULLTERM),
+          std::string("cannot set the padding of attribute ") + name);
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+    if (!space.ok()) fail(std::string("cannot create the dataspace of attribute ") + name);
+    Handle a(H5Acreate2(obj, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+             H5Aclose);
+    if (!a.ok()) fail(std::string("cannot create attribute ") + name);
+    check(H5Awrite(a.get(), type.get(), value.c_str()),
+          std::string("cannot write attribute ") + name);
+  }
+
+  /* A particle dataset and its SWIFT unit attributes. */
+  void field(hid_t gas, const sc::Field &f, hid_t file_type, hid_t mem_type, const void *data,
+             size_t n, const UnitSystem &internal) const {
+    const hsize_t dims[2] = {hsize_t(n), hsize_t(f.columns)};
+    Handle space(H5Screate_simple(f.columns == 1 ? 1 : 2, dims, nullptr), H5Sclose);
+    if (!space.ok()) fail(std::string("cannot create the dataspace of ") + f.name);
+    Handle ds(H5Dcreate2(gas, f.name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                         H5P_DEFAULT),
+              H5Dclose);
+    if (!ds.ok()) fail(std::string("cannot create dataset ") + f.name);
+    if (n > 0)
+      check(H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
+            std::string("cannot write dataset ") + f.name);
+    const eos_unit_system &b = internal.base();
+    const double cgs[5] = {b.UnitMass_in_cgs, b.UnitLength_in_cgs,
+                           b.UnitLength_in_cgs / b.UnitVelocity_in_cgs, b.UnitCurrent_in_cgs,
+                           b.UnitTemp_in_cgs};
+    double conversion = 1.;
+    for (int k = 0; k < 5; ++k) {
+      attr_f(ds.get(), sc::dataset_attr::unit_exponents[k], float(f.units[k]));
+      if (f.units[k] != 0.) conversion *= std::pow(cgs[k], f.units[k]);
+    }
+    attr_f(ds.get(), sc::dataset_attr::h_scale_exponent, 0.f);
+    attr_f(ds.get(), sc::dataset_attr::a_scale_exponent, float(f.a_scale));
+    attr_d(ds.get(), sc::dataset_attr::conversion_factor, conversion);
+    /* Non-cosmological: a = 1, so physical and comoving factors agree. */
+    attr_d(ds.get(), sc::dataset_attr::physical_conversion_factor, conversion);
+    attr_s(ds.get(), sc::dataset_attr::description, f.description);
+  }
+  void real_field(hid_t gas, const sc::Field &f, const double *data, size_t n,
+                  const UnitSystem &internal) const {
+    field(gas, f, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, data, n, internal);
+  }
+
+  const std::string &path_;
+  const std::string &tmp_;
+};
+
+/* Every parameter as ("Section:key", value), SWIFT's /Parameters layout;
+ * sequences and maps below a key are written in YAML flow style. */
+void flatten(const YAML::Node &node, const std::string &prefix,
+             std::vector<std::pair<std::string, std::string>> &out) {
+  if (node.IsMap()) {
+    for (const auto &kv : node) {
+      const std::string key = kv.first.Scalar();
+      const std::string name = prefix.empty() ? key : prefix + ":" + key;
+      flatten(kv.second, name, out);
+    }
+    if (node.size() == 0 && !prefix.empty()) out.emplace_back(prefix, "{}");
+    return;
+  }
+  if (node.IsScalar()) {
+    out.emplace_back(prefix, node.Scalar());
+  } else if (node.IsNull() || !node.IsDefined()) {
+    out.emplace_back(prefix, "");
+  } else {
+    YAML::Emitter e;
+    e << YAML::Flow << node;
+    out.emplace_back(prefix, e.c_str());
+  }
+}
+
+std::vector<std::pair<std::string, std::string>> parameter_list(const Parameters &params) {
+  std::vector<std::pair<std::string, std::string>> out;
+  try {
+    const YAML::Node root = YAML::Load(params.dump());
+    if (root.IsMap()) flatten(root, "", out);
+  } catch (const YAML::Exception &e) {
+    throw Error(EOS_EINVAL, params.file() + ": cannot list the parameters for the snapshot: " +
+                                e.what());
+  }
+  return out;
+}
+
+void check_size(const std::string &path, const char *name, size_t got, size_t n,
+                bool may_be_empty) {
+  if (got == n || (may_be_empty && got == 0)) return;
+  throw Error(EOS_EINVAL, path + ": cannot write the snapshot: " + name + " has " +
+                              std::to_string(got) + " entries, expected " + std::to_string(n) +
+                              (may_be_empty ? " (or none)" : "") + " (one per particle)");
+}
+
+void write_file(const Writer &w, const std::string &tmp, const ParticleSet &p,
+                const SimHeader &h, const UnitSystem &internal, const Parameters &params,
+                const std::vector<int> &mat) {
+  const size_t n = p.size();
+  Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+  if (!file.ok()) w.fail("cannot create " + tmp);
+  {
+    const Handle g = w.group(file.get(), sc::group::header);
+    constexpr int nt = sc::header::num_types_written;
+    long long this_file[nt] = {};
+    unsigned total[nt] = {}, high[nt] = {};
+    int zeros[nt] = {};
+    double mass_table[nt] = {};
+    this_file[0] = static_cast<long long>(n);
+    total[0] = static_cast<unsigned>(static_cast<unsigned long long>(n) & 0xffffffffULL);
+    high[0] = static_cast<unsigned>(static_cast<unsigned long long>(n) >> 32);
+    w.attr_d(g.get(), sc::header::box_size, h.box.data(), 3);
+    w.attr_d(g.get(), sc::header::time, h.time);
+    w.attr(g.get(), sc::header::num_part_this_file, H5T_STD_I64LE, H5T_NATIVE_LLONG, this_file,
+           nt);
+    w.attr(g.get(), sc::header::num_part_total, H5T_STD_U32LE, H5T_NATIVE_UINT, total, nt);
+    w.attr(g.get(), sc::header::num_part_high_word, H5T_STD_U32LE, H5T_NATIVE_UINT, high, nt);
+    w.attr_i(g.get(), sc::header::num_part_types, nt);
+    w.attr_d(g.get(), sc::header::mass_table, mass_table, nt);
+    w.attr_i(g.get(), sc::header::num_files_per_snapshot, 1);
+    w.attr_i(g.get(), sc::header::dimension, h.dimension);
+    w.attr_i(g.get(), sc::header::flag_entropy_ics, zeros, nt);
+    w.attr_i(g.get(), sc::header::periodic, h.periodic ? 1 : 0);
+    w.attr_d(g.get(), sc::header::scale_factor, 1.);
+    w.attr_d(g.get(), sc::header::redshift, 0.);
+    w.attr_s(g.get(), sc::header::code, sc::header::code_value);
+    w.attr_s(g.get(), sc::header::code_version, EOSKIT_VERSION);
+    w.attr_s(g.get(), sc::header::run_name,
+             params.get_string(sc::run_name_parameter, sc::header::run_name_default,
+                               "the name of the run"));
+    w.attr_s(g.get(), sc::header::output_type, sc::header::output_type_value);
+    w.attr_s(g.get(), sc::header::equation_of_state, EOSKIT_EOS_NAME);
+    w.attr_s(g.get(), sc::header::adiabatic_index, EOSKIT_GAMMA_NAME);
+  }
+  {
+    const Handle g = w.group(file.get(), sc::group::cosmology);
+    w.attr_i(g.get(), sc::cosmology::cosmological_run, 0);
+  }
+  {
+    const Handle g = w.group(file.get(), sc::group::units);
+    const eos_unit_system &b = internal.base();
+    const double cgs[5] = {b.UnitMass_in_cgs, b.UnitLength_in_cgs,
+                           b.UnitLength_in_cgs / b.UnitVelocity_in_cgs, b.UnitCurrent_in_cgs,
+                           b.UnitTemp_in_cgs};
+    for (size_t k = 0; k < sc::units::all.size(); ++k) w.attr_d(g.get(), sc::units::all[k], cgs[k]);
+  }
+  {
+    const Handle g = w.group(file.get(), sc::group::gas);
+    w.real_field(g.get(), sc::field::coordinates, p.x.empty() ? nullptr : p.x[0].data(), n,
+                 internal);
+    w.real_field(g.get(), sc::field::velocities, p.v.empty() ? nullptr : p.v[0].data(), n,
+                 internal);
+    w.real_field(g.get(), sc::field::masses, p.m.data(), n, internal);
+    w.real_field(g.get(), sc::field::smoothing_lengths, p.h.data(), n, internal);
+    w.real_field(g.get(), sc::field::internal_energies, p.u.data(), n, internal);
+    w.field(g.get(), sc::field::particle_ids, H5T_STD_I64LE, H5T_NATIVE_LLONG, p.id.data(), n,
+            internal);
+    w.field(g.get(), sc::field::material_ids, H5T_STD_I32LE, H5T_NATIVE_INT, mat.data(), n,
+            internal);
+    if (!p.rho.empty()) w.real_field(g.get(), sc::field::densities, p.rho.data(), n, internal);
+    if (!p.P.empty()) w.real_field(g.get(), sc::field::pressures, p.P.data(), n, internal);
+    if (!p.s.empty()) w.real_field(g.get(), sc::field::entropies, p.s.data(), n, internal);
+    if (!p.T.empty()) w.real_field(g.get(), sc::field::temperatures, p.T.data(), n, internal);
+  }
+  {
+    const Handle g = w.group(file.get(), sc::group::parameters);
+    for (const auto &kv : parameter_list(params)) w.attr_s(g.get(), kv.first.c_str(), kv.second);
+  }
+  if (!file.close()) w.fail("cannot close " + tmp);
+}
+
+}  // namespace
+
+void write_snapshot(const std::string &path, const ParticleSet &p, const SimHeader &h,
+                    const UnitSystem &internal, const Parameters &params) {
+  const size_t n = p.size();
+  check_size(path, sc::field::velocities.name, p.v.size(), n, false);
+  check_size(path, sc::field::masses.name, p.m.size(), n, false);
+  check_size(path, sc::field::smoothing_lengths.name, p.h.size(), n, false);
+  check_size(path, sc::field::internal_energies.name, p.u.size(), n, false);
+  check_size(path, sc::field::particle_ids.name, p.id.size(), n, false);
+  check_size(path, sc::field::densities.name, p.rho.size(), n, true);
+  check_size(path, sc::field::pressures.name, p.P.size(), n, true);
+  check_size(path, sc::field::entropies.name, p.s.size(), n, true);
+  check_size(path, sc::field::temperatures.name, p.T.size(), n, true);
+#if defined(EOS_PLANETARY)
+  check_size(path, sc::field::material_ids.name, p.mat_id.size(), n, false);
+  const std::vector<int> &mat = p.mat_id;
+#else
+  check_size(path, sc::field::material_ids.name, p.mat_id.size(), n, true);
+  const std::vector<int> mat = p.mat_id.empty() ? std::vector<int>(n, 0) : p.mat_id;
+#endif
+
+  QuietHdf5 quiet;
+  const std::string tmp = path + ".tmp." + std::to_string(long(getpid()));
+  const Writer w(path, tmp);
+  try {
+    write_file(w, tmp, p, h, internal, params, mat);
+  } catch (const std::bad_alloc &) {
+    std::remove(tmp.c_str());
+    throw Error(EOS_ENOMEM, path + ": not enough memory to write the snapshot");
+  } catch (...) {
+    std::remove(tmp.c_str());
+    throw;
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int e = errno;
+    std::remove(tmp.c_str());
+    throw Error(EOS_EFILE, path + ": cannot write the snapshot: cannot rename " + tmp +
+                               " to it (" + std::strerror(e) + ")");
+  }
+}
+
+}  // namespace eoskit::io

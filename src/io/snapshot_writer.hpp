@@ -1,0 +1,32 @@
+/* eoskit: SWIFT-style HDF5 snapshots of the gas particles.
+ *
+ * The layout (see doc/hdf5_io.md and io/hdf5_schema.hpp) is SWIFT's: /Header,
+ * /Units (internal units in cgs), /Cosmology, /PartType0 with unit exponent
+ * and conversion attributes on every dataset, and /Parameters holding every
+ * parameter as a "Section:key" string attribute.  A snapshot is a valid
+ * initial-conditions file for read_initial_conditions(). */
+#ifndef EOSKIT_IO_SNAPSHOT_WRITER_HPP
+#define EOSKIT_IO_SNAPSHOT_WRITER_HPP
+
+#include <string>
+
+#include "eos/parameters.hpp"
+#include "eos/units.hpp"
+#include "io/particles.hpp"
+
+namespace eoskit::io {
+
+/* Writes `p` (internal units) to `path`.  The file is written under a
+ * temporary name in the same folder and renamed to `path` only once complete,
+ * so `path` is never left half-written.  x, v, m, h, u and id must have
+ * p.size() entries; rho, P, s and T are written when not empty (and must then
+ * have p.size() entries); mat_id must have p.size() entries, or be empty in a
+ * non-planetary build (written as material 0).  Throws eoskit::Error
+ * (EOS_EINVAL for inconsistent arrays, EOS_EFILE when the file cannot be
+ * written). */
+void write_snapshot(const std::string &path, const ParticleSet &p, const SimHeader &h,
+                    const UnitSystem &internal, const Parameters &params);
+
+}  // namespace eoskit::io
+
+#endif /* EOSKIT_IO_SNAPSHOT_WRITER_HPP */

@@ -1,0 +1,21 @@
+#!/bin/sh
+# eoskit tests: a snapshot written by eoskit opens in h5py with SWIFT's layout
+# (tests/check_snapshot_h5py.py).  Skipped (77) without python3, h5py or numpy.
+set -u
+: "${srcdir:=.}"
+# The first Python with h5py and numpy ($PYTHON if set).
+found=
+for py in ${PYTHON:-} python3 /usr/bin/python3; do
+  if command -v "$py" >/dev/null 2>&1 && "$py" -c 'import h5py, numpy' 2>/dev/null; then
+    found=$py
+    break
+  fi
+done
+test -n "$found" || { echo "no python3 with h5py and numpy: skipped"; exit 77; }
+PYTHON=$found
+work=$(mktemp -d "${TMPDIR:-/tmp}/eoskit-h5py-XXXXXX") || exit 99
+trap 'rm -rf "$work"' EXIT
+EOSKIT_H5PY_SNAPSHOT="$work/snap_0000.hdf5" ./test_hdf5_io \
+  --gtest_filter=Hdf5Snapshot.WriteForH5py >"$work/log" 2>&1 || { cat "$work/log"; exit 1; }
+test -f "$work/snap_0000.hdf5" || { echo "no snapshot written"; cat "$work/log"; exit 1; }
+"$PYTHON" "$srcdir/check_snapshot_h5py.py" "$work/snap_0000.hdf5"
