@@ -15,6 +15,9 @@
 #include "ideal_gas.h"
 #include "tillotson.h"
 #define EOSKIT_PLANETARY_HAVE_TILLOTSON 1
+#include "hm80.h"
+#include "sesame.h"
+#define EOSKIT_PLANETARY_HAVE_TABLES 1
 
 /* MaterialIDs, SWIFT's numbering, from the registry. */
 enum eos_planetary_material_id {
@@ -31,7 +34,9 @@ enum eos_planetary_material_id {
 enum eos_planetary_family {
   eos_family_none = 0, /* slot 0: the material is not loaded */
   eos_family_idg,
-  eos_family_Til
+  eos_family_Til,
+  eos_family_HM80,
+  eos_family_SESAME /* also ANEOS, AQUA, CMS19, CD21 and custom tables */
 };
 
 /* One loaded material: its family and the data its kernels read. */
@@ -41,6 +46,8 @@ struct eos_material {
   union {
     struct idg_params idg;
     struct Til_params Til;
+    struct HM80_params HM80;
+    struct SESAME_params SESAME;
   } p;
 };
 
@@ -80,6 +87,10 @@ EOS_INLINE const struct eos_material *eos_planetary_material(int mat_id) {
         return idg_##kernel(a, b, &m_->p.idg);                 \
       case eos_family_Til:                                     \
         return Til_##kernel(a, b, &m_->p.Til);                 \
+      case eos_family_HM80:                                    \
+        return HM80_##kernel(a, b, &m_->p.HM80);               \
+      case eos_family_SESAME:                                  \
+        return SESAME_##kernel(a, b, &m_->p.SESAME);           \
       default:                                                 \
         return (float)NAN;                                     \
     }                                                          \
@@ -94,6 +105,10 @@ EOS_INLINE const struct eos_material *eos_planetary_material(int mat_id) {
         return idg_##kernel(a, b, c, d, &m_->p.idg);           \
       case eos_family_Til:                                     \
         return Til_##kernel(a, b, c, d, &m_->p.Til);           \
+      case eos_family_HM80:                                    \
+        return HM80_##kernel(a, b, c, d, &m_->p.HM80);         \
+      case eos_family_SESAME:                                  \
+        return SESAME_##kernel(a, b, c, d, &m_->p.SESAME);     \
       default:                                                 \
         return (float)NAN;                                     \
     }                                                          \

@@ -3,6 +3,7 @@
  * Builds only the materials the run contains (eos_init_options.material_ids)
  * or, when those are not known, the ones flagged EoS:planetary_use_<name>. */
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -67,6 +68,16 @@ eos_material build_material(const planetary::BuildContext &ctx) {
     storages.push_back(planetary::build_tillotson(ctx, m.p.Til));
     return m;
   }
+  if (family == "HM80") {
+    m.family = eos_family_HM80;
+    storages.push_back(planetary::build_hm80(ctx, m.p.HM80));
+    return m;
+  }
+  if (family == "SESAME") {
+    m.family = eos_family_SESAME;
+    storages.push_back(planetary::build_sesame(ctx, m.p.SESAME));
+    return m;
+  }
   throw Error(EOS_EMATERIAL, std::string("material ") + std::to_string(entry.id) + " (" +
                                  entry.name + ") has family '" + entry.family +
                                  "', which this build does not know");
@@ -123,9 +134,24 @@ void clean() {
 void reference_state(const eos_material &m, double &rho_si, double &u_si) {
   rho_si = 1.;
   u_si = 1e5;
+  const double f_rho = init_units.to_si(eos_quantity_density);
+  const double f_u = init_units.to_si(eos_quantity_specific_energy);
   if (m.family == eos_family_Til) {
-    rho_si = 1.2 * m.p.Til.rho_0 * init_units.to_si(eos_quantity_density);
-    u_si = 0.5 * m.p.Til.u_iv * init_units.to_si(eos_quantity_specific_energy);
+    rho_si = 1.2 * m.p.Til.rho_0 * f_rho;
+    u_si = 0.5 * m.p.Til.u_iv * f_u;
+  } else if (m.family == eos_family_HM80) {
+    /* Inside a cell 60 % of the way along each axis of the table. */
+    const HM80_params &t = m.p.HM80;
+    rho_si = std::exp(t.log_rho_min + (int(0.6 * t.num_rho) + 0.5) * t.log_rho_step) * f_rho;
+    u_si = std::exp(t.log_u_min + (int(0.6 * t.num_u) + 0.5) * t.log_u_step) * f_u;
+  } else if (m.family == eos_family_SESAME) {
+    const SESAME_params &t = m.p.SESAME;
+    const int i = int(0.6 * t.num_rho), j = int(0.6 * t.num_T);
+    rho_si = std::exp(0.5 * (t.log_rho[i] + t.log_rho[i + 1])) * f_rho;
+    u_si = std::exp(0.25 * (t.log_u[i * t.num_T + j] + t.log_u[i * t.num_T + j + 1] +
+                            t.log_u[(i + 1) * t.num_T + j] +
+                            t.log_u[(i + 1) * t.num_T + j + 1])) *
+           f_u;
   }
 }
 

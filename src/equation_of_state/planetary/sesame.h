@@ -1,0 +1,482 @@
+/* eoskit: the SESAME-style table family of the planetary EoS (SESAME 2140,
+ * 7530, 7154, SS08, AQUA, CMS19, CD21, ANEOS and the custom tables 900-909).
+ *
+ * The tables are prepared once by build_sesame() (table_build.cpp); these
+ * kernels only read the prepared arrays.  Internal units throughout.
+ *
+ *  - P(rho, u) and c_s(rho, u) are SWIFT's sesame.h method: bilinear in
+ *    (log rho, log u) on the u(rho, T) rows, log P and log c interpolated,
+ *    SWIFT's duplicate and edge handling, extrapolation from the edge cell.
+ *  - T(rho, u): log T interpolated on the same cell (SWIFT's line method,
+ *    written as a linear interpolation in log rho); beyond a row's u range
+ *    T is continued proportional to u.
+ *  - s(rho, u): the prepared s column (non-decreasing along T), linear in s
+ *    on the same cell, continued beyond a row's u range by ds = du/T with
+ *    T proportional to u; the density weight is clamped to [0, 1] so that s
+ *    is non-decreasing in u and can be inverted.
+ *  - (rho, s) and (rho, P) functions invert s(u) and P(u) at fixed rho by
+ *    bracketed bisection; rho(P, T) and rho(P, u) invert over density.
+ *  - P(rho, T): log P bilinear in (log rho, log T).
+ * Every kernel returns a finite number for any input; sound speeds are > 0.
+ * See doc/table_families.md for the policies. */
+#ifndef EOSKIT_PLANETARY_SESAME_H
+#define EOSKIT_PLANETARY_SESAME_H
+
+#include <float.h>
+#include <math.h>
+
+#include "../../inline.h"
+
+/* Prepared SESAME-style table.  Arrays are owned by the C++ builder;
+ * index [i_rho * num_T + i_T]. */
+struct SESAME_params {
+  int num_rho, num_T;
+  const float *log_rho; /* [num_rho], increasing */
+  const float *log_T;   /* [num_T], increasing */
+  const float *log_u;   /* non-decreasing along T (SWIFT's monotone fix) */
+  const float *P;       /* > 0 (SWIFT's P_tiny floor) */
+  const float *log_P;   /* logf(P) */
+  const float *c;       /* sound speed as in the table (may be <= 0) */
+  const float *s;       /* specific entropy, non-decreasing along T */
+  float P_tiny, c_tiny; /* SWIFT's 1e-3 x smallest positive value */
+  /* Search ranges of the inverse functions (natural logs). */
+  float log_u_lo, log_u_hi, log_rho_lo, log_rho_hi;
+};
+
+/* Largest argument of expf() with a finite result, and the smallest one
+ * that still gives a normal float. */
+#define SESAME_LOG_MAX 88.7f
+#define SESAME_LOG_MIN -87.3f
+/* Bound on bisection steps of every inverse function. */
+#define SESAME_MAX_BISECT 64
+
+/* SWIFT's find_value_in_monot_incr_array: the index i with
+ * a[i] <= x < a[i+1], -1 below a[0] and n at or above a[n-1]. */
+EOS_INLINE int sesame_find(float x, const float *a, int n) {
+  int lo = 0, hi = n;
+  while (hi - lo > 1) {
+    const int mid = (hi + lo) / 2;
+    if (a[mid] <= x)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  if (x < a[0]) return -1;
+  if (a[n - 1] <= x) return n;
+  return lo;
+}
+
+/* SWIFT's edge rule: -1 -> 0, n -> n - 2 (extrapolate from the edge cell). */
+EOS_INLINE int sesame_clamp_index(int i, int n) {
+  if (i <= -1) return 0;
+  if (i >= n) return n - 2;
+  return i;
+}
+
+EOS_INLINE float sesame_exp(float x) {
+  if (!(x > SESAME_LOG_MIN)) return 0.f; /* also NaN -> 0 */
+  return expf(fminf(x, SESAME_LOG_MAX));
+}
+
+/* The interpolation cell of (log rho, log u), exactly as SWIFT computes it. */
+struct sesame_cell {
+  int i_rho, j1, j2; /* density index; T index in rows i_rho and i_rho+1 */
+  int o1, o2;        /* -1 / +1: log u below / above that row, else 0 */
+  float w, f1, f2;   /* fractions (may lie outside [0, 1]) */
+};
+
+EOS_INLINE float sesame_frac(float x, float a, float b) {
+  return (b != a) ? (x - a) / (b - a) : 1.f; /* SWIFT's duplicate rule */
+}
+
+EOS_INLINE void sesame_locate(const struct SESAME_params *m, float log_rho, float log_u,
+                              struct sesame_cell *c) {
+  const int nT = m->num_T;
+  int i = sesame_clamp_index(sesame_find(log_rho, m->log_rho, m->num_rho), m->num_rho);
+  const float *row1 = m->log_u + i * nT;
+  const float *row2 = row1 + nT;
+  c->i_rho = i;
+  c->j1 = sesame_find(log_u, row1, nT);
+  c->j2 = sesame_find(log_u, row2, nT);
+  c->o1 = c->j1 < 0 ? -1 : (c->j1 >= nT ? 1 : 0);
+  c->o2 = c->j2 < 0 ? -1 : (c->j2 >= nT ? 1 : 0);
+  c->j1 = sesame_clamp_index(c->j1, nT);
+  c->j2 = sesame_clamp_index(c->j2, nT);
+  c->w = sesame_frac(log_rho, m->log_rho[i], m->log_rho[i + 1]);
+  c->f1 = sesame_frac(log_u, row1[c->j1], row1[c->j1 + 1]);
+  c->f2 = sesame_frac(log_u, row2[c->j2], row2[c->j2 + 1]);
+}
+
+/* Inputs: non-positive (or NaN) density or u are handled by the callers;
+ * +inf is clamped to FLT_MAX so that every log is finite. */
+/* exp of a solver result, in double so that u or rho keeps float precision. */
+EOS_INLINE float sesame_exp_d(double x) {
+  if (!(x > SESAME_LOG_MIN)) return 0.f;
+  return (float)exp(fmin(x, (double)SESAME_LOG_MAX));
+}
+
+EOS_INLINE float sesame_log_input(float x) { return logf(fminf(x, FLT_MAX)); }
+
+/* log P(rho, u) of SWIFT's method, for u > 0 and rho > 0. */
+EOS_INLINE float sesame_log_P_rho_u(const struct SESAME_params *m, float log_rho,
+                                    float log_u) {
+  struct sesame_cell c;
+  sesame_locate(m, log_rho, log_u, &c);
+  const int k1 = c.i_rho * m->num_T + c.j1, k2 = (c.i_rho + 1) * m->num_T + c.j2;
+  float P_1 = m->P[k1], P_2 = m->P[k1 + 1], P_3 = m->P[k2], P_4 = m->P[k2 + 1];
+  float f1 = c.f1, f2 = c.f2;
+  /* Below the minimum u at this rho: use the lowest table values. */
+  if (c.i_rho > 0 && (f1 < 0.f || f2 < 0.f || P_1 > P_2 || P_3 > P_4)) {
+    f1 = 0.f;
+    f2 = 0.f;
+  }
+  {
+    int num_non_pos = (P_1 <= 0.f) + (P_2 <= 0.f) + (P_3 <= 0.f) + (P_4 <= 0.f);
+    if (num_non_pos > 0) {
+      if (num_non_pos > 2 || m->P_tiny == 0.f || c.w < 0.f || f1 < 0.f || f2 < 0.f)
+        return -FLT_MAX; /* SWIFT returns P = 0 */
+      if (P_1 <= 0.f) P_1 = m->P_tiny;
+      if (P_2 <= 0.f) P_2 = m->P_tiny;
+      if (P_3 <= 0.f) P_3 = m->P_tiny;
+      if (P_4 <= 0.f) P_4 = m->P_tiny;
+    }
+  }
+  P_1 = logf(P_1);
+  P_2 = logf(P_2);
+  P_3 = logf(P_3);
+  P_4 = logf(P_4);
+  {
+    const float P_1_2 = (1.f - f1) * P_1 + f1 * P_2;
+    const float P_3_4 = (1.f - f2) * P_3 + f2 * P_4;
+    return (1.f - c.w) * P_1_2 + c.w * P_3_4;
+  }
+}
+
+/* P(rho, u): SWIFT's method; 0 for u <= 0 (as SWIFT) or rho <= 0. */
+EOS_INLINE float SESAME_pressure_from_internal_energy(float density, float u,
+                                                      const struct SESAME_params *m) {
+  if (!(u > 0.f) || !(density > 0.f)) return 0.f;
+  return sesame_exp(sesame_log_P_rho_u(m, sesame_log_input(density), sesame_log_input(u)));
+}
+
+/* c_s(rho, u): SWIFT's method; c_tiny where SWIFT returns 0 or c_tiny. */
+EOS_INLINE float SESAME_soundspeed_from_internal_energy(float density, float u,
+                                                        const struct SESAME_params *m) {
+  if (!(u > 0.f) || !(density > 0.f)) return m->c_tiny;
+  {
+    struct sesame_cell c;
+    const float log_rho = sesame_log_input(density);
+    sesame_locate(m, log_rho, sesame_log_input(u), &c);
+    {
+      const int k1 = c.i_rho * m->num_T + c.j1, k2 = (c.i_rho + 1) * m->num_T + c.j2;
+      float c_1 = m->c[k1], c_2 = m->c[k1 + 1], c_3 = m->c[k2], c_4 = m->c[k2 + 1];
+      float f1 = c.f1, f2 = c.f2, r;
+      const int num_non_pos = (c_1 <= 0.f) + (c_2 <= 0.f) + (c_3 <= 0.f) + (c_4 <= 0.f);
+      if (num_non_pos > 2) return m->c_tiny;
+      if (num_non_pos > 0) {
+        if (c.w < 0.f || f1 < 0.f || f2 < 0.f) return m->c_tiny;
+        if (c_1 <= 0.f) c_1 = m->c_tiny;
+        if (c_2 <= 0.f) c_2 = m->c_tiny;
+        if (c_3 <= 0.f) c_3 = m->c_tiny;
+        if (c_4 <= 0.f) c_4 = m->c_tiny;
+      }
+      c_1 = logf(c_1);
+      c_2 = logf(c_2);
+      c_3 = logf(c_3);
+      c_4 = logf(c_4);
+      if (c.i_rho > 0 && (f1 < 0.f || f2 < 0.f || c_1 > c_2 || c_3 > c_4)) {
+        f1 = 0.f;
+        f2 = 0.f;
+      }
+      r = sesame_exp((1.f - c.w) * ((1.f - f1) * c_1 + f1 * c_2) +
+                     c.w * ((1.f - f2) * c_3 + f2 * c_4));
+      return (r > m->c_tiny) ? r : m->c_tiny;
+    }
+  }
+}
+
+/* log T on row i at log u: interpolated in the row; beyond the row's u
+ * range T is continued proportional to u (constant c_v from the end
+ * point), instead of extrapolating a possibly flat end cell. */
+EOS_INLINE float sesame_row_log_T(const struct SESAME_params *m, int i, int j, int o, float f,
+                                  float log_u) {
+  const float *lT = m->log_T, *lu = m->log_u + i * m->num_T;
+  if (o < 0) return lT[0] + (log_u - lu[0]);
+  if (o > 0) return lT[m->num_T - 1] + (log_u - lu[m->num_T - 1]);
+  return lT[j] + f * (lT[j + 1] - lT[j]);
+}
+
+/* s on row i at log u: interpolated in the row; beyond the row's u range
+ * ds = du/T with T proportional to u: s_end + (u_end / T_end) ln(u / u_end). */
+EOS_INLINE float sesame_row_s(const struct SESAME_params *m, int i, int j, int o, float f,
+                              float log_u) {
+  const float *lT = m->log_T, *lu = m->log_u + i * m->num_T, *s = m->s + i * m->num_T;
+  const int n = m->num_T - 1;
+  if (o < 0) return s[0] + sesame_exp(lu[0] - lT[0]) * (log_u - lu[0]);
+  if (o > 0) return s[n] + sesame_exp(lu[n] - lT[n]) * (log_u - lu[n]);
+  return s[j] + f * (s[j + 1] - s[j]);
+}
+
+/* log T(rho, u): log T interpolated along the rows, then linearly in log
+ * rho (SWIFT's construction). */
+EOS_INLINE float sesame_log_T_rho_u(const struct SESAME_params *m, float log_rho, float log_u) {
+  struct sesame_cell c;
+  sesame_locate(m, log_rho, log_u, &c);
+  {
+    const float T1 = sesame_row_log_T(m, c.i_rho, c.j1, c.o1, c.f1, log_u);
+    const float T2 = sesame_row_log_T(m, c.i_rho + 1, c.j2, c.o2, c.f2, log_u);
+    return T1 + c.w * (T2 - T1);
+  }
+}
+
+/* T(rho, u); 0 for u <= 0 or rho <= 0. */
+EOS_INLINE float SESAME_temperature_from_internal_energy(float density, float u,
+                                                         const struct SESAME_params *m) {
+  if (!(u > 0.f) || !(density > 0.f)) return 0.f;
+  return sesame_exp(sesame_log_T_rho_u(m, sesame_log_input(density), sesame_log_input(u)));
+}
+
+/* s(rho, u) for log u: the s column on the same cell, density weight
+ * clamped to [0, 1]. */
+EOS_INLINE float sesame_s_log(const struct SESAME_params *m, float log_rho, float log_u) {
+  struct sesame_cell c;
+  sesame_locate(m, log_rho, log_u, &c);
+  {
+    const float w = fminf(fmaxf(c.w, 0.f), 1.f);
+    const float a = sesame_row_s(m, c.i_rho, c.j1, c.o1, c.f1, log_u);
+    const float b = sesame_row_s(m, c.i_rho + 1, c.j2, c.o2, c.f2, log_u);
+    return a + w * (b - a);
+  }
+}
+
+/* Generic root finder of the inverse functions.  kind selects g(x):
+ *   0: s(rho = e^a, u = e^x)         (x = log u, monotone)
+ *   1: log P(rho = e^a, u = e^x)     (x = log u)
+ *   2: log P(rho = e^x, T = e^a)     (x = log rho)
+ *   3: log P(rho = e^x, u = e^a)     (x = log rho)
+ * and F(x) = g(x) - target. */
+EOS_INLINE float sesame_log_P_rho_T(const struct SESAME_params *m, float log_rho,
+                                    float log_T);
+
+static inline double sesame_F(int kind, float a, double x, float target,
+                           const struct SESAME_params *m) {
+  /* The float argument a public kernel would see for e^x. */
+  const float xf = logf((float)exp(x));
+  switch (kind) {
+    case 0: return (double)sesame_s_log(m, a, xf) - target;
+    case 1: return (double)sesame_log_P_rho_u(m, a, xf) - target;
+    case 2: return (double)sesame_log_P_rho_T(m, xf, a) - target;
+    case 4: return (double)sesame_log_T_rho_u(m, a, xf) - target;
+    default: return (double)sesame_log_P_rho_u(m, xf, a) - target;
+  }
+}
+
+/* Bisection of F on [lo, hi] where F(lo) and F(hi) differ in sign. */
+static inline double sesame_bisect(int kind, float a, float target, double lo, double hi,
+                                double F_lo, const struct SESAME_params *m) {
+  int it;
+  for (it = 0; it < SESAME_MAX_BISECT && hi - lo > 1e-9 * (1. + fabs(lo)); ++it) {
+    const double mid = 0.5 * (lo + hi);
+    const double F_mid = sesame_F(kind, a, mid, target, m);
+    if (F_mid == 0.) return mid;
+    if ((F_mid < 0.) == (F_lo < 0.)) {
+      lo = mid;
+      F_lo = F_mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return 0.5 * (lo + hi);
+}
+
+/* Root of F on [lo, hi]: scans n intervals (from the low end, or from the
+ * high end if from_top) for the first sign change and bisects it.  With no
+ * sign change, returns the end where |F| is smaller (a clamp). */
+static inline double sesame_solve(int kind, float a, float target, double lo, double hi, int n,
+                               int from_top, const struct SESAME_params *m) {
+  const double h = (hi - lo) / n;
+  double x0 = from_top ? hi : lo;
+  double F0 = sesame_F(kind, a, x0, target, m);
+  const double F_first = F0;
+  int k;
+  if (F0 == 0.) return x0;
+  for (k = 1; k <= n; ++k) {
+    const double x1 = from_top ? hi - k * h : lo + k * h;
+    const double F1 = sesame_F(kind, a, x1, target, m);
+    if (F1 == 0.) return x1;
+    if ((F1 < 0.) != (F0 < 0.))
+      return from_top ? sesame_bisect(kind, a, target, x1, x0, F1, m)
+                      : sesame_bisect(kind, a, target, x0, x1, F0, m);
+    x0 = x1;
+    F0 = F1;
+  }
+  /* No root: clamp to the better end. */
+  return (fabs(F_first) <= fabs(F0)) ? (from_top ? hi : lo) : (from_top ? lo : hi);
+}
+
+/* u(rho, s): inverts s(rho, u) (non-decreasing in u) by bisection in log u. */
+EOS_INLINE float SESAME_internal_energy_from_entropy(float density, float entropy,
+                                                     const struct SESAME_params *m) {
+  const float log_rho = sesame_log_input(density > 0.f ? density : FLT_MIN);
+  const float s = (entropy == entropy) ? fminf(fmaxf(entropy, -FLT_MAX), FLT_MAX) : 0.f;
+  const double lo = m->log_u_lo, hi = m->log_u_hi;
+  const double F_lo = sesame_F(0, log_rho, lo, s, m);
+  const double F_hi = sesame_F(0, log_rho, hi, s, m);
+  if (F_lo >= 0.) return sesame_exp_d(lo);
+  if (F_hi <= 0.) return sesame_exp_d(hi);
+  return sesame_exp_d(sesame_bisect(0, log_rho, s, lo, hi, F_lo, m));
+}
+
+/* s(rho, u); for u <= 0 the entropy at the lowest searched u. */
+EOS_INLINE float SESAME_entropy_from_internal_energy(float density, float u,
+                                                     const struct SESAME_params *m) {
+  const float log_rho = sesame_log_input(density > 0.f ? density : FLT_MIN);
+  const float log_u = (u > 0.f) ? fmaxf(sesame_log_input(u), m->log_u_lo) : m->log_u_lo;
+  return sesame_s_log(m, log_rho, fminf(log_u, m->log_u_hi));
+}
+
+/* One step of the scan of sesame_u_from_P: F at x; on a sign change
+ * against the previous point, *root is set and 1 returned. */
+static inline int sesame_scan_step(float log_rho, float log_P, double x, double *x0, double *F0,
+                                   double *root, const struct SESAME_params *m) {
+  const double F1 = sesame_F(1, log_rho, x, log_P, m);
+  if (F1 == 0.) {
+    *root = x;
+    return 1;
+  }
+  if ((F1 < 0.) != (*F0 < 0.)) {
+    *root = sesame_bisect(1, log_rho, log_P, *x0, x, *F0, m);
+    return 1;
+  }
+  *x0 = x;
+  *F0 = F1;
+  return 0;
+}
+
+/* u(rho, P): the lowest u with P(rho, u) = P.  P(rho, u) at fixed rho is
+ * piecewise linear in log u between the knots of the two rows it uses (and
+ * may jump at them, by SWIFT's below-minimum rule), so the scan visits every
+ * knot of both rows and the midpoints between them (at most 4 num_T + 2
+ * evaluations), then bisects the first sign change (<= 64 steps).  If P is
+ * never reached, the end of the search range where |F| is smaller. */
+EOS_INLINE float SESAME_internal_energy_from_pressure(float density, float pressure,
+                                                      const struct SESAME_params *m) {
+  const float log_rho = sesame_log_input(density > 0.f ? density : FLT_MIN);
+  const float log_P = (pressure > 0.f) ? sesame_log_input(pressure) : SESAME_LOG_MIN;
+  const int nT = m->num_T;
+  const int i = sesame_clamp_index(sesame_find(log_rho, m->log_rho, m->num_rho), m->num_rho);
+  const float *r1 = m->log_u + i * nT, *r2 = r1 + nT;
+  const double lo = m->log_u_lo, hi = m->log_u_hi;
+  double x0 = lo, F0 = sesame_F(1, log_rho, lo, log_P, m), root = lo;
+  const double F_lo = F0;
+  int a = 0, b = 0;
+  if (F0 == 0.) return sesame_exp_d(lo);
+  while (a < nT || b < nT) {
+    double k;
+    if (b >= nT || (a < nT && r1[a] <= r2[b]))
+      k = r1[a++];
+    else
+      k = r2[b++];
+    if (!(k > x0) || !(k < hi)) continue;
+    if (sesame_scan_step(log_rho, log_P, 0.5 * (x0 + k), &x0, &F0, &root, m) ||
+        sesame_scan_step(log_rho, log_P, k, &x0, &F0, &root, m))
+      return sesame_exp_d(root);
+  }
+  if (sesame_scan_step(log_rho, log_P, 0.5 * (x0 + hi), &x0, &F0, &root, m) ||
+      sesame_scan_step(log_rho, log_P, hi, &x0, &F0, &root, m))
+    return sesame_exp_d(root);
+  return sesame_exp_d(fabs(F_lo) <= fabs(F0) ? lo : hi);
+}
+
+EOS_INLINE float SESAME_pressure_from_entropy(float density, float entropy,
+                                              const struct SESAME_params *m) {
+  return SESAME_pressure_from_internal_energy(
+      density, SESAME_internal_energy_from_entropy(density, entropy, m), m);
+}
+
+EOS_INLINE float SESAME_soundspeed_from_entropy(float density, float entropy,
+                                                const struct SESAME_params *m) {
+  return SESAME_soundspeed_from_internal_energy(
+      density, SESAME_internal_energy_from_entropy(density, entropy, m), m);
+}
+
+EOS_INLINE float SESAME_entropy_from_pressure(float density, float pressure,
+                                              const struct SESAME_params *m) {
+  return SESAME_entropy_from_internal_energy(
+      density, SESAME_internal_energy_from_pressure(density, pressure, m), m);
+}
+
+EOS_INLINE float SESAME_soundspeed_from_pressure(float density, float pressure,
+                                                 const struct SESAME_params *m) {
+  return SESAME_soundspeed_from_internal_energy(
+      density, SESAME_internal_energy_from_pressure(density, pressure, m), m);
+}
+
+/* log P(rho, T) = log P(rho, u(rho, T)), with u(rho, T) the inverse of
+ * T(rho, u) (non-decreasing in u) by bisection in log u.  Interpolating P
+ * on the (rho, T) grid directly would be a second surface, off the first by
+ * the interpolation error (and by more where u was made monotone), so that
+ * P(rho, T(rho, u)) != P(rho, u); this way the table is one surface. */
+EOS_INLINE float sesame_log_P_rho_T(const struct SESAME_params *m, float log_rho,
+                                    float log_T) {
+  const double log_u = sesame_solve(4, log_rho, log_T, m->log_u_lo, m->log_u_hi, 1, 0, m);
+  return sesame_log_P_rho_u(m, log_rho, (float)log_u);
+}
+
+/* P(rho, T); 0 for rho <= 0 or T <= 0. */
+EOS_INLINE float SESAME_pressure_from_density_and_temperature(float density, float T,
+                                                              const struct SESAME_params *m) {
+  if (!(density > 0.f) || !(T > 0.f)) return 0.f;
+  return sesame_exp(sesame_log_P_rho_T(m, sesame_log_input(density), sesame_log_input(T)));
+}
+
+/* rho(P, T): the highest density in the table range with P(rho, T) = P
+ * (scan from the top, then bisection in log rho); clamped to the table's
+ * density range if P is not reached; 0 for P <= 0 or T <= 0. */
+EOS_INLINE float SESAME_density_from_pressure_and_temperature(float P, float T,
+                                                              const struct SESAME_params *m) {
+  if (!(P > 0.f) || !(T > 0.f)) return 0.f;
+  return sesame_exp_d(sesame_solve(2, sesame_log_input(T), sesame_log_input(P),
+                                        m->log_rho_lo, m->log_rho_hi, 2 * m->num_rho, 1, m));
+}
+
+/* rho(P, u): SWIFT's semantics -- the root of P(rho, u) = P closest (in
+ * log rho) to rho_ref within a factor 10 either side; rho_sph if there is
+ * none, or if u <= 0, P <= 0 or rho_ref <= 0. */
+EOS_INLINE float SESAME_density_from_pressure_and_internal_energy(
+    float P, float u, float rho_ref, float rho_sph, const struct SESAME_params *m) {
+  if (!(u > 0.f) || !(P > 0.f) || !(rho_ref > 0.f)) return rho_sph;
+  {
+    const float log_u = sesame_log_input(u), log_P = sesame_log_input(P);
+    const double x_ref = sesame_log_input(rho_ref);
+    const double range = 2.302585092994046; /* ln 10 */
+    const int n = 2 * m->num_rho;
+    const double h = (m->log_rho_hi - m->log_rho_lo) / n;
+    const int steps = (int)ceil(range / h);
+    const double F_ref = sesame_F(3, log_u, x_ref, log_P, m);
+    double up_x0 = x_ref, up_F0 = F_ref, dn_x0 = x_ref, dn_F0 = F_ref;
+    int k;
+    if (F_ref == 0.) return rho_ref;
+    for (k = 1; k <= steps; ++k) {
+      const double d = (k < steps) ? k * h : range;
+      const double xu = x_ref + d, xd = x_ref - d;
+      const double Fu = sesame_F(3, log_u, xu, log_P, m);
+      const double Fd = sesame_F(3, log_u, xd, log_P, m);
+      if ((Fu < 0.) != (up_F0 < 0.) || Fu == 0.)
+        return sesame_exp_d((Fu == 0. ? xu
+                                            : sesame_bisect(3, log_u, log_P, up_x0, xu,
+                                                            up_F0, m)));
+      if ((Fd < 0.) != (dn_F0 < 0.) || Fd == 0.)
+        return sesame_exp_d((Fd == 0. ? xd
+                                            : sesame_bisect(3, log_u, log_P, xd, dn_x0, Fd,
+                                                            m)));
+      up_x0 = xu;
+      up_F0 = Fu;
+      dn_x0 = xd;
+      dn_F0 = Fd;
+    }
+    return rho_sph;
+  }
+}
+
+#endif /* EOSKIT_PLANETARY_SESAME_H */
