@@ -13,6 +13,7 @@ AM_PROG_AR
 LT_INIT([shared static])
 AC_LANG([C++])
 EOSKIT_CXX17
+AC_OPENMP
 PKG_PROG_PKG_CONFIG
 
 # ---------------------------------------------------------------------------

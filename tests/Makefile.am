@@ -2,23 +2,27 @@
 # and the C-compatibility programs.
 AM_CPPFLAGS = -I$(top_builddir)/src -I$(top_srcdir)/src $(GTEST_CFLAGS) $(YAML_CPP_CFLAGS) \
   -DEOSKIT_TEST_DATA_DIR='"$(abs_srcdir)/data"' -DEOSKIT_SOURCE_DIR='"$(abs_top_srcdir)"'
-AM_CXXFLAGS = -Wall -Wextra
+AM_CXXFLAGS = -Wall -Wextra $(OPENMP_CXXFLAGS)
+AM_LDFLAGS = $(OPENMP_CXXFLAGS)
 LDADD = $(top_builddir)/src/libeoskit_cli.la $(top_builddir)/src/libeoskit.la $(GTEST_LIBS)
 
-check_PROGRAMS = test_gas_eos test_parameters test_cli test_table_reader test_hdf5_io
+check_PROGRAMS = test_gas_eos test_parameters test_cli test_table_reader test_hdf5_io \
+  test_sph
 test_gas_eos_SOURCES = test_gas_eos.cc test_util.hpp
 test_parameters_SOURCES = test_parameters.cc test_util.hpp
 test_cli_SOURCES = test_cli.cc test_util.hpp
 test_table_reader_SOURCES = test_table_reader.cc
 test_hdf5_io_SOURCES = test_hdf5_io.cc test_util.hpp
+test_sph_SOURCES = test_sph.cc test_util.hpp
 test_hdf5_io_CPPFLAGS = $(AM_CPPFLAGS) $(HDF5_CFLAGS)
 test_hdf5_io_LDADD = $(LDADD) $(HDF5_LIBS)
 # Planetary-only tests.
 if EOS_IS_PLANETARY
-check_PROGRAMS += test_tillotson
+check_PROGRAMS += test_tillotson test_table_families
 endif
-EXTRA_PROGRAMS = test_tillotson
+EXTRA_PROGRAMS = test_tillotson test_table_families
 test_tillotson_SOURCES = test_tillotson.cc test_util.hpp
+test_table_families_SOURCES = test_table_families.cc test_util.hpp
 
 dist_check_SCRIPTS = test_c_compat.sh test_eoskit_program.sh test_get_eos_tables.sh \
   test_configure_errors.sh test_hdf5_snapshot_h5py.sh

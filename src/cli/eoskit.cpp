@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "sph_command.hpp"
 #include "eoskit_config.h"
 
 int main(int argc, char **argv) {
@@ -36,9 +37,32 @@ int main(int argc, char **argv) {
       "A malformed line is reported on stderr with its line number and makes the exit\n"
       "status non-zero, but every good line is still answered.");
 
+  eoskit::cli::SphCliOptions sph;
+  std::string sph_params;
+  auto *sph_cmd = app.add_subcommand(
+      "sph",
+      "Run the SPH driver (SWIFT's planetary SPH) on a SWIFT-style parameter file; "
+      "without one, run the built-in Sod shock tube demo");
+  sph_cmd->add_option("params", sph_params, "SWIFT-style YAML parameter file")
+      ->check(CLI::ExistingFile);
+  sph_cmd->add_option("--threads,-j", sph.threads,
+                      "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
+      ->check(CLI::NonNegativeNumber);
+  sph_cmd->add_option("--output,-o", sph.output_dir,
+                      "Folder for the snapshots (default: the current directory)");
+  sph_cmd->add_option("--tables", sph.tables, "Folder holding the EoS tables")
+      ->check(CLI::ExistingDirectory);
+  sph_cmd->add_flag("--quiet,-q", sph.quiet, "No progress lines, only the summary");
+  sph_cmd->add_flag("--no-snapshots", sph.no_snapshots, "Do not write snapshots");
+  sph_cmd->add_option("--demo-resolution", sph.demo_resolution,
+                      "Built-in demo: left-state particles per unit length (3D default 32, "
+                      "1D 400)")
+      ->check(CLI::PositiveNumber);
+
   CLI11_PARSE(app, argc, argv);
 
   if (*info_cmd) return eoskit::cli::run_info(std::cout, std::cerr, info);
   if (*eval_cmd) return eoskit::cli::run_eval(std::cin, std::cout, std::cerr, eval);
+  if (*sph_cmd) return eoskit::cli::run_sph(sph_params, sph, std::cout, std::cerr);
   return 2;
 }

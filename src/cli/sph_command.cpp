@@ -1,0 +1,146 @@
+/* eoskit sph: parameter file (or built-in demo) -> SPH run. */
+#include "sph_command.hpp"
+
+#include <filesystem>
+#include <ostream>
+#include <vector>
+
+#include <omp.h>
+
+#include "eos.h"
+#include "eos/error.hpp"
+#include "eos/parameters.hpp"
+#include "eos/units.hpp"
+#include "eoskit_config.h"
+#include "io/ic_reader.hpp"
+#include "io/snapshot_writer.hpp"
+#include "sph/driver.hpp"
+#include "sph/scenes.hpp"
+
+namespace eoskit::cli {
+
+namespace {
+
+/* Initialises the EoS for the given MaterialIDs (only those are loaded). */
+void init_eos(const char *parameter_file, const std::string &tables,
+              const std::vector<int> &ids) {
+  if (eos_is_initialised()) eos_clean();
+  eos_init_options o{};
+  o.parameter_file = parameter_file;
+  o.table_directory = tables.empty() ? nullptr : tables.c_str();
+  o.material_ids = ids.data();
+  o.num_material_ids = ids.size();
+  eos_error_handler_t *old = eos_set_error_handler(nullptr);
+  const int rc = eos_init_with_options(&o);
+  eos_set_error_handler(old);
+  if (rc != EOS_SUCCESS) throw Error(rc, eos_last_error_message());
+}
+
+struct EosGuard {
+  ~EosGuard() {
+    if (eos_is_initialised()) eos_clean();
+  }
+};
+
+void banner(std::ostream &out, const std::string &what, size_t n, const sph::RunConfig &c) {
+  const sph::Kernel k(c.sph.kernel);
+  out << "eoskit sph: " << what << ": " << n << " particles, " << sph::hydro_dimension
+      << "D, " << k.name() << " kernel (eta = " << c.sph.eta << "), EoS " EOSKIT_EOS_NAME
+      << ", gamma " EOSKIT_GAMMA_NAME ", " << omp_get_max_threads() << " thread"
+      << (omp_get_max_threads() == 1 ? "" : "s") << ", t = " << c.time_begin << " -> "
+      << c.time_end << "\n";
+}
+
+}  // namespace
+
+int run_sph(const std::string &params_file, const SphCliOptions &opt, std::ostream &out,
+            std::ostream &err) {
+  try {
+    if (opt.threads < 0) throw Error(EOS_EINVAL, "--threads must be >= 0");
+    if (opt.threads > 0) omp_set_num_threads(opt.threads);
+    EosGuard guard;
+    const std::string out_dir = opt.output_dir.empty() ? "." : opt.output_dir;
+
+    sph::RunConfig config;
+    config.quiet = opt.quiet;
+    config.write_snapshots = !opt.no_snapshots;
+    config.snapshot_dir = out_dir;
+    io::ParticleSet particles;
+    io::SimHeader header;
+    std::string what;
+
+    if (params_file.empty()) {
+      /* The built-in Sod demo: SI internal units, the gas of MaterialID 0. */
+#if defined(EOS_ISOTHERMAL_GAS)
+      throw Error(EOS_EINVAL,
+                  "the built-in demo (a Sod shock tube) needs an adiabatic gas, but this "
+                  "eoskit is configured with --with-equation-of-state=isothermal-gas: give "
+                  "a parameter file (eoskit sph PARAMS.yml)");
+#endif
+      init_eos(nullptr, opt.tables, {sph::scene_material_id});
+      sph::Scene scene = sph::make_default_scene(opt.demo_resolution);
+      particles = std::move(scene.particles);
+      header = scene.header;
+      config.time_end = scene.time_end;
+      config.dt_max = scene.time_end;
+      config.dt_min = 1e-10 * scene.time_end;
+      config.snapshot_first = 0.;
+      config.snapshot_delta = scene.snapshot_delta;
+      config.snapshot_basename = scene.snapshot_basename;
+      what = "built-in demo (" + scene.name + ")";
+      const UnitSystem units;
+      const Parameters params;
+      banner(out, what, particles.size(), config);
+      const sph::RunSummary s = sph::run(
+          particles, header, config, out,
+          [&](const std::string &path, const io::ParticleSet &p, const io::SimHeader &h) {
+            io::write_snapshot(path, p, h, units, params);
+          });
+      sph::print_summary(out, s);
+      return 0;
+    }
+
+    const Parameters params = Parameters::from_file(params_file);
+    const UnitSystem units = UnitSystem::from_parameters(params);
+    std::string ic = params.get_string("InitialConditions:file_name", "an HDF5 file name");
+    /* Relative names are taken from the current directory (as SWIFT does),
+     * else from the parameter file's folder. */
+    if (!std::filesystem::path(ic).is_absolute() && !std::filesystem::exists(ic)) {
+      const auto beside = std::filesystem::path(params_file).parent_path() / ic;
+      if (std::filesystem::exists(beside)) ic = beside.string();
+    }
+#if defined(EOS_PLANETARY)
+    const bool need_mat_ids = true;
+#else
+    const bool need_mat_ids = false;
+#endif
+    particles = io::read_initial_conditions(ic, units, header, need_mat_ids);
+    header.periodic = params.get_flag("InitialConditions:periodic", header.periodic);
+
+    std::string tables = opt.tables;
+    if (tables.empty() && params.has("EoS:table_directory"))
+      tables = params.get_string("EoS:table_directory", "a folder holding the EoS tables");
+    const std::set<int> present = io::material_ids_present(particles);
+    init_eos(params_file.c_str(), tables, std::vector<int>(present.begin(), present.end()));
+
+    config.time_begin = header.time;
+    config = sph::run_config_from_parameters(params, config);
+    what = "'" + ic + "'";
+    banner(out, what, particles.size(), config);
+    const sph::RunSummary s = sph::run(
+        particles, header, config, out,
+        [&](const std::string &path, const io::ParticleSet &p, const io::SimHeader &h) {
+          io::write_snapshot(path, p, h, units, params);
+        });
+    sph::print_summary(out, s);
+    return 0;
+  } catch (const Error &e) {
+    err << "eoskit sph: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception &e) {
+    err << "eoskit sph: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace eoskit::cli

@@ -1,0 +1,321 @@
+/* eoskit SPH: density, equation of state and forces (see hydro.hpp). */
+#include "hydro.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <omp.h>
+
+#include "eos/error.hpp"
+#include "eos/functions.hpp"
+
+namespace eoskit::sph {
+
+void HydroFields::resize(size_t n) {
+  for (auto *v : {&rho, &rho_dh, &f, &div_v, &curl_v, &P, &c, &balsara, &du_dt, &h_dt, &v_sig})
+    v->resize(n);
+  a.resize(n);
+  num_ngb.resize(n);
+}
+
+Hydro::Hydro(const SphSettings &settings, const Domain &domain)
+    : s_(settings), domain_(domain), kernel_(settings.kernel, domain.dim) {
+  if (domain.periodic)
+    for (int d = 0; d < domain.dim; ++d)
+      half_box_min_ = std::min(half_box_min_, 0.5 * domain.box[d]);
+}
+
+namespace {
+
+struct Candidate {
+  size_t j;
+  double r;
+};
+
+/* Failure inside a parallel loop: the lowest particle index wins, so the
+ * message does not depend on the thread schedule. */
+struct FirstFailure {
+  size_t index = (size_t)-1;
+  std::string message;
+  void record(size_t i, const std::string &msg) {
+#pragma omp critical(eoskit_sph_failure)
+    if (i < index) {
+      index = i;
+      message = msg;
+    }
+  }
+  void raise(int status) const {
+    if (index != (size_t)-1) throw Error(status, message);
+  }
+};
+
+void atomic_max(std::atomic<double> &a, double v) {
+  double cur = a.load(std::memory_order_relaxed);
+  while (cur < v && !a.compare_exchange_weak(cur, v, std::memory_order_relaxed)) {
+  }
+}
+
+}  // namespace
+
+void Hydro::density(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
+                    const std::vector<double> &m, std::vector<double> &h,
+                    const std::vector<long long> &id, HydroFields &out) {
+  const size_t N = x.size();
+  const int dim = domain_.dim;
+  const double gam = kernel_.gamma(), root = kernel_.root();
+  const double eta_d = pow_dim(s_.eta, dim);
+  out.resize(N);
+  if (N == 0) return;
+
+  /* The grid: cells of half the smallest kernel support (capped at ~2N
+   * cells by the grid itself). */
+  double h_lo = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < N; ++i) {
+    h[i] = std::clamp(h[i], s_.h_min, s_.h_max);
+    h_lo = std::min(h_lo, h[i]);
+  }
+  if (!(h_lo > 0.) || !std::isfinite(h_lo)) {
+    for (size_t i = 0; i < N; ++i)
+      if (!(h[i] > 0.) || !std::isfinite(h[i])) {
+        std::ostringstream msg;
+        msg << "sph: particle " << i << " (ID " << id[i] << ") has smoothing length " << h[i]
+            << " (expected a positive finite number)";
+        throw Error(EOS_EINVAL, msg.str());
+      }
+  }
+  grid_.build(x, domain_, std::min(0.5 * gam * h_lo, half_box_min_));
+
+  if (reach_size_ != N) {
+    reach_.reset(new std::atomic<double>[N]);
+    reach_size_ = N;
+  }
+  for (size_t i = 0; i < N; ++i) reach_[i].store(0., std::memory_order_relaxed);
+
+  /* A periodic kernel may not reach beyond half the box (minimum image). */
+  const double h_cap = std::min(s_.h_max, 0.999 * half_box_min_ / gam);
+  const std::vector<size_t> &order = grid_.order();
+  FirstFailure failure;
+  long total_iter = 0;
+  int max_iter = 0;
+
+#pragma omp parallel reduction(+ : total_iter) reduction(max : max_iter)
+  {
+    std::vector<Candidate> list;
+    list.reserve(256);
+#pragma omp for schedule(dynamic, 64)
+    for (size_t k = 0; k < N; ++k) {
+      const size_t i = order[k];
+      const double mi = m[i];
+      double hi = std::min(h[i], h_cap);
+      double lo = 0., up = std::numeric_limits<double>::infinity();
+      double R = 0.;
+      auto gather = [&](double radius) {
+        R = std::min(radius, half_box_min_);
+        list.clear();
+        grid_.for_each_within(x[i], R, [&](size_t j, const double *, double r2) {
+          if (j != i) list.push_back({j, std::sqrt(r2)});
+        });
+      };
+      gather(1.25 * gam * hi);
+
+      bool done = false;
+      int it = 0;
+      double rho = 0., rho_dh = 0.;
+      for (; it < s_.max_h_iterations && !done; ++it) {
+        if (gam * hi > R) gather(1.25 * gam * hi);
+        const double inv_h = 1. / hi;
+        double n_sum = mi * root, dn_sum = -dim * mi * root, dn_dh_r = 0.;
+        for (const Candidate &c : list) {
+          const double u = c.r * inv_h;
+          if (u >= gam) continue;
+          double w, dw;
+          kernel_.deval(u, w, dw);
+          n_sum += m[c.j] * w;
+          dn_sum -= m[c.j] * (dim * w + u * dw);
+          dn_dh_r -= m[c.j] * u * dw; /* h d(sum m w)/dh */
+        }
+        const double h_d = pow_dim(hi, dim);
+        rho = n_sum / h_d;
+        rho_dh = dn_sum / (h_d * hi);
+        /* F(h) = rho h^d / eta^d - m, increasing in h. */
+        const double F = n_sum / eta_d - mi;
+        const double dF = dn_dh_r / (eta_d * hi);
+        if (F < 0.)
+          lo = std::max(lo, hi);
+        else
+          up = std::min(up, hi);
+        double h_new = (dF > 0.) ? hi - F / dF : -1.;
+        if (!(h_new > lo && h_new < up)) {
+          /* Newton left the bracket: bisect (or expand / shrink it). */
+          if (std::isfinite(up) && lo > 0.)
+            h_new = std::sqrt(lo * up);
+          else if (std::isfinite(up))
+            h_new = 0.5 * up;
+          else
+            h_new = 2. * lo;
+        }
+        if (F < 0. && hi >= h_cap && h_cap < s_.h_max) {
+          std::ostringstream msg;
+          msg << "sph: the kernel support of particle " << i << " (ID " << id[i]
+              << ") would exceed half the periodic box (" << half_box_min_
+              << "): too few particles for SPH:resolution_eta, or set SPH:h_max";
+          failure.record(i, msg.str());
+          break;
+        }
+        if (h_new >= s_.h_max && F < 0. && hi >= s_.h_max) {
+          done = true; /* the ceiling: accept h_max */
+        } else if (h_new <= s_.h_min && F > 0. && hi <= s_.h_min) {
+          done = true; /* the floor: accept h_min */
+        } else if (std::fabs(h_new - hi) < s_.h_tolerance * hi) {
+          done = true; /* rho is that of hi, which is converged */
+        } else {
+          hi = std::clamp(h_new, s_.h_min, h_cap);
+        }
+      }
+      total_iter += it;
+      max_iter = std::max(max_iter, it);
+      if (!done) {
+        std::ostringstream msg;
+        msg << "sph: the smoothing length of particle " << i << " (ID " << id[i]
+            << ") did not converge in " << s_.max_h_iterations
+            << " iterations (SPH:max_ghost_iterations; h = " << hi << ", rho = " << rho
+            << ", bracket [" << lo << ", " << up << "])";
+        failure.record(i, msg.str());
+        continue;
+      }
+      h[i] = hi;
+      out.rho[i] = rho;
+      out.rho_dh[i] = rho_dh;
+      /* grad-h term, ignored at the h_max ceiling and when ill-conditioned. */
+      const double omega = 1. + hi * rho_dh / (dim * rho);
+      out.f[i] = (hi >= 0.999 * s_.h_max || omega < 1e-4) ? 1. : 1. / omega;
+
+      /* Velocity divergence and curl at the converged h; reach of the
+       * neighbours for the force search. */
+      const double inv_h = 1. / hi, H = gam * hi;
+      double div = 0., rot[3] = {0., 0., 0.};
+      int ngb = 0;
+      atomic_max(reach_[i], H);
+      for (const Candidate &c : list) {
+        const double u = c.r * inv_h;
+        if (u >= gam) continue;
+        ++ngb;
+        const size_t j = c.j;
+        atomic_max(reach_[j], H);
+        double w, dw;
+        kernel_.deval(u, w, dw);
+        double dx[3];
+        grid_.separation(x[i], x[j], dx);
+        const double dv[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+        const double fac = c.r > 0. ? m[j] * dw / c.r : 0.;
+        div -= fac * (dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2]);
+        rot[0] += fac * (dv[1] * dx[2] - dv[2] * dx[1]);
+        rot[1] += fac * (dv[2] * dx[0] - dv[0] * dx[2]);
+        rot[2] += fac * (dv[0] * dx[1] - dv[1] * dx[0]);
+      }
+      const double norm = 1. / (pow_dim(hi, dim) * hi * rho);
+      out.div_v[i] = div * norm;
+      out.curl_v[i] = std::sqrt(rot[0] * rot[0] + rot[1] * rot[1] + rot[2] * rot[2]) * norm;
+      out.num_ngb[i] = ngb;
+    }
+  }
+  failure.raise(EOS_ENOCONV);
+  mean_iter_ = (double)total_iter / (double)N;
+  max_iter_ = max_iter;
+}
+
+double Hydro::equation_of_state(const std::vector<double> &u,
+                                const std::vector<int> &mat_id,
+                                const std::vector<double> &h, HydroFields &out) const {
+  const size_t N = u.size();
+  const double t0 = omp_get_wtime();
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < N; ++i) {
+    const float rho = (float)out.rho[i], ui = (float)u[i];
+    const int mat = mat_id[i];
+    out.P[i] = EOSKIT_CALL(gas_pressure_from_internal_energy, rho, ui, mat);
+    out.c[i] = EOSKIT_CALL(gas_soundspeed_from_internal_energy, rho, ui, mat);
+  }
+  const double t_eos = omp_get_wtime() - t0;
+  const double alpha = s_.alpha;
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < N; ++i) {
+    const double adiv = std::fabs(out.div_v[i]);
+    const double den = adiv + out.curl_v[i] + 1e-4 * out.c[i] / h[i];
+    out.balsara[i] = den > 0. ? alpha * adiv / den : 0.;
+  }
+  return t_eos;
+}
+
+void Hydro::forces(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
+                   const std::vector<double> &m, const std::vector<double> &h,
+                   HydroFields &out) const {
+  const size_t N = x.size();
+  const int dim = domain_.dim;
+  const double gam = kernel_.gamma(), beta = s_.beta;
+  /* P f / rho^2 per particle. */
+  std::vector<double> pfr2(N);
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < N; ++i) pfr2[i] = out.P[i] * out.f[i] / (out.rho[i] * out.rho[i]);
+
+  const std::vector<size_t> &order = grid_.order();
+#pragma omp parallel for schedule(dynamic, 64)
+  for (size_t k = 0; k < N; ++k) {
+    const size_t i = order[k];
+    const double hi = h[i], inv_hi = 1. / hi, inv_hi_d1 = 1. / (pow_dim(hi, dim) * hi);
+    const double Hi = gam * hi, Hi2 = Hi * Hi;
+    const double rhoi = out.rho[i], ci = out.c[i], bi = out.balsara[i], pi = pfr2[i];
+    const Vec3 &vi = v[i];
+    double ax = 0., ay = 0., az = 0., du = 0., hdt = 0., vsig = 2. * ci;
+    const double R = std::max(Hi, reach_[i].load(std::memory_order_relaxed));
+    grid_.for_each_within(x[i], R, [&](size_t j, const double *dx, double r2) {
+      if (j == i) return;
+      const double hj = h[j], Hj = gam * hj;
+      if (r2 >= Hi2 && r2 >= Hj * Hj) return;
+      const double r = std::sqrt(r2), r_inv = 1. / r;
+      double wi, wi_dx, wj, wj_dx;
+      kernel_.deval(r * inv_hi, wi, wi_dx);
+      kernel_.deval(r / hj, wj, wj_dx);
+      const double wi_dr = wi_dx * inv_hi_d1;
+      const double wj_dr = wj_dx / (pow_dim(hj, dim) * hj);
+      const double dvdr =
+          (vi[0] - v[j][0]) * dx[0] + (vi[1] - v[j][1]) * dx[1] + (vi[2] - v[j][2]) * dx[2];
+      const double mu = std::min(dvdr, 0.) * r_inv;
+      const double vs = ci + out.c[j] - beta * mu;
+      const double rho_ij = 0.5 * (rhoi + out.rho[j]);
+      const double visc = -0.25 * vs * mu * (bi + out.balsara[j]) / rho_ij;
+      const double visc_acc = 0.5 * visc * (wi_dr + wj_dr) * r_inv;
+      const double acc = (pi * wi_dr + pfr2[j] * wj_dr) * r_inv + visc_acc;
+      const double mj = m[j];
+      ax -= mj * acc * dx[0];
+      ay -= mj * acc * dx[1];
+      az -= mj * acc * dx[2];
+      du += mj * (pi * dvdr * r_inv * wi_dr + 0.5 * visc_acc * dvdr);
+      hdt -= mj * dvdr * r_inv / out.rho[j] * wi_dr;
+      vsig = std::max(vsig, vs);
+    });
+    out.a[i] = {ax, ay, az};
+    out.du_dt[i] = du;
+    out.h_dt[i] = hdt * hi / dim;
+    out.v_sig[i] = vsig;
+  }
+}
+
+double Hydro::timestep(const std::vector<double> &h, const HydroFields &f,
+                       size_t *which) const {
+  double dt = std::numeric_limits<double>::infinity();
+  size_t arg = 0;
+  const double fac = 2. * s_.cfl * kernel_.gamma();
+  for (size_t i = 0; i < h.size(); ++i) {
+    const double dti = fac * h[i] / f.v_sig[i];
+    if (dti < dt) {
+      dt = dti;
+      arg = i;
+    }
+  }
+  if (which) *which = arg;
+  return dt;
+}
+
+}  // namespace eoskit::sph

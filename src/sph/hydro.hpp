@@ -1,0 +1,104 @@
+/* eoskit SPH: SWIFT's planetary ("Minimal", density-energy) SPH scheme.
+ *
+ * density(): rho_i = sum_j m_j W(r_ij, h_i), with h_i solved per particle to
+ * h = eta (m_i / rho_i)^(1/d) (Newton iteration, bisection fallback, bounded
+ * iterations, h limited to [h_min, h_max]); grad-h term
+ * f_i = 1 / (1 + h_i / (d rho_i) d rho_i / d h_i); velocity divergence and curl.
+ * equation_of_state(): P and c_s of every particle from the configured EoS
+ * for its MaterialID.  forces(): the grad-h equation of motion and du/dt of
+ * Price (2012), eqs. 43-45, with Monaghan viscosity (v_sig = c_i + c_j -
+ * beta mu_ij, beta = 3) and the Balsara switch, as in SWIFT's
+ * hydro/Planetary.  Every loop over particles is OpenMP-parallel (schedule
+ * dynamic); each particle accumulates only its own sums, so results do not
+ * depend on the thread count or the schedule. */
+#ifndef EOSKIT_SPH_HYDRO_HPP
+#define EOSKIT_SPH_HYDRO_HPP
+
+#include <atomic>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kernel.hpp"
+#include "neighbours.hpp"
+
+namespace eoskit::sph {
+
+struct SphSettings {
+  KernelType kernel = KernelType::wendland_c2;
+  double eta = 1.2348;          /* SPH:resolution_eta */
+  double cfl = 0.1;             /* SPH:CFL_condition */
+  double h_tolerance = 1e-4;    /* SPH:h_tolerance */
+  double h_max = std::numeric_limits<double>::infinity(); /* SPH:h_max */
+  double h_min = 0.;            /* absolute; from SPH:h_min_ratio */
+  double alpha = 1.5;           /* SPH:viscosity_alpha */
+  double beta = 3.;             /* v_sig = c_i + c_j - beta mu_ij */
+  int max_h_iterations = 50;    /* SPH:max_ghost_iterations */
+};
+
+/* Per-particle quantities of the scheme, indexed like the particles. */
+struct HydroFields {
+  std::vector<double> rho, rho_dh, f, div_v, curl_v; /* density loop */
+  std::vector<double> P, c, balsara;                  /* equation of state */
+  std::vector<Vec3> a;                                /* forces */
+  std::vector<double> du_dt, h_dt, v_sig;
+  std::vector<int> num_ngb; /* neighbours within H_i (excluding i) */
+  void resize(size_t n);
+};
+
+class Hydro {
+ public:
+  Hydro(const SphSettings &settings, const Domain &domain);
+
+  const SphSettings &settings() const { return s_; }
+  const Kernel &kernel() const { return kernel_; }
+  const Domain &domain() const { return domain_; }
+  const CellGrid &grid() const { return grid_; }
+
+  /* Rebuilds the grid and solves h (in place: the given h is the first
+   * guess) and rho for every particle.  Throws eoskit::Error naming the
+   * particle if the iteration fails or h exceeds half a periodic box. */
+  void density(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
+               const std::vector<double> &m, std::vector<double> &h,
+               const std::vector<long long> &id, HydroFields &out);
+
+  /* P and c_s of every particle from (rho, u, mat_id) through the
+   * configured EoS, plus the Balsara factor.  Returns the wall time of the
+   * EoS loop in seconds. */
+  double equation_of_state(const std::vector<double> &u, const std::vector<int> &mat_id,
+                           const std::vector<double> &h, HydroFields &out) const;
+
+  /* Accelerations, du/dt, dh/dt and signal velocities (after density() and
+   * equation_of_state() at the same positions). */
+  void forces(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
+              const std::vector<double> &m, const std::vector<double> &h,
+              HydroFields &out) const;
+
+  /* The CFL time step 2 CFL kernel_gamma h_i / v_sig_i, minimised over the
+   * particles; `which` receives the limiting particle. */
+  double timestep(const std::vector<double> &h, const HydroFields &f, size_t *which) const;
+
+  /* Statistics of the last density(): mean and maximum h iterations. */
+  double mean_h_iterations() const { return mean_iter_; }
+  int max_h_iterations_used() const { return max_iter_; }
+
+ private:
+  SphSettings s_;
+  Domain domain_;
+  Kernel kernel_;
+  CellGrid grid_;
+  double half_box_min_ = std::numeric_limits<double>::infinity();
+  /* Force search radius: max(H_i, H_j over every j that has i within H_j). */
+  std::unique_ptr<std::atomic<double>[]> reach_;
+  size_t reach_size_ = 0;
+  double mean_iter_ = 0.;
+  int max_iter_ = 0;
+};
+
+/* h^d and h^(d+1) for the kernel's dimension. */
+inline double pow_dim(double h, int d) { return d == 1 ? h : d == 2 ? h * h : h * h * h; }
+
+}  // namespace eoskit::sph
+
+#endif /* EOSKIT_SPH_HYDRO_HPP */
