@@ -2,8 +2,8 @@
 # eoskit: the whole test suite, every EoS configuration.
 #
 # Builds each configuration out of tree under build/check/<name> (ideal gas
-# with each adiabatic index, isothermal gas, planetary), runs `make check` in
-# each, runs `make distcheck` once, and ends with one summary line
+# with each adiabatic index and in 1D, isothermal gas, planetary), runs
+# `make check` in each, runs `make distcheck` once, and ends with one line
 #   N passed, N failed, N skipped
 # over all configurations.  Exits non-zero if anything failed.
 # Options: -j N (parallel make jobs, default: number of cores),
@@ -18,7 +18,7 @@ while [ $# -gt 0 ]; do
     -j) jobs=$2; shift 2 ;;
     --no-distcheck) distcheck=0; shift ;;
     --only) only=$2; shift 2 ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
     *) echo "check.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -35,6 +35,7 @@ configs=(
   "ideal-gas-7_5|--with-equation-of-state=ideal-gas --with-adiabatic-index=7/5"
   "ideal-gas-4_3|--with-equation-of-state=ideal-gas --with-adiabatic-index=4/3"
   "ideal-gas-2|--with-equation-of-state=ideal-gas --with-adiabatic-index=2"
+  "ideal-gas-1d|--with-equation-of-state=ideal-gas --with-hydro-dimension=1"
   "isothermal-gas|--with-equation-of-state=isothermal-gas"
   "planetary|--with-equation-of-state=planetary"
 )

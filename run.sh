@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # eoskit: set up and run the main job on the built-in default.
 # Installs missing Debian packages (as root), bootstraps, builds the default
-# configuration (ideal gas, gamma = 5/3) under build/default, then shows
-# `eoskit info` and evaluates a few states with `eoskit eval`.
+# configuration (ideal gas, gamma = 5/3) under build/default, then runs the
+# main job on the built-in default scene: `eoskit sph` with no parameter file
+# (a Sod shock tube, snapshots in build/default/demo/), after `eoskit info`
+# and a short `eoskit eval` demo.  Extra arguments go to configure.
 set -euo pipefail
 top=$(cd "$(dirname "$0")" && pwd)
 "$top/tools/ensure-deps.sh"
@@ -20,3 +22,8 @@ echo "\$ eoskit info"
 echo
 echo "\$ printf '0 1.225 2.1e5\n0 1e-3 1e7\n0 1e3 1e4\n' | eoskit eval   # MAT_ID RHO U -> MAT_ID RHO U P C_S T S (SI)"
 printf '0 1.225 2.1e5\n0 1e-3 1e7\n0 1e3 1e4\n' | ./src/eoskit eval
+echo
+echo "\$ eoskit sph --output demo   # the built-in default scene: Sod shock tube to t = 0.2"
+mkdir -p demo
+./src/eoskit sph --output demo
+echo "snapshots (SWIFT layout, open with h5py or swiftsimio): $dir/demo/"

@@ -35,9 +35,10 @@ AM_TESTS_ENVIRONMENT = \
   srcdir='$(abs_srcdir)'; CC='$(CC)'; CXX='$(CXX)'; \
   C99_STRICT_FLAGS='$(C99_STRICT_FLAGS)'; MAKE='$(MAKE)'; \
   EOSKIT_EOS='$(EOS_NAME)'; EOSKIT_GAMMA='$(GAMMA_NAME)'; \
+  EOSKIT_HYDRO_DIMENSION='$(HYDRO_DIMENSION)'; \
   EOSKIT_TABLE_MIRROR="$${EOSKIT_TABLE_MIRROR:-$(abs_top_srcdir)/../shared/eos_tables}"; \
   export top_builddir top_srcdir srcdir CC CXX C99_STRICT_FLAGS MAKE EOSKIT_EOS \
-    EOSKIT_GAMMA EOSKIT_TABLE_MIRROR;
+    EOSKIT_GAMMA EOSKIT_HYDRO_DIMENSION EOSKIT_TABLE_MIRROR;
 
 clean-local:
 	rm -rf stage c-compat-work

@@ -48,5 +48,24 @@ if [ "$EOSKIT_EOS" = ideal-gas ] && [ "$EOSKIT_GAMMA" = 7/5 ]; then
   else fail "gamma 7/5 acceptance check"; echo "0 2 3" | "$eoskit" eval; fi
 fi
 
+# Planetary: only the materials in the input are loaded.  The table folder
+# holds just SESAME iron, so reading any other table would fail.
+if [ "$EOSKIT_EOS" = planetary ] && [ -f "${EOSKIT_TABLE_MIRROR:-/nonexistent}/SESAME_iron_2140.txt" ]; then
+  mkdir -p "$work/tables"
+  cp "$EOSKIT_TABLE_MIRROR/SESAME_iron_2140.txt" "$work/tables/"
+  if printf '300 8000 1e6\n101 2700 1e6\n' | "$eoskit" eval --tables "$work/tables" >"$work/out" 2>"$work/err" &&
+     [ "$(wc -l <"$work/out")" -eq 2 ] &&
+     grep -q "loaded 2 of .* materials, only those in the input: 101 (Tillotson granite), 300 (SESAME iron 2140)" "$work/err"; then
+    pass "planetary eval loads only the two materials it saw"
+  else fail "planetary lazy loading"; cat "$work/out" "$work/err"; fi
+  if printf '302 1000 1e6\n' | "$eoskit" eval --tables "$work/tables" >"$work/out" 2>"$work/err"; then
+    fail "a missing table should be an error"
+  elif grep -q "EoS:planetary_SESAME_water_table_file" "$work/err" &&
+       grep -q "get_eos_tables.sh --only SESAME_water_7154.txt" "$work/err" &&
+       grep -q "$work/tables/SESAME_water_7154.txt" "$work/err"; then
+    pass "a missing table names the key, the path tried and the get_eos_tables.sh line"
+  else fail "missing-table message"; cat "$work/err"; fi
+fi
+
 echo "test_eoskit_program: $fails failure(s)"
 [ "$fails" -eq 0 ]

@@ -110,6 +110,16 @@ int run_eval(std::istream &in, std::ostream &out, std::ostream &err, const EvalO
     return 1;
   }
 
+#if defined(EOS_PLANETARY)
+  {
+    std::ostringstream loaded;
+    int n = 0;
+    for (const auto &m : module::materials())
+      if (m.loaded) loaded << (n++ ? ", " : "") << m.id << " (" << m.name << ")";
+    err << "eoskit eval: loaded " << n << " of " << supported.size()
+        << " materials, only those in the input: " << (n ? loaded.str() : "none") << "\n";
+  }
+#endif
   const double f_rho = eos_internal_to_si(eos_quantity_density);
   const double f_u = eos_internal_to_si(eos_quantity_specific_energy);
   const double f_P = eos_internal_to_si(eos_quantity_pressure);

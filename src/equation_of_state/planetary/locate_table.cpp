@@ -38,6 +38,7 @@ std::string locate_table(const BuildContext &ctx) {
   else {
     msg += "not found at";
     for (size_t i = 0; i < tried.size(); ++i) msg += (i ? ", " : " ") + tried[i];
+    if (!ctx.params.has(key)) msg += "; or set " + key + " in the parameter file";
   }
   if (standard)
     msg += std::string("; fetch it with: examples/EoSTables/get_eos_tables.sh --only ") +
