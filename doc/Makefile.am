@@ -1,2 +1,2 @@
 dist_doc_DATA = architecture.md parameters.md tables.md tillotson.md table_families.md \
-  hdf5_io.md sph.md
+  hdf5_io.md sph.md materials.md

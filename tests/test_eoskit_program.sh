@@ -67,5 +67,13 @@ if [ "$EOSKIT_EOS" = planetary ] && [ -f "${EOSKIT_TABLE_MIRROR:-/nonexistent}/S
   else fail "missing-table message"; cat "$work/err"; fi
 fi
 
+# The materials doc is generated from the registry and must stay equal to it.
+if [ "$EOSKIT_EOS" = planetary ] && [ -n "${top_srcdir:-}" ]; then
+  if "$eoskit" materials | diff - "$top_srcdir/doc/materials.md" >"$work/diff"; then
+    pass "doc/materials.md equals 'eoskit materials'"
+  else fail "doc/materials.md is stale: regenerate it with 'eoskit materials > doc/materials.md'"
+    head -n 20 "$work/diff"; fi
+fi
+
 echo "test_eoskit_program: $fails failure(s)"
 [ "$fails" -eq 0 ]

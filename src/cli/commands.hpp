@@ -28,6 +28,10 @@ struct InfoOptions {
  * matrix.  Returns the exit status. */
 int run_info(std::ostream &out, std::ostream &err, const InfoOptions &opt);
 
+/* eoskit materials: the material registry as a Markdown table (the source
+ * of doc/materials.md).  Returns the exit status. */
+int run_materials(std::ostream &out);
+
 }  // namespace eoskit::cli
 
 #endif /* EOSKIT_CLI_COMMANDS_HPP */

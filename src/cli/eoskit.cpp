@@ -23,6 +23,9 @@ int main(int argc, char **argv) {
   info_cmd->add_option("--tables", info.tables, "Folder holding the EoS tables")
       ->check(CLI::ExistingDirectory);
 
+  auto *materials_cmd = app.add_subcommand(
+      "materials", "Print the material registry of this build as a Markdown table");
+
   eoskit::cli::EvalOptions eval;
   auto *eval_cmd = app.add_subcommand(
       "eval",
@@ -62,6 +65,7 @@ int main(int argc, char **argv) {
   CLI11_PARSE(app, argc, argv);
 
   if (*info_cmd) return eoskit::cli::run_info(std::cout, std::cerr, info);
+  if (*materials_cmd) return eoskit::cli::run_materials(std::cout);
   if (*eval_cmd) return eoskit::cli::run_eval(std::cin, std::cout, std::cerr, eval);
   if (*sph_cmd) return eoskit::cli::run_sph(sph_params, sph, std::cout, std::cerr);
   return 2;

@@ -8,6 +8,9 @@
 #include "eos/module.hpp"
 #include "eos/state.hpp"
 #include "probe.hpp"
+#if defined(EOS_PLANETARY)
+#include "equation_of_state/planetary/registry.hpp"
+#endif
 
 namespace eoskit::cli {
 
@@ -85,6 +88,34 @@ int run_info(std::ostream &out, std::ostream &err, const InfoOptions &opt) {
          ")\n";
   for (size_t i = 0; i < notes.size(); ++i) out << "note " << i + 1 << ": " << notes[i] << "\n";
   return status;
+}
+
+int run_materials(std::ostream &out) {
+  out << "# Materials of the " EOSKIT_EOS_NAME " build\n\n"
+         "Generated from the registry by `eoskit materials` (a test keeps doc/materials.md "
+         "equal to it).\n\n";
+  out << "| ID | material | family | source |\n|---|---|---|---|\n";
+  for (const auto &m : module::materials())
+    out << "| " << m.id << " | " << m.name << " | " << m.family << " | " << m.source << " |\n";
+#if defined(EOS_PLANETARY)
+  out << "\nParameter keys (SWIFT's): `EoS:planetary_use_<symbol>: 1` selects a material when "
+         "the run's MaterialIDs are not known; tables are found at "
+         "`EoS:planetary_<key>_table_file` or by their standard name in the table folder.\n\n"
+         "| ID | symbol | table key or parameter file key | standard file | version_date |\n"
+         "|---|---|---|---|---|\n";
+  for (const auto &e : planetary::registry) {
+    const std::string family = e.family;
+    std::string key = "-";
+    if (family == "Til" && std::string(e.key).rfind("Til_custom", 0) == 0)
+      key = std::string("`EoS:planetary_") + e.key + "_param_file`";
+    else if (family == "HM80" || family == "SESAME")
+      key = std::string("`EoS:planetary_") + e.key + "_table_file`";
+    out << "| " << e.id << " | `" << e.symbol << "` | " << key << " | "
+        << (e.table_file[0] ? e.table_file : "-") << " | "
+        << (e.version_date ? std::to_string(e.version_date) : std::string("-")) << " |\n";
+  }
+#endif
+  return 0;
 }
 
 }  // namespace eoskit::cli
