@@ -46,7 +46,7 @@ noinst_HEADERS = \
   eos/error.hpp eos/report.hpp eos/module.hpp eos/state.hpp eos/units.hpp \
   eos/parameters.hpp eos/functions.hpp eos/ideal_gas_thermal.hpp tables/table_reader.hpp \
   equation_of_state/planetary/registry.hpp equation_of_state/planetary/builders.hpp \
-  io/hdf5_schema.hpp io/particles.hpp io/ic_reader.hpp io/snapshot_writer.hpp \
+  io/hdf5_schema.hpp io/hdf5_util.hpp io/particles.hpp io/ic_reader.hpp io/snapshot_writer.hpp \
   sph/kernel.hpp sph/neighbours.hpp sph/hydro.hpp sph/driver.hpp sph/scenes.hpp \
   cli/commands.hpp cli/probe.hpp cli/sph_command.hpp
 

@@ -18,6 +18,7 @@
 #include "eos/error.hpp"
 #include "eoskit_config.h"
 #include "io/hdf5_schema.hpp"
+#include "io/hdf5_util.hpp"
 #if defined(EOS_PLANETARY)
 #include "equation_of_state/planetary/registry.hpp"
 #endif
@@ -27,60 +28,6 @@ namespace eoskit::io {
 namespace {
 
 namespace sc = schema;
-
-/* Turns HDF5's automatic error-stack printing off while alive. */
-class QuietHdf5 {
- public:
-  QuietHdf5() {
-    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
-  QuietHdf5(const QuietHdf5 &) = delete;
-  QuietHdf5 &operator=(const QuietHdf5 &) = delete;
-
- private:
-  H5E_auto2_t func_ = nullptr;
-  void *data_ = nullptr;
-};
-
-/* An HDF5 identifier closed by its own close function. */
-class Handle {
- public:
-  Handle() = default;
-  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  Handle(Handle &&o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
-  Handle &operator=(Handle &&o) noexcept {
-    std::swap(id_, o.id_);
-    std::swap(close_, o.close_);
-    return *this;
-  }
-  Handle(const Handle &) = delete;
-  Handle &operator=(const Handle &) = delete;
-  ~Handle() {
-    if (id_ >= 0 && close_) close_(id_);
-  }
-  hid_t get() const { return id_; }
-  bool ok() const { return id_ >= 0; }
-
- private:
-  hid_t id_ = -1;
-  herr_t (*close_)(hid_t) = nullptr;
-};
-
-herr_t collect_error(unsigned, const H5E_error2_t *e, void *data) {
-  auto *out = static_cast<std::string *>(data);
-  if (e->desc && *e->desc) *out = e->desc; /* the innermost description wins */
-  return 0;
-}
-
-/* HDF5's own reason for the last failure, as " (HDF5: ...)", or "". */
-std::string hdf5_reason() {
-  std::string desc;
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, collect_error, &desc);
-  H5Eclear2(H5E_DEFAULT);
-  return desc.empty() ? std::string() : " (HDF5: " + desc + ")";
-}
 
 std::string number(double v) {
   char buf[64];

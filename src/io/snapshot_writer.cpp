@@ -16,64 +16,13 @@
 #include "eos/error.hpp"
 #include "eoskit_config.h"
 #include "io/hdf5_schema.hpp"
+#include "io/hdf5_util.hpp"
 
 namespace eoskit::io {
 
 namespace {
 
 namespace sc = schema;
-
-/* Turns HDF5's automatic error-stack printing off while alive. */
-class QuietHdf5 {
- public:
-  QuietHdf5() {
-    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
-  QuietHdf5(const QuietHdf5 &) = delete;
-  QuietHdf5 &operator=(const QuietHdf5 &) = delete;
-
- private:
-  H5E_auto2_t func_ = nullptr;
-  void *data_ = nullptr;
-};
-
-/* An HDF5 identifier closed by its own close function. */
-class Handle {
- public:
-  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  Handle(Handle &&o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
-  Handle &operator=(Handle &&) = delete;
-  Handle(const Handle &) = delete;
-  Handle &operator=(const Handle &) = delete;
-  ~Handle() { close(); }
-  hid_t get() const { return id_; }
-  bool ok() const { return id_ >= 0; }
-  /* Closes now; false if HDF5 reports a failure (e.g. while flushing). */
-  bool close() {
-    const bool good = id_ < 0 || close_(id_) >= 0;
-    id_ = -1;
-    return good;
-  }
-
- private:
-  hid_t id_;
-  herr_t (*close_)(hid_t);
-};
-
-herr_t collect_error(unsigned, const H5E_error2_t *e, void *data) {
-  auto *out = static_cast<std::string *>(data);
-  if (e->desc && *e->desc) *out = e->desc;
-  return 0;
-}
-
-std::string hdf5_reason() {
-  std::string desc;
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, collect_error, &desc);
-  H5Eclear2(H5E_DEFAULT);
-  return desc.empty() ? std::string() : " (HDF5: " + desc + ")";
-}
 
 class Writer {
  public:
