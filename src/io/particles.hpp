@@ -8,6 +8,8 @@
 #include <set>
 #include <vector>
 
+#include "eoskit_config.h"
+
 namespace eoskit::io {
 
 struct ParticleSet {                         // structure of arrays, INTERNAL units
@@ -21,7 +23,13 @@ struct ParticleSet {                         // structure of arrays, INTERNAL un
   size_t size() const { return x.size(); }
 };
 
-struct SimHeader { std::array<double, 3> box{}; int dimension = 3; double time = 0; bool periodic = false; bool entropy_ics = false; };
+struct SimHeader {
+  std::array<double, 3> box{};
+  int dimension = EOSKIT_HYDRO_DIMENSION; /* the build's, unless a file says otherwise */
+  double time = 0;
+  bool periodic = false;
+  bool entropy_ics = false;
+};
 
 /* The distinct MaterialIDs of the particles (to initialise only those). */
 inline std::set<int> material_ids_present(const ParticleSet &p) {
