@@ -1,0 +1,23 @@
+# eoskit benchmarks: built and run only by `make bench` (never by `make all`
+# or `make check`).  The accuracy benchmark needs the planetary build and the
+# table mirror (EOSKIT_TABLE_MIRROR, default ../shared/eos_tables).
+AM_CPPFLAGS = -I$(top_builddir)/src -I$(top_srcdir)/src -I$(srcdir)
+AM_CXXFLAGS = -Wall -Wextra
+
+EXTRA_PROGRAMS = eoskit_bench_accuracy
+eoskit_bench_accuracy_SOURCES = accuracy.cpp eval_counts.cpp eval_counts.hpp swift_reference.hpp
+eoskit_bench_accuracy_LDADD = $(top_builddir)/src/libeoskit.la
+eoskit_bench_accuracy_LDFLAGS = -pthread
+
+CLEANFILES = $(EXTRA_PROGRAMS) benchmarks-accuracy.tsv
+
+EOSKIT_TABLE_MIRROR ?= $(abs_top_srcdir)/../shared/eos_tables
+
+if EOS_IS_PLANETARY
+bench: eoskit_bench_accuracy$(EXEEXT)
+	./eoskit_bench_accuracy$(EXEEXT) --tables '$(EOSKIT_TABLE_MIRROR)' --tsv benchmarks-accuracy.tsv
+else
+bench:
+	@echo "make bench: the accuracy benchmark needs --with-equation-of-state=planetary"
+endif
+.PHONY: bench
