@@ -207,4 +207,7 @@ EOS_INLINE float gas_specific_entropy_from_internal_energy(
   return gas_entropy_from_internal_energy(density, u, mat_id);
 }
 
+/* The batch (array) forms of the functions above. */
+#include "batch.h"
+
 #endif /* EOSKIT_PLANETARY_EQUATION_OF_STATE_H */

@@ -326,7 +326,8 @@ EOS_INLINE float HM80_pressure_from_density_and_temperature(float density, float
  * clamped to the range if P is not reached; 0 for P <= 0 or T <= 0. */
 EOS_INLINE float HM80_density_from_pressure_and_temperature(float P, float T,
                                                             const struct HM80_params *m) {
-  if (!(P > 0.f) || !(T > 0.f)) return 0.f;
+  /* No density gives P <= 0 (or a NaN): the low end of the clamp range. */
+  if (!(P > 0.f) || !(T > 0.f)) return hm80_exp_d(m->log_rho_lo);
   return hm80_exp_d(hm80_solve(2, hm80_log_input(T), hm80_log_input(P), m->log_rho_lo,
                                     m->log_rho_hi, 2 * m->num_rho, 1, m));
 }

@@ -41,6 +41,19 @@ struct SESAME_params {
   float P_tiny, c_tiny; /* SWIFT's 1e-3 x smallest positive value */
   /* Search ranges of the inverse functions (natural logs). */
   float log_u_lo, log_u_hi, log_rho_lo, log_rho_hi;
+  /* O(1) index maps, built by build_sesame() (NULL: SWIFT's binary search;
+   * both give the same index, see sesame_find_map).  Each map is a uniform
+   * auxiliary grid of idx_n_* cells, k = floor((x - x0) * inv), with
+   * idx_n_* + 1 entries: entry k is the bracketing index at the lower edge
+   * of cell k (the last one at the upper end).  Density: idx_rho; density
+   * row i: idx_u + i * (idx_n_u + 1), origin idx_u_x0[i], inverse spacing
+   * idx_u_inv[i]. */
+  int idx_n_rho, idx_n_u;
+  float idx_rho_x0, idx_rho_inv;
+  const unsigned short *idx_rho, *idx_u;
+  const float *idx_u_x0, *idx_u_inv;
+  /* logf(c) where c > 0, -inf elsewhere (NULL: computed per call). */
+  const float *log_c;
 };
 
 /* Largest argument of expf() with a finite result, and the smallest one
@@ -66,6 +79,39 @@ EOS_INLINE int sesame_find(float x, const float *a, int n) {
   return lo;
 }
 
+/* The same index as sesame_find (the last i with a[i] <= x, -1 below a[0],
+ * n at or above a[n-1], 0 for NaN) in O(1).  map[k] and map[k + 1] are the
+ * bracketing indices at the edges of the auxiliary cell of x, so the answer
+ * lies in [map[k], map[k + 1]]: one branch-free step when at most one knot
+ * lies inside the cell (most cells), else a binary search over the knots
+ * of that cell only (where the table crowds its knots).  The two closing
+ * loops move the index to the exact bracketing one, so rounding of the map
+ * can never change the result (they do not run in practice). */
+EOS_INLINE int sesame_find_map(float x, const float *a, int n, const unsigned short *map,
+                               int n_map, float x0, float inv) {
+  if (!(x >= a[0])) return (x < a[0]) ? -1 : 0;
+  if (a[n - 1] <= x) return n;
+  {
+    const float q = (x - x0) * inv;
+    const int k = q > 0.f ? (q < (float)(n_map - 1) ? (int)q : n_map - 1) : 0;
+    int i = map[k], h = map[k + 1] + 1;
+    if (h - i > 2) {
+      while (h - i > 1) {
+        const int mid = (i + h) >> 1;
+        if (a[mid] <= x)
+          i = mid;
+        else
+          h = mid;
+      }
+    } else {
+      i = (a[h - 1] <= x) ? h - 1 : i;
+    }
+    while (a[i] > x) --i;       /* a[0] <= x ends it */
+    while (a[i + 1] <= x) ++i;  /* a[n - 1] > x ends it */
+    return i;
+  }
+}
+
 /* SWIFT's edge rule: -1 -> 0, n -> n - 2 (extrapolate from the edge cell). */
 EOS_INLINE int sesame_clamp_index(int i, int n) {
   if (i <= -1) return 0;
@@ -89,8 +135,10 @@ EOS_INLINE float sesame_frac(float x, float a, float b) {
   return (b != a) ? (x - a) / (b - a) : 1.f; /* SWIFT's duplicate rule */
 }
 
-EOS_INLINE void sesame_locate(const struct SESAME_params *m, float log_rho, float log_u,
-                              struct sesame_cell *c) {
+/* The cell, located with SWIFT's three binary searches (the direct
+ * method; kept as the reference of the O(1) maps). */
+EOS_INLINE void sesame_locate_direct(const struct SESAME_params *m, float log_rho, float log_u,
+                                     struct sesame_cell *c) {
   const int nT = m->num_T;
   int i = sesame_clamp_index(sesame_find(log_rho, m->log_rho, m->num_rho), m->num_rho);
   const float *row1 = m->log_u + i * nT;
@@ -107,6 +155,37 @@ EOS_INLINE void sesame_locate(const struct SESAME_params *m, float log_rho, floa
   c->f2 = sesame_frac(log_u, row2[c->j2], row2[c->j2 + 1]);
 }
 
+/* The same cell through the O(1) index maps when the builder made them. */
+EOS_INLINE void sesame_locate(const struct SESAME_params *m, float log_rho, float log_u,
+                              struct sesame_cell *c) {
+  const int nT = m->num_T;
+  if (!m->idx_rho) {
+    sesame_locate_direct(m, log_rho, log_u, c);
+    return;
+  }
+  {
+  const int i = sesame_clamp_index(sesame_find_map(log_rho, m->log_rho, m->num_rho, m->idx_rho,
+                                                   m->idx_n_rho, m->idx_rho_x0,
+                                                   m->idx_rho_inv),
+                                   m->num_rho);
+  const float *row1 = m->log_u + i * nT;
+  const float *row2 = row1 + nT;
+  const int nu = m->idx_n_u;
+  c->i_rho = i;
+  c->j1 = sesame_find_map(log_u, row1, nT, m->idx_u + (long)i * (nu + 1), nu, m->idx_u_x0[i],
+                          m->idx_u_inv[i]);
+  c->j2 = sesame_find_map(log_u, row2, nT, m->idx_u + (long)(i + 1) * (nu + 1), nu,
+                          m->idx_u_x0[i + 1], m->idx_u_inv[i + 1]);
+  c->o1 = c->j1 < 0 ? -1 : (c->j1 >= nT ? 1 : 0);
+  c->o2 = c->j2 < 0 ? -1 : (c->j2 >= nT ? 1 : 0);
+  c->j1 = sesame_clamp_index(c->j1, nT);
+  c->j2 = sesame_clamp_index(c->j2, nT);
+  c->w = sesame_frac(log_rho, m->log_rho[i], m->log_rho[i + 1]);
+  c->f1 = sesame_frac(log_u, row1[c->j1], row1[c->j1 + 1]);
+  c->f2 = sesame_frac(log_u, row2[c->j2], row2[c->j2 + 1]);
+  }
+}
+
 /* Inputs: non-positive (or NaN) density or u are handled by the callers;
  * +inf is clamped to FLT_MAX so that every log is finite. */
 /* exp of a solver result, in double so that u or rho keeps float precision. */
@@ -117,39 +196,56 @@ EOS_INLINE float sesame_exp_d(double x) {
 
 EOS_INLINE float sesame_log_input(float x) { return logf(fminf(x, FLT_MAX)); }
 
-/* log P(rho, u) of SWIFT's method, for u > 0 and rho > 0. */
-EOS_INLINE float sesame_log_P_rho_u(const struct SESAME_params *m, float log_rho,
-                                    float log_u) {
-  struct sesame_cell c;
-  sesame_locate(m, log_rho, log_u, &c);
-  const int k1 = c.i_rho * m->num_T + c.j1, k2 = (c.i_rho + 1) * m->num_T + c.j2;
+/* log P on a located cell, SWIFT's method.  With the prepared log table
+ * (m->log_P, fast) the four logf() calls of SWIFT's kernel are table reads
+ * of the same values (log_P = logf(P) of the same floats, so the result is
+ * bit-for-bit the same); use_table = 0 is SWIFT's per-call logf. */
+EOS_INLINE float sesame_log_P_cell(const struct SESAME_params *m, const struct sesame_cell *c,
+                                   int use_table) {
+  const int k1 = c->i_rho * m->num_T + c->j1, k2 = (c->i_rho + 1) * m->num_T + c->j2;
   float P_1 = m->P[k1], P_2 = m->P[k1 + 1], P_3 = m->P[k2], P_4 = m->P[k2 + 1];
-  float f1 = c.f1, f2 = c.f2;
+  float f1 = c->f1, f2 = c->f2;
   /* Below the minimum u at this rho: use the lowest table values. */
-  if (c.i_rho > 0 && (f1 < 0.f || f2 < 0.f || P_1 > P_2 || P_3 > P_4)) {
+  if (c->i_rho > 0 && (f1 < 0.f || f2 < 0.f || P_1 > P_2 || P_3 > P_4)) {
     f1 = 0.f;
     f2 = 0.f;
   }
   {
     int num_non_pos = (P_1 <= 0.f) + (P_2 <= 0.f) + (P_3 <= 0.f) + (P_4 <= 0.f);
     if (num_non_pos > 0) {
-      if (num_non_pos > 2 || m->P_tiny == 0.f || c.w < 0.f || f1 < 0.f || f2 < 0.f)
+      if (num_non_pos > 2 || m->P_tiny == 0.f || c->w < 0.f || f1 < 0.f || f2 < 0.f)
         return -FLT_MAX; /* SWIFT returns P = 0 */
       if (P_1 <= 0.f) P_1 = m->P_tiny;
       if (P_2 <= 0.f) P_2 = m->P_tiny;
       if (P_3 <= 0.f) P_3 = m->P_tiny;
       if (P_4 <= 0.f) P_4 = m->P_tiny;
+      use_table = 0;
     }
   }
-  P_1 = logf(P_1);
-  P_2 = logf(P_2);
-  P_3 = logf(P_3);
-  P_4 = logf(P_4);
+  if (use_table && m->log_P) {
+    P_1 = m->log_P[k1];
+    P_2 = m->log_P[k1 + 1];
+    P_3 = m->log_P[k2];
+    P_4 = m->log_P[k2 + 1];
+  } else {
+    P_1 = logf(P_1);
+    P_2 = logf(P_2);
+    P_3 = logf(P_3);
+    P_4 = logf(P_4);
+  }
   {
     const float P_1_2 = (1.f - f1) * P_1 + f1 * P_2;
     const float P_3_4 = (1.f - f2) * P_3 + f2 * P_4;
-    return (1.f - c.w) * P_1_2 + c.w * P_3_4;
+    return (1.f - c->w) * P_1_2 + c->w * P_3_4;
   }
+}
+
+/* log P(rho, u) of SWIFT's method, for u > 0 and rho > 0 (O(1) cell). */
+EOS_INLINE float sesame_log_P_rho_u(const struct SESAME_params *m, float log_rho,
+                                    float log_u) {
+  struct sesame_cell c;
+  sesame_locate(m, log_rho, log_u, &c);
+  return sesame_log_P_cell(m, &c, 1);
 }
 
 /* P(rho, u): SWIFT's method; 0 for u <= 0 (as SWIFT) or rho <= 0. */
@@ -159,39 +255,81 @@ EOS_INLINE float SESAME_pressure_from_internal_energy(float density, float u,
   return sesame_exp(sesame_log_P_rho_u(m, sesame_log_input(density), sesame_log_input(u)));
 }
 
+/* c_s on a located cell, SWIFT's method; with the prepared table log_c
+ * (logf(c) for c > 0, -inf for c <= 0) the logf() calls are table reads of
+ * the same values; any c <= 0 takes SWIFT's c_tiny path. */
+EOS_INLINE float sesame_c_cell(const struct SESAME_params *m, const struct sesame_cell *c,
+                               int use_table) {
+  const int k1 = c->i_rho * m->num_T + c->j1, k2 = (c->i_rho + 1) * m->num_T + c->j2;
+  float c_1, c_2, c_3, c_4;
+  float f1 = c->f1, f2 = c->f2, r;
+  if (use_table && m->log_c && m->log_c[k1] > -FLT_MAX && m->log_c[k1 + 1] > -FLT_MAX &&
+      m->log_c[k2] > -FLT_MAX && m->log_c[k2 + 1] > -FLT_MAX) {
+    c_1 = m->log_c[k1];
+    c_2 = m->log_c[k1 + 1];
+    c_3 = m->log_c[k2];
+    c_4 = m->log_c[k2 + 1];
+  } else {
+    c_1 = m->c[k1];
+    c_2 = m->c[k1 + 1];
+    c_3 = m->c[k2];
+    c_4 = m->c[k2 + 1];
+    {
+      const int num_non_pos = (c_1 <= 0.f) + (c_2 <= 0.f) + (c_3 <= 0.f) + (c_4 <= 0.f);
+      if (num_non_pos > 2) return m->c_tiny;
+      if (num_non_pos > 0) {
+        if (c->w < 0.f || f1 < 0.f || f2 < 0.f) return m->c_tiny;
+        if (c_1 <= 0.f) c_1 = m->c_tiny;
+        if (c_2 <= 0.f) c_2 = m->c_tiny;
+        if (c_3 <= 0.f) c_3 = m->c_tiny;
+        if (c_4 <= 0.f) c_4 = m->c_tiny;
+      }
+    }
+    c_1 = logf(c_1);
+    c_2 = logf(c_2);
+    c_3 = logf(c_3);
+    c_4 = logf(c_4);
+  }
+  if (c->i_rho > 0 && (f1 < 0.f || f2 < 0.f || c_1 > c_2 || c_3 > c_4)) {
+    f1 = 0.f;
+    f2 = 0.f;
+  }
+  r = sesame_exp((1.f - c->w) * ((1.f - f1) * c_1 + f1 * c_2) +
+                 c->w * ((1.f - f2) * c_3 + f2 * c_4));
+  return (r > m->c_tiny) ? r : m->c_tiny;
+}
+
 /* c_s(rho, u): SWIFT's method; c_tiny where SWIFT returns 0 or c_tiny. */
 EOS_INLINE float SESAME_soundspeed_from_internal_energy(float density, float u,
                                                         const struct SESAME_params *m) {
   if (!(u > 0.f) || !(density > 0.f)) return m->c_tiny;
   {
     struct sesame_cell c;
-    const float log_rho = sesame_log_input(density);
-    sesame_locate(m, log_rho, sesame_log_input(u), &c);
-    {
-      const int k1 = c.i_rho * m->num_T + c.j1, k2 = (c.i_rho + 1) * m->num_T + c.j2;
-      float c_1 = m->c[k1], c_2 = m->c[k1 + 1], c_3 = m->c[k2], c_4 = m->c[k2 + 1];
-      float f1 = c.f1, f2 = c.f2, r;
-      const int num_non_pos = (c_1 <= 0.f) + (c_2 <= 0.f) + (c_3 <= 0.f) + (c_4 <= 0.f);
-      if (num_non_pos > 2) return m->c_tiny;
-      if (num_non_pos > 0) {
-        if (c.w < 0.f || f1 < 0.f || f2 < 0.f) return m->c_tiny;
-        if (c_1 <= 0.f) c_1 = m->c_tiny;
-        if (c_2 <= 0.f) c_2 = m->c_tiny;
-        if (c_3 <= 0.f) c_3 = m->c_tiny;
-        if (c_4 <= 0.f) c_4 = m->c_tiny;
-      }
-      c_1 = logf(c_1);
-      c_2 = logf(c_2);
-      c_3 = logf(c_3);
-      c_4 = logf(c_4);
-      if (c.i_rho > 0 && (f1 < 0.f || f2 < 0.f || c_1 > c_2 || c_3 > c_4)) {
-        f1 = 0.f;
-        f2 = 0.f;
-      }
-      r = sesame_exp((1.f - c.w) * ((1.f - f1) * c_1 + f1 * c_2) +
-                     c.w * ((1.f - f2) * c_3 + f2 * c_4));
-      return (r > m->c_tiny) ? r : m->c_tiny;
-    }
+    sesame_locate(m, sesame_log_input(density), sesame_log_input(u), &c);
+    return sesame_c_cell(m, &c, 1);
+  }
+}
+
+/* The direct method (SWIFT's sesame.h as it is: three binary searches and
+ * four logf per call), the reference of the O(1) path in the tests and the
+ * speed benchmark.  Same results. */
+EOS_INLINE float SESAME_pressure_from_internal_energy_direct(float density, float u,
+                                                             const struct SESAME_params *m) {
+  if (!(u > 0.f) || !(density > 0.f)) return 0.f;
+  {
+    struct sesame_cell c;
+    sesame_locate_direct(m, sesame_log_input(density), sesame_log_input(u), &c);
+    return sesame_exp(sesame_log_P_cell(m, &c, 0));
+  }
+}
+
+EOS_INLINE float SESAME_soundspeed_from_internal_energy_direct(float density, float u,
+                                                               const struct SESAME_params *m) {
+  if (!(u > 0.f) || !(density > 0.f)) return m->c_tiny;
+  {
+    struct sesame_cell c;
+    sesame_locate_direct(m, sesame_log_input(density), sesame_log_input(u), &c);
+    return sesame_c_cell(m, &c, 0);
   }
 }
 
@@ -432,10 +570,11 @@ EOS_INLINE float SESAME_pressure_from_density_and_temperature(float density, flo
 
 /* rho(P, T): the highest density in the table range with P(rho, T) = P
  * (scan from the top, then bisection in log rho); clamped to the table's
- * density range if P is not reached; 0 for P <= 0 or T <= 0. */
+ * density range if P is not reached, and the low end of that range for
+ * P <= 0, T <= 0 or NaN (no density gives such a pressure). */
 EOS_INLINE float SESAME_density_from_pressure_and_temperature(float P, float T,
                                                               const struct SESAME_params *m) {
-  if (!(P > 0.f) || !(T > 0.f)) return 0.f;
+  if (!(P > 0.f) || !(T > 0.f)) return sesame_exp_d(m->log_rho_lo);
   return sesame_exp_d(sesame_solve(2, sesame_log_input(T), sesame_log_input(P),
                                         m->log_rho_lo, m->log_rho_hi, 2 * m->num_rho, 1, m));
 }

@@ -25,12 +25,65 @@ namespace eoskit::planetary {
 namespace {
 
 struct SesameStorage : MaterialStorage {
-  std::vector<float> log_rho, log_T, log_u, P, log_P, c, s;
+  std::vector<float> log_rho, log_T, log_u, P, log_P, c, s, log_c;
+  /* The O(1) index maps of sesame.h. */
+  std::vector<unsigned short> idx_rho, idx_u;
+  std::vector<float> idx_u_x0, idx_u_inv;
 };
 
 struct Hm80Storage : MaterialStorage {
   std::vector<float> log_P, log_T, isen_log_u, isen_s;
 };
+
+/* Cells of the auxiliary grids per table knot: the lookup is one step in
+ * a cell with at most one knot, a binary search over the cell's knots
+ * otherwise.  More cells mean fewer crowded cells but larger maps, which
+ * random lookups then miss in the cache; 4 was the fastest measured. */
+constexpr int kIndexCellsPerKnot = 4;
+
+/* The map of a non-decreasing array a[n] (n >= 2) for sesame_find_map:
+ * n_map uniform cells spanning [a[1], a[n-2]] (the end knots are often far
+ * outliers, e.g. SWIFT's u_tiny floor); map[k] (k <= n_map) is the
+ * bracketing index at the lower edge of cell k, clamped to [0, n-2]. */
+void build_index_map(const float *a, int n, int n_map, float &x0, float &inv,
+                     unsigned short *map) {
+  const float lo = n > 3 ? a[1] : a[0], hi = n > 3 ? a[n - 2] : a[n - 1];
+  x0 = lo;
+  inv = (hi > lo) ? (float)((double)n_map / ((double)hi - (double)lo)) : 0.f;
+  if (!std::isfinite(inv)) inv = 0.f;
+  int i = 0;
+  for (int k = 0; k <= n_map; ++k) {
+    const double edge = inv > 0 ? (double)lo + (double)k / (double)inv : (double)lo;
+    while (i + 1 < n - 1 && (double)a[i + 1] <= edge) ++i;
+    map[k] = (unsigned short)i;
+  }
+}
+
+/* Fills the maps and log c of a prepared SESAME table. */
+void build_sesame_index(SesameStorage &st, SESAME_params &out) {
+  const int nr = out.num_rho, nT = out.num_T;
+  st.log_c.resize((size_t)nr * nT);
+  for (size_t k = 0; k < st.log_c.size(); ++k)
+    st.log_c[k] = st.c[k] > 0 ? logf(st.c[k]) : -HUGE_VALF;
+  out.log_c = st.log_c.data();
+  if (nr > 65535 || nT > 65535 || nr < 2 || nT < 2) return; /* binary search */
+  const int n_rho = kIndexCellsPerKnot * nr, n_u = kIndexCellsPerKnot * nT;
+  st.idx_rho.resize(n_rho + 1);
+  build_index_map(st.log_rho.data(), nr, n_rho, out.idx_rho_x0, out.idx_rho_inv,
+                  st.idx_rho.data());
+  st.idx_u.resize((size_t)nr * (n_u + 1));
+  st.idx_u_x0.resize(nr);
+  st.idx_u_inv.resize(nr);
+  for (int i = 0; i < nr; ++i)
+    build_index_map(st.log_u.data() + (size_t)i * nT, nT, n_u, st.idx_u_x0[i], st.idx_u_inv[i],
+                    st.idx_u.data() + (size_t)i * (n_u + 1));
+  out.idx_n_rho = n_rho;
+  out.idx_n_u = n_u;
+  out.idx_rho = st.idx_rho.data();
+  out.idx_u_x0 = st.idx_u_x0.data();
+  out.idx_u_inv = st.idx_u_inv.data();
+  out.idx_u = st.idx_u.data();
+}
 
 /* Counts of the repairs a build applied, for the verbose report. */
 struct RepairLog {
@@ -288,6 +341,7 @@ std::unique_ptr<MaterialStorage> build_sesame(const BuildContext &ctx, SESAME_pa
   out.log_u_hi = std::min(*umm.second + 10.f, SESAME_LOG_MAX);
   out.log_rho_lo = st->log_rho.front();
   out.log_rho_hi = st->log_rho.back();
+  build_sesame_index(*st, out);
   report(ctx, path, defects, log, t_read, seconds_since(t0));
   return st;
 }

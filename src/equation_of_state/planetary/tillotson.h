@@ -103,26 +103,33 @@ static inline double til_P_d(const struct Til_params *m, double rho, double u,
     /* dw/drho = -2 (w - 1) / rho, dw/du = (w - 1) / u = 1 / (u_0 eta^2). */
     const double bru = b * rho * u;
 
-    /* Condensed or cold: P_c0 and the taper factor f. */
-    const double Pc0 = (a + b * wi) * rho * u + A * mu + B * mu * mu;
-    const double Pc0_r = (a + b * wi) * u + 2. * b * u * wm1 * wi2 + (A + 2. * B * mu) / rho_0;
-    const double Pc0_u = (a + b * wi) * rho - b * rho * wm1 * wi2;
-    if (eta < eta_zero) {
-      Pc = Pc_r = Pc_u = 0.;
-    } else if (eta < eta_min) {
-      const double D = eta_min - eta_zero;
-      const double f = (eta - eta_zero) / D;
-      Pc = Pc0 * f;
-      Pc_r = Pc0_r * f + Pc0 / (D * rho_0);
-      Pc_u = Pc0_u * f;
-    } else {
-      Pc = Pc0;
-      Pc_r = Pc0_r;
-      Pc_u = Pc0_u;
+    const int cold = 1. < eta || u < u_iv;
+    const int hot = !cold && eta < 1. && u_cv < u;
+    Pc = Pc_r = Pc_u = Pe = Pe_r = Pe_u = 0.;
+    /* Only the branches that are used are evaluated (same expressions). */
+    if (!hot) {
+      /* Condensed or cold: P_c0 and the taper factor f. */
+      const double Pc0 = (a + b * wi) * rho * u + A * mu + B * mu * mu;
+      const double Pc0_r =
+          (a + b * wi) * u + 2. * b * u * wm1 * wi2 + (A + 2. * B * mu) / rho_0;
+      const double Pc0_u = (a + b * wi) * rho - b * rho * wm1 * wi2;
+      if (eta < eta_zero) {
+        Pc = Pc_r = Pc_u = 0.;
+      } else if (eta < eta_min) {
+        const double D = eta_min - eta_zero;
+        const double f = (eta - eta_zero) / D;
+        Pc = Pc0 * f;
+        Pc_r = Pc0_r * f + Pc0 / (D * rho_0);
+        Pc_u = Pc0_u * f;
+      } else {
+        Pc = Pc0;
+        Pc_r = Pc0_r;
+        Pc_u = Pc0_u;
+      }
     }
 
-    /* Expanded and hot: P_e = a rho u + G E_a, G = b rho u / w + A mu E_b. */
-    {
+    if (!cold) {
+      /* Expanded and hot: P_e = a rho u + G E_a, G = b rho u / w + A mu E_b. */
       const double Eb = exp(-beta * nu);
       const double Ea = exp(-alpha * nu * nu);
       /* d nu / drho = -1 / (rho eta). */
@@ -136,11 +143,11 @@ static inline double til_P_d(const struct Til_params *m, double rho, double u,
       Pe_u = a * rho + G_u * Ea;
     }
 
-    if (1. < eta || u < u_iv) {
+    if (cold) {
       P = Pc;
       P_r = Pc_r;
       P_u = Pc_u;
-    } else if (eta < 1. && u_cv < u) {
+    } else if (hot) {
       P = Pe;
       P_r = Pe_r;
       P_u = Pe_u;
@@ -563,19 +570,29 @@ EOS_INLINE float Til_pressure_from_internal_energy(float density, float u,
     const float w_inv = 1.f / w;
     float P_c, P_e, P;
 
-    P_c = (mat->a + mat->b * w_inv) * density * u + mat->A * mu + mat->B * mu * mu;
-    if (eta < mat->eta_zero) {
-      P_c = 0.f;
-    } else if (eta < mat->eta_min) {
-      P_c *= (eta - mat->eta_zero) / (mat->eta_min - mat->eta_zero);
+    /* Only the branch that is used is evaluated (the two expf of P_e are
+     * most of the cost); every value is computed exactly as before. */
+    const int cold = (1.f < eta) || (u < mat->u_iv);
+    const int hot = !cold && (eta < 1.f) && (mat->u_cv < u);
+    P_c = 0.f;
+    P_e = 0.f;
+    if (!hot) {
+      P_c = (mat->a + mat->b * w_inv) * density * u + mat->A * mu + mat->B * mu * mu;
+      if (eta < mat->eta_zero) {
+        P_c = 0.f;
+      } else if (eta < mat->eta_min) {
+        P_c *= (eta - mat->eta_zero) / (mat->eta_min - mat->eta_zero);
+      }
     }
-    P_e = mat->a * density * u +
-          (mat->b * density * u * w_inv + mat->A * mu * expf(-mat->beta * nu)) *
-              expf(-mat->alpha * nu * nu);
+    if (!cold) {
+      P_e = mat->a * density * u +
+            (mat->b * density * u * w_inv + mat->A * mu * expf(-mat->beta * nu)) *
+                expf(-mat->alpha * nu * nu);
+    }
 
-    if ((1.f < eta) || (u < mat->u_iv)) {
+    if (cold) {
       P = P_c;
-    } else if ((eta < 1.f) && (mat->u_cv < u)) {
+    } else if (hot) {
       P = P_e;
     } else {
       P = ((u - mat->u_iv) * P_e + (mat->u_cv - u) * P_c) / (mat->u_cv - mat->u_iv);

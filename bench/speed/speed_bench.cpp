@@ -1,0 +1,376 @@
+/* eoskit speed benchmark (bench/speed): ns per call of the planetary kernels,
+ * the O(1) SESAME lookups against the direct method (SWIFT's binary
+ * searches, sesame.h *_direct) measured side by side in the same run, the
+ * batch API against the scalar loop, and initialisation times.
+ *
+ *   eoskit_speed_bench [--tables DIR] [--repeats N] [--n N]
+ *
+ * Timing: per-thread CPU time (CLOCK_THREAD_CPUTIME_ID, so time the thread
+ * spends preempted by other processes on a shared machine is not counted);
+ * each figure is the median of --repeats runs, and the runs of the two
+ * sides of a ratio are interleaved (A B A B ...) so that both see the same
+ * machine state.  Inputs are random states in random order, within the
+ * tables and 5 % beyond them (the worst case for the branch predictor).
+ * Every fast path is also checked against its reference (bit-for-bit) and
+ * the number of differing results is printed. */
+#include <sys/resource.h>
+#include <time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "equation_of_state.h"
+#include "equation_of_state/planetary/batch.h"
+
+namespace {
+
+double cpu_ns() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e9 + t.tv_nsec;
+}
+double wall_ms() {
+  timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+volatile float g_sink;
+
+struct Inputs {
+  std::vector<float> rho, u;
+  std::vector<int> mat;
+};
+
+/* ns per element of f over the inputs, interleaved with g; returns both. */
+std::pair<double, double> time_pair(const std::function<float(size_t)> &fa,
+                                    const std::function<float(size_t)> &fb, size_t n,
+                                    int repeats) {
+  std::vector<double> ta, tb;
+  for (int r = 0; r < repeats; ++r) {
+    for (int side = 0; side < 2; ++side) {
+      const auto &f = side ? fb : fa;
+      const double t0 = cpu_ns();
+      const float s = f(n);
+      const double t1 = cpu_ns();
+      g_sink = s;
+      (side ? tb : ta).push_back((t1 - t0) / n);
+    }
+  }
+  return {median(ta), median(tb)};
+}
+
+/* A loop of scalar calls, summed so that nothing is optimised away. */
+template <class F>
+std::function<float(size_t)> scalar_loop(const Inputs &in, F f) {
+  return [&in, f](size_t n) {
+    float s = 0;
+    for (size_t k = 0; k < n; ++k) s += f(in.rho[k], in.u[k]);
+    return s;
+  };
+}
+
+/* Random (rho, u) of a SESAME-style table: cells uniform in index space, 5 %
+ * of the points 0.5 e-folds beyond the rows' and the density range. */
+Inputs sesame_inputs(const SESAME_params &m, size_t n, unsigned seed) {
+  std::mt19937 g(seed);
+  std::uniform_real_distribution<float> U(0, 1);
+  Inputs in;
+  for (size_t k = 0; k < n; ++k) {
+    const int i = g() % (m.num_rho - 1), j = g() % (m.num_T - 1);
+    float lr = m.log_rho[i] + U(g) * (m.log_rho[i + 1] - m.log_rho[i]);
+    const float *row = m.log_u + (size_t)i * m.num_T;
+    float lu = row[j] + U(g) * (row[j + 1] - row[j]);
+    if (U(g) < 0.05f) lu += U(g) - 0.5f;
+    if (U(g) < 0.05f) lr += U(g) - 0.5f;
+    in.rho.push_back(std::exp(lr));
+    in.u.push_back(std::exp(lu));
+  }
+  return in;
+}
+
+Inputs hm80_inputs(const HM80_params &m, size_t n, unsigned seed) {
+  std::mt19937 g(seed);
+  std::uniform_real_distribution<float> U(0, 1);
+  Inputs in;
+  for (size_t k = 0; k < n; ++k) {
+    in.rho.push_back(std::exp(m.log_rho_min + U(g) * (m.num_rho - 1) * m.log_rho_step));
+    in.u.push_back(std::exp(m.log_u_min + U(g) * (m.num_u - 1) * m.log_u_step));
+  }
+  return in;
+}
+
+/* Tillotson: 0.5 - 5 rho_0 (log), u from 0.01 u_iv to 3 u_cv (log): cold,
+ * hybrid and hot states mixed. */
+Inputs til_inputs(const Til_params &m, size_t n, unsigned seed) {
+  std::mt19937 g(seed);
+  std::uniform_real_distribution<float> U(0, 1);
+  Inputs in;
+  for (size_t k = 0; k < n; ++k) {
+    in.rho.push_back(m.rho_0 * std::exp(std::log(0.5f) + U(g) * std::log(10.f)));
+    in.u.push_back(0.01f * m.u_iv * std::exp(U(g) * std::log(300.f * m.u_cv / m.u_iv)));
+  }
+  return in;
+}
+
+long count_diff(const Inputs &in, const std::function<float(float, float)> &a,
+                const std::function<float(float, float)> &b) {
+  long d = 0;
+  for (size_t k = 0; k < in.rho.size(); ++k) {
+    const float x = a(in.rho[k], in.u[k]), y = b(in.rho[k], in.u[k]);
+    if (std::memcmp(&x, &y, sizeof x) != 0) ++d;
+  }
+  return d;
+}
+
+long peak_rss_kb() {
+  rusage r;
+  getrusage(RUSAGE_SELF, &r);
+  return r.ru_maxrss;
+}
+
+/* Bytes of a material's prepared arrays (what the kernels read). */
+double prepared_bytes(const eos_material &m) {
+  if (m.family == eos_family_SESAME) {
+    const SESAME_params &t = m.p.SESAME;
+    const double N = (double)t.num_rho * t.num_T;
+    double b = 4. * (t.num_rho + t.num_T + 6 * N); /* log_u P log_P c s log_c */
+    b += 2. * (t.idx_n_rho + 1) + (2. * (t.idx_n_u + 1) + 8.) * t.num_rho; /* maps */
+    return b;
+  }
+  if (m.family == eos_family_HM80) {
+    const HM80_params &t = m.p.HM80;
+    return 4. * (2. * t.num_rho * t.num_u + (double)t.num_s * (t.num_rho + 1));
+  }
+  if (m.family == eos_family_Til) {
+    const Til_params &t = m.p.Til;
+    return 16. * t.cold_n + 32. * t.isen_nx * t.isen_ny;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  std::string tables = "../shared/eos_tables";
+  int repeats = 9;
+  size_t n = 1 << 15;
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    if (a == "--tables" && k + 1 < argc)
+      tables = argv[++k];
+    else if (a == "--repeats" && k + 1 < argc)
+      repeats = std::max(1, std::atoi(argv[++k]));
+    else if (a == "--n" && k + 1 < argc)
+      n = (size_t)std::max(1024, std::atoi(argv[++k]));
+    else {
+      std::fprintf(stderr, "usage: %s [--tables DIR] [--repeats N] [--n N]\n", argv[0]);
+      return a == "--help" ? 0 : 2;
+    }
+  }
+  const std::vector<int> til_ids = {100, 101, 102, 103, 104};
+  const std::vector<int> table_ids = {200, 201, 202, 300, 301, 302, 303, 305, 306, 307};
+  std::vector<int> all = {0};
+  all.insert(all.end(), til_ids.begin(), til_ids.end());
+  all.insert(all.end(), table_ids.begin(), table_ids.end());
+
+  /* ---- initialisation ---- */
+  const long rss0 = peak_rss_kb();
+  auto init = [&](const std::vector<int> &ids) {
+    eos_init_options o{};
+    o.table_directory = tables.c_str();
+    o.material_ids = ids.data();
+    o.num_material_ids = ids.size();
+    const double t0 = wall_ms();
+    if (eos_init_with_options(&o) != EOS_SUCCESS) {
+      std::fprintf(stderr, "eos_init failed: %s\n", eos_last_error_message());
+      std::exit(1);
+    }
+    return wall_ms() - t0;
+  };
+  std::printf("eoskit speed benchmark: %zu random states per run, median of %d runs, "
+              "per-thread CPU time\n\n",
+              n, repeats);
+  std::printf("== initialisation (wall clock, from text, page cache warm) ==\n");
+  {
+    std::vector<double> t_til, t_tab, t_all;
+    for (int r = 0; r < 3; ++r) {
+      t_til.push_back(init(til_ids));
+      eos_clean();
+      t_tab.push_back(init(table_ids));
+      eos_clean();
+    }
+    std::printf("  5 Tillotson materials          %8.1f ms\n", median(t_til));
+    std::printf("  10 mirrored tables (3 HM80, 7 SESAME-style) %8.1f ms\n", median(t_tab));
+    std::printf("  all 16 (ideal gas, 5 Til, 10 tables)        %8.1f ms\n", median(t_til) + median(t_tab));
+  }
+  init(all);
+  double bytes = 0, bytes_tables = 0;
+  for (int s = 1; s <= eos.num_loaded; ++s) {
+    const double b = prepared_bytes(eos.material[s]);
+    bytes += b;
+    if (eos.material[s].family != eos_family_Til) bytes_tables += b;
+  }
+  std::printf("  prepared arrays: %.1f MB in all (tables incl. index maps %.1f MB, Tillotson %.1f MB)\n",
+              bytes / 1e6, bytes_tables / 1e6, (bytes - bytes_tables) / 1e6);
+  std::printf("  peak RSS after init: %.1f MB (%.1f MB before)\n\n", peak_rss_kb() / 1e3,
+              rss0 / 1e3);
+
+  /* ---- SESAME-style: O(1) maps vs direct ---- */
+  std::printf("== SESAME-style P(rho,u), c_s(rho,u): O(1) index maps vs direct (SWIFT) ==\n");
+  std::printf("  %-5s %-9s | %9s %9s %6s | %9s %9s %6s | %s\n", "ID", "size", "P direct",
+              "P O(1)", "ratio", "c direct", "c O(1)", "ratio", "differing results");
+  for (int id : {300, 301, 302, 303, 305, 306, 307}) {
+    const SESAME_params *m = &eos_planetary_material(id)->p.SESAME;
+    const Inputs in = sesame_inputs(*m, n, id);
+    auto Pd = [m](float r, float u) { return SESAME_pressure_from_internal_energy_direct(r, u, m); };
+    auto Pf = [m](float r, float u) { return SESAME_pressure_from_internal_energy(r, u, m); };
+    auto cd = [m](float r, float u) { return SESAME_soundspeed_from_internal_energy_direct(r, u, m); };
+    auto cf = [m](float r, float u) { return SESAME_soundspeed_from_internal_energy(r, u, m); };
+    const auto P = time_pair(scalar_loop(in, Pd), scalar_loop(in, Pf), n, repeats);
+    const auto c = time_pair(scalar_loop(in, cd), scalar_loop(in, cf), n, repeats);
+    const long diff = count_diff(in, Pd, Pf) + count_diff(in, cd, cf);
+    char size[32];
+    std::snprintf(size, sizeof size, "%dx%d", m->num_rho, m->num_T);
+    std::printf("  %-5d %-9s | %6.1f ns %6.1f ns %5.1fx | %6.1f ns %6.1f ns %5.1fx | %ld of %zu\n", id,
+                size, P.first, P.second, P.first / P.second, c.first, c.second,
+                c.first / c.second, diff, 2 * n);
+  }
+
+  /* ---- scalar figures of the other families ---- */
+  std::printf("\n== scalar kernels, ns per call (public gas_* function, dispatch included) ==\n");
+  auto pub = [&](int id, const Inputs &in, const char *what, auto fn) {
+    auto f = [&in, id, fn](size_t nn) {
+      float s = 0;
+      for (size_t k = 0; k < nn; ++k)
+        s += fn(in.rho[k], in.u[k], (enum eos_planetary_material_id)id);
+      return s;
+    };
+    std::vector<double> t;
+    for (int r = 0; r < repeats; ++r) {
+      const double t0 = cpu_ns();
+      g_sink = f(n);
+      t.push_back((cpu_ns() - t0) / n);
+    }
+    std::printf("  %-5d %-24s %7.1f ns\n", id, what, median(t));
+  };
+  for (int id : til_ids) {
+    const Inputs in = til_inputs(eos_planetary_material(id)->p.Til, n, id);
+    pub(id, in, "Til P(rho,u)", gas_pressure_from_internal_energy);
+    pub(id, in, "Til c_s(rho,u)", gas_soundspeed_from_internal_energy);
+    pub(id, in, "Til T(rho,u)", gas_temperature_from_internal_energy);
+  }
+  for (int id : {200, 201, 202}) {
+    const Inputs in = hm80_inputs(eos_planetary_material(id)->p.HM80, n, id);
+    pub(id, in, "HM80 P(rho,u)", gas_pressure_from_internal_energy);
+    pub(id, in, "HM80 c_s(rho,u)", gas_soundspeed_from_internal_energy);
+  }
+  {
+    Inputs in;
+    std::mt19937 g(7);
+    std::uniform_real_distribution<float> U(0.5f, 2.f);
+    for (size_t k = 0; k < n; ++k) {
+      in.rho.push_back(U(g));
+      in.u.push_back(U(g) * 1e5f);
+    }
+    pub(0, in, "ideal gas P(rho,u)", gas_pressure_from_internal_energy);
+    pub(0, in, "ideal gas c_s(rho,u)", gas_soundspeed_from_internal_energy);
+  }
+
+  /* ---- batch API ---- */
+  std::printf("\n== batch API vs a loop of scalar gas_* calls, ns per particle ==\n");
+  std::printf("  %-34s | %9s %9s %6s | %s\n", "case", "scalar", "batch", "ratio",
+              "differing results");
+  std::vector<float> out(n);
+  auto batch_case = [&](const char *name, const Inputs &in, auto scalar, auto batch) {
+    auto fs = [&](size_t nn) {
+      float s = 0;
+      for (size_t k = 0; k < nn; ++k)
+        s += scalar(in.rho[k], in.u[k], (enum eos_planetary_material_id)in.mat[k]);
+      return s;
+    };
+    auto fb = [&](size_t nn) {
+      batch(nn, in.rho.data(), in.u.data(), in.mat.data(), out.data());
+      return out[nn / 2];
+    };
+    const auto t = time_pair(fs, fb, n, repeats);
+    batch(n, in.rho.data(), in.u.data(), in.mat.data(), out.data());
+    long d = 0;
+    for (size_t k = 0; k < n; ++k) {
+      const float x = scalar(in.rho[k], in.u[k], (enum eos_planetary_material_id)in.mat[k]);
+      if (std::memcmp(&x, &out[k], sizeof x) != 0) ++d;
+    }
+    std::printf("  %-34s | %6.1f ns %6.1f ns %5.1fx | %ld of %zu\n", name, t.first, t.second,
+                t.first / t.second, d, n);
+  };
+  {
+    Inputs til = til_inputs(eos_planetary_material(101)->p.Til, n, 5);
+    til.mat.assign(n, 101);
+    batch_case("Til granite P, one material", til, gas_pressure_from_internal_energy,
+               eos_batch_pressure_from_internal_energy);
+    batch_case("Til granite c_s, one material", til, gas_soundspeed_from_internal_energy,
+               eos_batch_soundspeed_from_internal_energy);
+    Inputs idg;
+    std::mt19937 g(9);
+    std::uniform_real_distribution<float> U(0.5f, 2.f);
+    for (size_t k = 0; k < n; ++k) {
+      idg.rho.push_back(U(g));
+      idg.u.push_back(U(g) * 1e5f);
+    }
+    idg.mat.assign(n, 0);
+    batch_case("ideal gas P, one material", idg, gas_pressure_from_internal_energy,
+               eos_batch_pressure_from_internal_energy);
+    batch_case("ideal gas c_s, one material", idg, gas_soundspeed_from_internal_energy,
+               eos_batch_soundspeed_from_internal_energy);
+  }
+  {
+    /* 11 materials in random order: ideal gas, 5 Tillotson, HM80 ice, 4 SESAME. */
+    const std::vector<int> mix = {0, 100, 101, 102, 103, 104, 201, 300, 301, 303, 307};
+    std::vector<Inputs> per;
+    for (int id : mix) {
+      const eos_material *m = eos_planetary_material(id);
+      if (m->family == eos_family_Til)
+        per.push_back(til_inputs(m->p.Til, n, id));
+      else if (m->family == eos_family_HM80)
+        per.push_back(hm80_inputs(m->p.HM80, n, id));
+      else if (m->family == eos_family_SESAME)
+        per.push_back(sesame_inputs(m->p.SESAME, n, id));
+      else {
+        Inputs in;
+        for (size_t k = 0; k < n; ++k) {
+          in.rho.push_back(1.f + (k % 7));
+          in.u.push_back(1e5f * (1 + k % 5));
+        }
+        per.push_back(in);
+      }
+    }
+    Inputs in;
+    std::mt19937 g(11);
+    for (size_t k = 0; k < n; ++k) {
+      const int w = g() % mix.size();
+      in.rho.push_back(per[w].rho[k]);
+      in.u.push_back(per[w].u[k]);
+      in.mat.push_back(mix[w]);
+    }
+    batch_case("mixed 11 materials P, random order", in, gas_pressure_from_internal_energy,
+               eos_batch_pressure_from_internal_energy);
+    batch_case("mixed 11 materials c_s, random order", in, gas_soundspeed_from_internal_energy,
+               eos_batch_soundspeed_from_internal_energy);
+    batch_case("mixed 11 materials T, random order", in, gas_temperature_from_internal_energy,
+               eos_batch_temperature_from_internal_energy);
+  }
+  eos_clean();
+  return 0;
+}

@@ -1,0 +1,306 @@
+/* Correctness of the speed paths (planetary build):
+ *  - the O(1) SESAME index maps give exactly the cell of the direct method
+ *    (SWIFT's three binary searches), so P and c_s are bit-for-bit those of
+ *    the direct reference (SESAME_*_direct), on synthetic tables built to be
+ *    hard for the maps (crowded knots, duplicate knots, huge outlier gaps,
+ *    points exactly on knots, NaN, 0, denormals, +-inf) and on every
+ *    mirrored table (skipped only when the mirror is absent);
+ *  - the batch API (batch.h) equals the scalar functions bit-for-bit, for
+ *    one material and for mixed, unsorted MaterialIDs, including unloaded
+ *    and out-of-range IDs (NaN, as the scalar functions), every chunk
+ *    boundary and n = 0. */
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "eos.h"
+#include "equation_of_state.h"
+#include "equation_of_state/planetary/batch.h"
+
+namespace {
+
+std::string mirror_dir() {
+  const char *e = std::getenv("EOSKIT_TABLE_MIRROR");
+  if (e && *e) return e;
+#ifdef EOSKIT_SOURCE_DIR
+  return std::string(EOSKIT_SOURCE_DIR) + "/../shared/eos_tables";
+#else
+  return "../shared/eos_tables";
+#endif
+}
+
+bool have_mirror() {
+  struct stat st;
+  return stat((mirror_dir() + "/SESAME_iron_2140.txt").c_str(), &st) == 0;
+}
+
+class TempDir {
+ public:
+  TempDir() {
+    char tmpl[] = "/tmp/eoskit-speed-XXXXXX";
+    if (!mkdtemp(tmpl)) std::abort();
+    path_ = tmpl;
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  std::string file(const std::string &n) const { return path_ + "/" + n; }
+
+ private:
+  std::string path_;
+};
+
+bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+/* A SESAME-style table that is hard for the maps: densities crowded in one
+ * decade, the placeholder rho[0] = T[0] = 0 (SWIFT's 1e-5 rule), rows whose
+ * u is flat at low T (u = u_cold + c_v T with u_cold >> c_v T: crowded log u
+ * knots), exact duplicates (u falling with T, forced monotone), u <= 0 and
+ * P <= 0 entries (SWIFT's tiny floors, a far outlier at the row start),
+ * and c <= 0 markers (the c_tiny path). */
+std::string hard_sesame_text() {
+  std::vector<double> rho = {0}, T = {0};
+  for (int i = 0; i < 30; ++i) rho.push_back(std::pow(10., -2 + 2. * i / 29));
+  for (int i = 1; i < 25; ++i) rho.push_back(1.0 + 0.01 * i); /* crowded */
+  for (int i = 1; i < 20; ++i) rho.push_back(1.3 * std::pow(10., 4. * i / 19));
+  for (int j = 0; j < 60; ++j) T.push_back(std::pow(10., 0.5 + 5. * j / 59));
+  std::ostringstream o;
+  o.precision(9);
+  o << std::scientific;
+  for (int k = 0; k < 12; ++k) o << "# hard synthetic table, line " << k << "\n";
+  o << 20240101 << "\n" << rho.size() << " " << T.size() << "\n";
+  for (double r : rho) o << r << " ";
+  o << "\n";
+  for (double t : T) o << t << " ";
+  o << "\n";
+  for (size_t j = 0; j < T.size(); ++j)
+    for (size_t i = 0; i < rho.size(); ++i) {
+      const double r = rho[i], t = T[j];
+      const double u_cold = 1e6 * r * r;
+      double u = u_cold + 1e3 * t, P = 0.4 * r * u - 2e5 * (r < 0.05), c = std::sqrt(u), s = std::log(t + 1);
+      if (j % 7 == 3) u *= 0.999;   /* falls with T: forced monotone, duplicates */
+      if (j == 1 && i % 5 == 0) u = -1;  /* u <= 0: SWIFT's u_tiny */
+      if (j % 11 == 5 && i % 3 == 0) c = 0;  /* c <= 0 marker */
+      if (i == 0 || j == 0) u = P = c = s = 0;
+      o << u << " " << P << " " << c << " " << s << "\n";
+    }
+  return o.str();
+}
+
+int init_with(const std::vector<int> &ids, const std::string &dir, const std::string &yaml) {
+  std::string path = dir + "/params.yml";
+  std::ofstream(path) << yaml;
+  eos_init_options o{};
+  o.parameter_file = path.c_str();
+  o.table_directory = dir.c_str();
+  o.material_ids = ids.data();
+  o.num_material_ids = ids.size();
+  return eos_init_with_options(&o);
+}
+
+/* Every interesting log value of one axis: the knots, their float
+ * neighbours, cell midpoints, points beyond both ends. */
+std::vector<float> probe_points(const float *a, int n) {
+  std::vector<float> v;
+  for (int k = 0; k < n; ++k) {
+    v.push_back(a[k]);
+    v.push_back(std::nextafter(a[k], -FLT_MAX));
+    v.push_back(std::nextafter(a[k], FLT_MAX));
+    if (k + 1 < n) {
+      v.push_back(0.5f * (a[k] + a[k + 1]));
+      v.push_back(a[k] + 0.01f * (a[k + 1] - a[k]));
+    }
+  }
+  v.push_back(a[0] - 3.f);
+  v.push_back(a[n - 1] + 3.f);
+  return v;
+}
+
+void expect_same_cell(const SESAME_params &m, float lr, float lu) {
+  struct sesame_cell a, b;
+  sesame_locate(&m, lr, lu, &a);
+  sesame_locate_direct(&m, lr, lu, &b);
+  ASSERT_EQ(a.i_rho, b.i_rho) << lr << " " << lu;
+  ASSERT_EQ(a.j1, b.j1) << lr << " " << lu;
+  ASSERT_EQ(a.j2, b.j2) << lr << " " << lu;
+  ASSERT_EQ(a.o1, b.o1);
+  ASSERT_EQ(a.o2, b.o2);
+  ASSERT_TRUE(same_bits(a.w, b.w) && same_bits(a.f1, b.f1) && same_bits(a.f2, b.f2));
+}
+
+/* The maps against the direct method on one loaded SESAME-style material. */
+void check_sesame_material(int id, long *n_checked) {
+  const eos_material *mat = eos_planetary_material(id);
+  ASSERT_EQ(mat->family, eos_family_SESAME) << id;
+  const SESAME_params &m = mat->p.SESAME;
+  ASSERT_NE(m.idx_rho, nullptr) << id << ": no index maps were built";
+  ASSERT_NE(m.log_c, nullptr);
+  /* sesame_find_map == sesame_find on every probe of every axis. */
+  const std::vector<float> pr = probe_points(m.log_rho, m.num_rho);
+  for (float x : pr)
+    ASSERT_EQ(sesame_find_map(x, m.log_rho, m.num_rho, m.idx_rho, m.idx_n_rho, m.idx_rho_x0,
+                              m.idx_rho_inv),
+              sesame_find(x, m.log_rho, m.num_rho))
+        << id << " log rho " << x;
+  const float specials[] = {NAN, INFINITY, -INFINITY, FLT_MAX, -FLT_MAX, 0.f};
+  for (int i = 0; i < m.num_rho; ++i) {
+    const float *row = m.log_u + (size_t)i * m.num_T;
+    const unsigned short *map = m.idx_u + (size_t)i * (m.idx_n_u + 1);
+    std::vector<float> pu = probe_points(row, m.num_T);
+    pu.insert(pu.end(), std::begin(specials), std::end(specials));
+    for (float x : pu) {
+      ASSERT_EQ(sesame_find_map(x, row, m.num_T, map, m.idx_n_u, m.idx_u_x0[i], m.idx_u_inv[i]),
+                sesame_find(x, row, m.num_T))
+          << id << " row " << i << " log u " << x;
+      ++*n_checked;
+    }
+  }
+  /* Cells, P and c_s on random states (in the table and 1 e-fold beyond). */
+  std::mt19937 g(id);
+  std::uniform_real_distribution<float> U(0, 1);
+  for (int k = 0; k < 20000; ++k) {
+    const int i = g() % (m.num_rho - 1), j = g() % (m.num_T - 1);
+    const float *row = m.log_u + (size_t)i * m.num_T;
+    float lr = m.log_rho[i] + U(g) * (m.log_rho[i + 1] - m.log_rho[i]);
+    float lu = row[j] + U(g) * (row[j + 1] - row[j]);
+    if (k % 10 == 0) lr += 2.f * U(g) - 1.f;
+    if (k % 10 == 1) lu += 2.f * U(g) - 1.f;
+    if (k % 10 == 2) lu = row[j]; /* exactly on a knot */
+    expect_same_cell(m, lr, lu);
+    const float rho = std::exp(lr), u = std::exp(lu);
+    ASSERT_TRUE(same_bits(SESAME_pressure_from_internal_energy(rho, u, &m),
+                          SESAME_pressure_from_internal_energy_direct(rho, u, &m)))
+        << id << " rho=" << rho << " u=" << u;
+    ASSERT_TRUE(same_bits(SESAME_soundspeed_from_internal_energy(rho, u, &m),
+                          SESAME_soundspeed_from_internal_energy_direct(rho, u, &m)))
+        << id << " rho=" << rho << " u=" << u;
+    ++*n_checked;
+  }
+  /* Extreme inputs. */
+  const float xs[] = {0.f, -1.f, 1e-45f, FLT_MIN, 1e-20f, 1.f, 1e20f, FLT_MAX, INFINITY, NAN};
+  for (float a : xs)
+    for (float b : xs) {
+      ASSERT_TRUE(same_bits(SESAME_pressure_from_internal_energy(a, b, &m),
+                            SESAME_pressure_from_internal_energy_direct(a, b, &m)))
+          << a << " " << b;
+      ASSERT_TRUE(same_bits(SESAME_soundspeed_from_internal_energy(a, b, &m),
+                            SESAME_soundspeed_from_internal_energy_direct(a, b, &m)))
+          << a << " " << b;
+    }
+}
+
+class SpeedPaths : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    eos_set_error_handler(nullptr);
+    eos_clean();
+  }
+  void TearDown() override {
+    eos_clean();
+    eos_set_default_error_handler();
+  }
+};
+
+TEST_F(SpeedPaths, SesameIndexMapsEqualDirectOnAHardTable) {
+  TempDir d;
+  std::ofstream(d.file("hard.txt")) << hard_sesame_text();
+  ASSERT_EQ(init_with({900}, "/", "EoS:\n  planetary_custom_0_table_file: " + d.file("hard.txt") +
+                                      "\n"),
+            EOS_SUCCESS)
+      << eos_last_error_message();
+  long n = 0;
+  check_sesame_material(900, &n);
+  std::printf("[ maps   ] hard synthetic table: %ld lookups identical to the direct method\n", n);
+}
+
+TEST_F(SpeedPaths, SesameIndexMapsEqualDirectOnMirroredTables) {
+  if (!have_mirror()) GTEST_SKIP() << "no table mirror at " << mirror_dir();
+  const std::vector<int> ids = {300, 301, 302, 303, 305, 306, 307};
+  TempDir d;
+  ASSERT_EQ(init_with(ids, mirror_dir(), "EoS:\n  planetary_use_SESAME_iron: 1\n"), EOS_SUCCESS)
+      << eos_last_error_message();
+  for (int id : ids) {
+    long n = 0;
+    check_sesame_material(id, &n);
+    std::printf("[ maps   ] material %d: %ld lookups identical to the direct method\n", id, n);
+  }
+}
+
+/* The batch API against the scalar functions. */
+template <class Scalar, class Batch, class Block>
+void expect_batch_equals_scalar(const char *what, const std::vector<float> &rho,
+                                const std::vector<float> &u, const std::vector<int> &ids,
+                                Scalar scalar, Batch batch, Block block) {
+  const size_t n = rho.size();
+  std::vector<float> out(n, -7.f);
+  batch(n, rho.data(), u.data(), ids.data(), out.data());
+  for (size_t k = 0; k < n; ++k) {
+    const float want = scalar(rho[k], u[k], (enum eos_planetary_material_id)ids[k]);
+    ASSERT_TRUE(same_bits(out[k], want) || (std::isnan(out[k]) && std::isnan(want)))
+        << what << " particle " << k << " id " << ids[k] << ": " << out[k] << " vs " << want;
+  }
+  /* The per-block form, on runs of one material. */
+  for (int id : {0, 101, 104, 201, 300}) {
+    std::vector<float> o2(n);
+    block(n, rho.data(), u.data(), (enum eos_planetary_material_id)id, o2.data());
+    for (size_t k = 0; k < n; k += 7)
+      ASSERT_TRUE(same_bits(o2[k], scalar(rho[k], u[k], (enum eos_planetary_material_id)id)))
+          << what << " block " << id << " particle " << k;
+  }
+  /* n = 0 writes nothing. */
+  float sentinel = 3.f;
+  batch(0, rho.data(), u.data(), ids.data(), &sentinel);
+  ASSERT_EQ(sentinel, 3.f);
+}
+
+TEST_F(SpeedPaths, BatchEqualsScalar) {
+  std::vector<int> ids = {0, 100, 101, 102, 103, 104};
+  const bool mirror = have_mirror();
+  if (mirror) ids.insert(ids.end(), {201, 300, 303, 307});
+  ASSERT_EQ(init_with(ids, mirror ? mirror_dir() : "/", "EoS:\n  planetary_use_idg_def: 1\n"),
+            EOS_SUCCESS)
+      << eos_last_error_message();
+  std::vector<int> pool = ids;
+  pool.push_back(202);   /* known but not loaded: NaN */
+  pool.push_back(-5);    /* out of range: NaN */
+  pool.push_back(12345); /* out of range: NaN */
+  std::mt19937 g(3);
+  std::uniform_real_distribution<float> U(0, 1);
+  /* Sizes around the chunk boundaries; the first part sorted into runs of
+   * one material (the in-place path), the rest random (the grouping path). */
+  for (size_t n : {(size_t)1, (size_t)EOS_BATCH_CHUNK - 1, (size_t)EOS_BATCH_CHUNK,
+                   (size_t)EOS_BATCH_CHUNK + 1, (size_t)5 * EOS_BATCH_CHUNK + 77}) {
+    std::vector<float> rho(n), u(n);
+    std::vector<int> mat(n);
+    for (size_t k = 0; k < n; ++k) {
+      mat[k] = k < n / 3 ? ids[(k / EOS_BATCH_CHUNK) % ids.size()] : pool[g() % pool.size()];
+      rho[k] = std::exp(-3.f + 14.f * U(g));
+      u[k] = std::exp(8.f + 14.f * U(g));
+      if (k % 97 == 0) u[k] = 0.f;
+      if (k % 101 == 0) rho[k] = -1.f;
+    }
+    expect_batch_equals_scalar("P", rho, u, mat, gas_pressure_from_internal_energy,
+                               eos_batch_pressure_from_internal_energy,
+                               eos_batch_pressure_from_internal_energy_block);
+    expect_batch_equals_scalar("c_s", rho, u, mat, gas_soundspeed_from_internal_energy,
+                               eos_batch_soundspeed_from_internal_energy,
+                               eos_batch_soundspeed_from_internal_energy_block);
+    expect_batch_equals_scalar("T", rho, u, mat, gas_temperature_from_internal_energy,
+                               eos_batch_temperature_from_internal_energy,
+                               eos_batch_temperature_from_internal_energy_block);
+    expect_batch_equals_scalar("s", rho, u, mat, gas_entropy_from_internal_energy,
+                               eos_batch_entropy_from_internal_energy,
+                               eos_batch_entropy_from_internal_energy_block);
+  }
+}
+
+}  // namespace
