@@ -101,7 +101,8 @@ EOS_INLINE float gas_pressure_from_density_and_temperature(float density,
 EOS_INLINE float gas_density_from_pressure_and_temperature(float pressure,
                                                            float temperature) {
   (void)temperature;
-  return pressure * hydro_one_over_gamma_minus_one / eos.isothermal_internal_energy;
+  return ideal_gas_positive(ideal_gas_nonnegative(pressure) * hydro_one_over_gamma_minus_one /
+                            eos.isothermal_internal_energy);
 }
 
 /* s = c_v [ln(T(u_iso) / 1 K) - (gamma-1) ln(rho / 1 kg m^-3)]. */

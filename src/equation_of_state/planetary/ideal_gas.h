@@ -48,9 +48,10 @@ EOS_INLINE float idg_entropy_from_internal_energy(float density, float u,
 EOS_INLINE float idg_internal_energy_from_entropy(float density, float entropy,
                                                   const struct idg_params *p) {
   const struct ideal_gas_thermal_params *t = &p->thermal;
-  return t->internal_energy_per_temperature *
-         expf(entropy / t->internal_energy_per_temperature + t->log_temperature_ref +
-              hydro_gamma_minus_one * (logf(density) - t->log_density_ref));
+  return ideal_gas_finite(
+      t->internal_energy_per_temperature *
+      expf(entropy / t->internal_energy_per_temperature + t->log_temperature_ref +
+           hydro_gamma_minus_one * (logf(ideal_gas_positive(density)) - t->log_density_ref)));
 }
 
 /* P = (gamma-1) rho u(rho, s). */
@@ -108,7 +109,8 @@ EOS_INLINE float idg_density_from_pressure_and_internal_energy(
   (void)rho_ref;
   (void)rho_sph;
   (void)p;
-  return pressure * hydro_one_over_gamma_minus_one / u;
+  return ideal_gas_positive(ideal_gas_nonnegative(pressure) / ideal_gas_positive(u) *
+                            hydro_one_over_gamma_minus_one);
 }
 
 #endif /* EOSKIT_PLANETARY_IDEAL_GAS_H */

@@ -1,0 +1,4 @@
+EoS: &a
+  x: *a
+  y: !!binary aGVsbG8=
+  "z": ~

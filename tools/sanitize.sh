@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# eoskit: the test suite under AddressSanitizer + UndefinedBehaviorSanitizer.
+#
+# Configures a separate out-of-tree build (default build/sanitize/<eos>) with
+#   -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer
+#   -fno-sanitize-recover=undefined
+# and runs `make check` in it, so that any ASan report (out-of-bounds, use
+# after free, leak) or UBSan report (overflow, misaligned or null access,
+# invalid shift, float-cast overflow ...) fails the test that triggered it.
+# Ends with the Automake summary; exits non-zero if anything failed.
+# Options: --eos ideal-gas|isothermal-gas|planetary (default planetary),
+#          -j N (default: number of cores), --builddir DIR,
+#          --cc CC --cxx CXX (default gcc/g++; clang/clang++ also work).
+set -uo pipefail
+top=$(cd "$(dirname "$0")/.." && pwd)
+eos=planetary
+jobs=$(nproc 2>/dev/null || echo 2)
+builddir=""
+cc=gcc cxx=g++
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --eos) eos=$2; shift 2 ;;
+    -j) jobs=$2; shift 2 ;;
+    -j*) jobs=${1#-j}; shift ;;
+    --builddir) builddir=$2; shift 2 ;;
+    --cc) cc=$2; shift 2 ;;
+    --cxx) cxx=$2; shift 2 ;;
+    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    *) echo "sanitize.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+[ -n "$builddir" ] || builddir="$top/build/sanitize/$eos"
+
+if [ ! -x "$top/configure" ] || [ "$top/configure.ac" -nt "$top/configure" ]; then
+  (cd "$top" && autoreconf -fi) || exit 1
+fi
+san="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+mkdir -p "$builddir"
+cd "$builddir" || exit 1
+echo "=== sanitize: configure --with-equation-of-state=$eos in $builddir"
+"$top/configure" --with-equation-of-state="$eos" CC="$cc" CXX="$cxx" \
+  CFLAGS="-O1 -g $san" CXXFLAGS="-O1 -g $san" LDFLAGS="$san" >configure.log 2>&1 ||
+  { tail -n 30 configure.log; exit 1; }
+make -j"$jobs" >build.log 2>&1 || { tail -n 40 build.log; exit 1; }
+# Leak checking is on; halt_on_error makes the first report fail the test.
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
+export EOSKIT_TABLE_MIRROR="${EOSKIT_TABLE_MIRROR:-$top/../shared/eos_tables}"
+make -j"$jobs" check >check.log 2>&1
+rc=$?
+grep -E '^(PASS|FAIL|SKIP|ERROR|XFAIL|XPASS):' check.log
+grep -E '^# (TOTAL|PASS|SKIP|XFAIL|FAIL|XPASS|ERROR):' tests/test-suite.log 2>/dev/null
+if [ $rc -ne 0 ]; then
+  echo "=== sanitizer or test reports (first 60 lines):"
+  grep -h -B2 -A25 -E 'ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:' tests/*.log 2>/dev/null |
+    head -n 60
+fi
+exit $rc
