@@ -1,1 +1,39 @@
-EXTRA_DIST = EoSTables/get_eos_tables.sh EoSTables/README.md
+EXTRA_DIST = EoSTables/get_eos_tables.sh EoSTables/README.md .gitignore \
+  README.md \
+  tools/swift_ic.py \
+  tools/riemann.py \
+  tools/sod.py \
+  tools/sod_check.py \
+  tools/eoskit_eval.py \
+  tools/hugoniot.py \
+  tools/common.sh \
+  SodShock_1D/README.md \
+  SodShock_1D/sodShock.yml \
+  SodShock_1D/makeIC.py \
+  SodShock_1D/check.py \
+  SodShock_1D/plotSolution.py \
+  SodShock_1D/run.sh \
+  SodShock_3D/README.md \
+  SodShock_3D/sodShock.yml \
+  SodShock_3D/makeIC.py \
+  SodShock_3D/check.py \
+  SodShock_3D/plotSolution.py \
+  SodShock_3D/run.sh \
+  SodShock_3D/bench.sh \
+  PlanarImpact/README.md \
+  PlanarImpact/makeIC.py \
+  PlanarImpact/check.py \
+  PlanarImpact/run.sh \
+  PlanarImpact/planarImpact_granite.yml \
+  PlanarImpact/planarImpact_iron.yml \
+  SquareTest/README.md \
+  SquareTest/makeIC.py \
+  SquareTest/check.py \
+  SquareTest/run.sh \
+  SquareTest/square_ideal.yml \
+  SquareTest/square_planetary.yml \
+  LayeredShockTube/README.md \
+  LayeredShockTube/makeIC.py \
+  LayeredShockTube/check.py \
+  LayeredShockTube/run.sh \
+  LayeredShockTube/layered.yml

@@ -1,0 +1,112 @@
+#!/usr/bin/env bash
+# make check: small versions of the example scenes in examples/ (seconds each).
+# Prints one PASS:/FAIL:/SKIP: line per scene with its figures; exits 0 if
+# all that apply passed, 1 on a failure, 77 if no scene applies to this build.
+# Uses $top_builddir/src/eoskit, $EOSKIT_EOS, $EOSKIT_GAMMA,
+# $EOSKIT_HYDRO_DIMENSION (else read from src/eoskit_config.h),
+# $EOSKIT_TABLE_MIRROR (SESAME tables), /usr/bin/python3 with numpy + h5py.
+set -u
+top_builddir=${top_builddir:-..}
+top_srcdir=${top_srcdir:-$(cd "$(dirname "$0")/.." && pwd)}
+ex="$top_srcdir/examples"
+EOSKIT="$top_builddir/src/eoskit"
+PY=${PYTHON:-/usr/bin/python3}
+export EOSKIT
+eos=${EOSKIT_EOS:-}
+gamma=${EOSKIT_GAMMA:-}
+dim=${EOSKIT_HYDRO_DIMENSION:-}
+[ -z "$dim" ] && dim=$(sed -n 's/^#define EOSKIT_HYDRO_DIMENSION \([0-9]\).*/\1/p' \
+  "$top_builddir/src/eoskit_config.h" 2>/dev/null)
+[ -z "$eos" ] && eos=$(sed -n 's/^#define EOSKIT_EOS_NAME "\(.*\)"/\1/p' "$top_builddir/src/eoskit_config.h")
+[ -z "$gamma" ] && gamma=$(sed -n 's/^#define EOSKIT_GAMMA_NAME "\(.*\)"/\1/p' "$top_builddir/src/eoskit_config.h")
+tables=${EOSKIT_TABLE_MIRROR:-}
+if [ ! -x "$EOSKIT" ]; then echo "FAIL: no $EOSKIT"; exit 1; fi
+if ! "$PY" -c 'import numpy, h5py' 2>/dev/null; then
+  echo "SKIP: all examples ($PY lacks numpy/h5py: apt-get install python3-numpy python3-h5py)"
+  exit 77
+fi
+work=$(mktemp -d "${TMPDIR:-/tmp}/eoskit_examples.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+pass=0 fail=0 skip=0
+result() { # result NAME STATUS LOGFILE
+  local figs; figs=$(grep -v '^eoskit' "$3" | grep -E "L1|convergence|plateau|SquareTest|LayeredShockTube|FAILED" | tr '\n' ' ')
+  case $2 in
+    0) echo "PASS: $1: $figs"; pass=$((pass + 1)) ;;
+    77) echo "SKIP: $1: $(cat "$3")"; skip=$((skip + 1)) ;;
+    *) echo "FAIL: $1: $figs"; sed 's/^/    /' "$3" | tail -n 20; fail=$((fail + 1)) ;;
+  esac
+}
+sod_ok() { # Sod needs gamma 5/3 with ideal-gas or planetary (material 0)
+  [ "$gamma" = 5/3 ] && { [ "$eos" = ideal-gas ] || [ "$eos" = planetary ]; }
+}
+run_scene() { # run_scene NAME FUNCTION
+  local d="$work/$1" st
+  mkdir -p "$d"
+  (cd "$d" && "$2") >"$d/log" 2>&1; st=$?
+  result "$1" $st "$d/log"
+}
+
+sod1d() {
+  sod_ok && [ "$dim" = 1 ] || { echo "needs a 1D build, ideal-gas or planetary, gamma 5/3 (this: $eos $gamma ${dim}D)"; return 77; }
+  "$PY" "$ex/SodShock_1D/check.py" --params "$ex/SodShock_1D/sodShock.yml" --eoskit "$EOSKIT" \
+    --ladder 200,400 --max-l1 0.01 --min-slope 0.5
+}
+sod3d() {
+  sod_ok && [ "$dim" = 3 ] || { echo "needs a 3D build, ideal-gas or planetary, gamma 5/3 (this: $eos $gamma ${dim}D)"; return 77; }
+  "$PY" "$ex/SodShock_3D/check.py" --params "$ex/SodShock_3D/sodShock.yml" --eoskit "$EOSKIT" \
+    --ladder 16,24 --nt 12 --max-l1 0.06 --min-slope 0.1
+}
+planar() {
+  [ "$eos" = planetary ] && [ "$dim" = 3 ] || { echo "needs a planetary 3D build (this: $eos ${dim}D)"; return 77; }
+  "$PY" "$ex/PlanarImpact/makeIC.py" --mat 101 --rho0 2680 --u0 0 --v 500 --nx 40 --nt 6 \
+    --out planarImpact_granite.hdf5 &&
+  "$EOSKIT" sph "$ex/PlanarImpact/planarImpact_granite.yml" --quiet &&
+  "$PY" "$ex/PlanarImpact/check.py" planarImpact_granite_0001.hdf5 --max-error 0.05
+}
+planar_iron() {
+  [ "$eos" = planetary ] && [ "$dim" = 3 ] || { echo "needs a planetary 3D build (this: $eos ${dim}D)"; return 77; }
+  [ -f "$tables/SESAME_iron_2140.txt" ] || { echo "no SESAME_iron_2140.txt in EOSKIT_TABLE_MIRROR='$tables'"; return 77; }
+  "$PY" "$ex/PlanarImpact/makeIC.py" --mat 300 --rho0 7850 --u0 0 --v 500 --nx 40 --nt 6 \
+    --out planarImpact_iron.hdf5 &&
+  "$EOSKIT" sph "$ex/PlanarImpact/planarImpact_iron.yml" --quiet --tables "$tables" &&
+  "$PY" "$ex/PlanarImpact/check.py" planarImpact_iron_0001.hdf5 --tables "$tables" --max-error 0.08
+}
+square_ideal() {
+  sod_ok && [ "$dim" = 3 ] || { echo "needs a 3D build, ideal-gas or planetary, gamma 5/3 (this: $eos $gamma ${dim}D)"; return 77; }
+  "$PY" "$ex/SquareTest/makeIC.py" --case ideal --n 24 --out square_ideal.hdf5 &&
+  sed 's/time_end: .*/time_end:   0.1/; s/delta_time: .*/delta_time: 0.1/' \
+    "$ex/SquareTest/square_ideal.yml" > square_ideal.yml &&
+  "$EOSKIT" sph square_ideal.yml --quiet &&
+  "$PY" "$ex/SquareTest/check.py" square_ideal_0001.hdf5 --max-blip 2 --max-drift 1
+}
+square_planetary() {
+  [ "$eos" = planetary ] && [ "$dim" = 3 ] || { echo "needs a planetary 3D build (this: $eos ${dim}D)"; return 77; }
+  "$PY" "$ex/SquareTest/makeIC.py" --case planetary --n 24 --out square_planetary.hdf5 &&
+  sed 's/time_end: .*/time_end:   5e-5/; s/delta_time: .*/delta_time: 5e-5/' \
+    "$ex/SquareTest/square_planetary.yml" > square_planetary.yml &&
+  "$EOSKIT" sph square_planetary.yml --quiet &&
+  "$PY" "$ex/SquareTest/check.py" square_planetary_0001.hdf5 --max-drift 1
+}
+layered() {
+  [ "$eos" = planetary ] && [ "$dim" = 3 ] || { echo "needs a planetary 3D build (this: $eos ${dim}D)"; return 77; }
+  for t in SESAME_iron_2140.txt SESAME_water_7154.txt; do
+    [ -f "$tables/$t" ] || { echo "no $t in EOSKIT_TABLE_MIRROR='$tables'"; return 77; }
+  done
+  mkdir -p only && ln -sf "$(cd "$tables" && pwd)"/SESAME_iron_2140.txt \
+    "$(cd "$tables" && pwd)"/SESAME_water_7154.txt only/ &&
+  "$PY" "$ex/LayeredShockTube/makeIC.py" --n 32 --out layered.hdf5 &&
+  "$EOSKIT" sph "$ex/LayeredShockTube/layered.yml" --quiet --tables only &&
+  "$PY" "$ex/LayeredShockTube/check.py" layered_0001.hdf5 --max-energy 0.05
+}
+
+run_scene SodShock_1D sod1d
+run_scene SodShock_3D sod3d
+run_scene PlanarImpact_granite planar
+run_scene PlanarImpact_iron planar_iron
+run_scene SquareTest_ideal square_ideal
+run_scene SquareTest_planetary square_planetary
+run_scene LayeredShockTube layered
+echo "examples: $pass passed, $fail failed, $skip skipped"
+[ $fail -gt 0 ] && exit 1
+[ $pass -eq 0 ] && exit 77
+exit 0
