@@ -1,7 +1,30 @@
 ACLOCAL_AMFLAGS = -I m4
-SUBDIRS = src tests examples doc
+SUBDIRS = src tests examples doc bench
+
+# The benchmarks (bench/Makefile.am): never part of all or check.
+bench: all
+	cd bench && $(MAKE) $(AM_MAKEFLAGS) bench
+.PHONY: bench
 
 pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = eoskit.pc
 
-EXTRA_DIST = README.md check.sh run.sh tools/ensure-deps.sh .ci/run eoskit.pc.in m4/eoskit.m4
+EXTRA_DIST = README.md check.sh run.sh tools/ensure-deps.sh tools/sanitize.sh tools/fuzz.sh \
+  .ci/run eoskit.pc.in m4/eoskit.m4 \
+  fuzz/README.md \
+  fuzz/corpus/hm80_table/crlf_2x2.txt \
+  fuzz/corpus/hm80_table/truncated.txt \
+  fuzz/corpus/hm80_table/valid_3x3.txt \
+  fuzz/corpus/ic_reader/ic_4_particles.hdf5 \
+  fuzz/corpus/ic_reader/ic_4_particles_units.hdf5 \
+  fuzz/corpus/parameters/anchors.yml \
+  fuzz/corpus/parameters/swift_example.yml \
+  fuzz/corpus/parameters/units_eos.yml \
+  fuzz/corpus/sesame_table/defects_2x2.txt \
+  fuzz/corpus/sesame_table/valid_3x3.txt \
+  fuzz/findings/ic_reader-hdf5-H5Aexists-heap-overflow.bin \
+  fuzz/fuzz_hm80_table.cc \
+  fuzz/fuzz_ic_reader.cc \
+  fuzz/fuzz_parameters.cc \
+  fuzz/fuzz_sesame_table.cc \
+  fuzz/fuzz_util.hpp

@@ -84,6 +84,7 @@ AC_CONFIG_FILES([
   tests/Makefile
   examples/Makefile
   doc/Makefile
+  bench/Makefile
   eoskit.pc
 ])
 AC_OUTPUT

@@ -39,6 +39,7 @@ nobase_pkginclude_HEADERS = \
   equation_of_state/planetary/ideal_gas.h \
   equation_of_state/planetary/tillotson.h \
   equation_of_state/planetary/hm80.h equation_of_state/planetary/sesame.h \
+  equation_of_state/planetary/batch.h \
   equation_of_state/planetary/materials.def
 nodist_pkginclude_HEADERS = eoskit_config.h
 
@@ -48,11 +49,12 @@ noinst_HEADERS = \
   equation_of_state/planetary/registry.hpp equation_of_state/planetary/builders.hpp \
   io/hdf5_schema.hpp io/hdf5_util.hpp io/particles.hpp io/ic_reader.hpp io/snapshot_writer.hpp \
   sph/kernel.hpp sph/neighbours.hpp sph/hydro.hpp sph/driver.hpp sph/scenes.hpp \
-  cli/commands.hpp cli/probe.hpp cli/sph_command.hpp
+  cli/commands.hpp cli/probe.hpp cli/sph_command.hpp cli/stress_command.hpp stress/stress.hpp
 
 # The subcommands, shared by the program and the tests.
 noinst_LTLIBRARIES = libeoskit_cli.la
-libeoskit_cli_la_SOURCES = cli/probe.cpp cli/eval.cpp cli/info.cpp cli/sph_command.cpp
+libeoskit_cli_la_SOURCES = cli/probe.cpp cli/eval.cpp cli/info.cpp cli/sph_command.cpp \
+  cli/stress_command.cpp stress/stress.cpp
 
 bin_PROGRAMS = eoskit
 eoskit_SOURCES = cli/eoskit.cpp

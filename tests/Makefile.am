@@ -18,14 +18,15 @@ test_hdf5_io_CPPFLAGS = $(AM_CPPFLAGS) $(HDF5_CFLAGS)
 test_hdf5_io_LDADD = $(LDADD) $(HDF5_LIBS)
 # Planetary-only tests.
 if EOS_IS_PLANETARY
-check_PROGRAMS += test_tillotson test_table_families
+check_PROGRAMS += test_tillotson test_table_families test_speed_paths
 endif
-EXTRA_PROGRAMS = test_tillotson test_table_families
+EXTRA_PROGRAMS = test_tillotson test_table_families test_speed_paths
+test_speed_paths_SOURCES = test_speed_paths.cc
 test_tillotson_SOURCES = test_tillotson.cc test_util.hpp
 test_table_families_SOURCES = test_table_families.cc test_util.hpp
 
 dist_check_SCRIPTS = test_c_compat.sh test_eoskit_program.sh test_get_eos_tables.sh \
-  test_configure_errors.sh test_hdf5_snapshot_h5py.sh
+  test_configure_errors.sh test_hdf5_snapshot_h5py.sh test_examples.sh test_stress.sh
 TESTS = $(check_PROGRAMS) $(dist_check_SCRIPTS)
 
 EXTRA_DIST = c_hydro.c data/swift_parameter_example.yml check_snapshot_h5py.py

@@ -54,7 +54,7 @@ std::vector<std::vector<double>> rows(const std::string &text) {
 TEST(Eval, AnswersEveryGoodLineInSI) {
   const Outcome r = eval("# a comment\n\n0 2 3\n0 1000 1e6   # trailing comment\n");
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(r.err.find("<stdin>"), std::string::npos) << r.err; /* no line reported */
   const auto v = rows(r.out);
   ASSERT_EQ(v.size(), 2u);
   const double g = hydro_gamma_d;

@@ -5,7 +5,7 @@ set -uo pipefail
 packages=(
   build-essential autoconf automake libtool pkg-config
   libhdf5-dev libgsl-dev libyaml-cpp-dev libcli11-dev libgtest-dev
-  hdf5-tools python3 python3-h5py curl
+  hdf5-tools python3 python3-h5py python3-numpy python3-matplotlib curl
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "sph_command.hpp"
+#include "stress_command.hpp"
 #include "eoskit_config.h"
 
 int main(int argc, char **argv) {
@@ -62,11 +63,29 @@ int main(int argc, char **argv) {
                       "1D 400)")
       ->check(CLI::PositiveNumber);
 
+  eoskit::cli::StressOptions stress;
+  auto *stress_cmd = app.add_subcommand(
+      "stress",
+      "Sweep and fuzz every function of every material; print NaN/inf/c_s/P/monotonicity "
+      "counts, jumps at branch boundaries and table edges, and round-trip errors; exit 1 on "
+      "any policy violation (doc/stress.md)");
+  stress_cmd->add_flag("--long", stress.long_mode, "Full run: >= 1e7 random points per family");
+  stress_cmd->add_option("--params", stress.params, "SWIFT-style YAML parameter file")
+      ->check(CLI::ExistingFile);
+  stress_cmd->add_option("--tables", stress.tables, "Folder holding the EoS tables")
+      ->check(CLI::ExistingDirectory);
+  stress_cmd->add_option("--materials", stress.materials,
+                         "MaterialIDs, e.g. 100,101,300-303 (default: every material that loads)");
+  stress_cmd->add_option("--seed", stress.seed, "Seed of the random points (default 1)");
+  stress_cmd->add_option("--threads,-j", stress.threads, "Threads (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+
   CLI11_PARSE(app, argc, argv);
 
   if (*info_cmd) return eoskit::cli::run_info(std::cout, std::cerr, info);
   if (*materials_cmd) return eoskit::cli::run_materials(std::cout);
   if (*eval_cmd) return eoskit::cli::run_eval(std::cin, std::cout, std::cerr, eval);
+  if (*stress_cmd) return eoskit::cli::run_stress(stress, std::cout, std::cerr);
   if (*sph_cmd) return eoskit::cli::run_sph(sph_params, sph, std::cout, std::cerr);
   return 2;
 }

@@ -23,13 +23,18 @@ namespace {
 
 /* Initialises the EoS for the given MaterialIDs (only those are loaded). */
 void init_eos(const char *parameter_file, const std::string &tables,
-              const std::vector<int> &ids) {
+              const std::vector<int> &ids, bool quiet) {
   if (eos_is_initialised()) eos_clean();
   eos_init_options o{};
   o.parameter_file = parameter_file;
   o.table_directory = tables.empty() ? nullptr : tables.c_str();
   o.material_ids = ids.data();
   o.num_material_ids = ids.size();
+#if defined(EOS_PLANETARY)
+  o.verbose = quiet ? 0 : 1; /* say which materials (only the ICs') are loaded */
+#else
+  (void)quiet;
+#endif
   eos_error_handler_t *old = eos_set_error_handler(nullptr);
   const int rc = eos_init_with_options(&o);
   eos_set_error_handler(old);
@@ -77,7 +82,7 @@ int run_sph(const std::string &params_file, const SphCliOptions &opt, std::ostre
                   "eoskit is configured with --with-equation-of-state=isothermal-gas: give "
                   "a parameter file (eoskit sph PARAMS.yml)");
 #endif
-      init_eos(nullptr, opt.tables, {sph::scene_material_id});
+      init_eos(nullptr, opt.tables, {sph::scene_material_id}, opt.quiet);
       sph::Scene scene = sph::make_default_scene(opt.demo_resolution);
       particles = std::move(scene.particles);
       header = scene.header;
@@ -121,7 +126,8 @@ int run_sph(const std::string &params_file, const SphCliOptions &opt, std::ostre
     if (tables.empty() && params.has("EoS:table_directory"))
       tables = params.get_string("EoS:table_directory", "a folder holding the EoS tables");
     const std::set<int> present = io::material_ids_present(particles);
-    init_eos(params_file.c_str(), tables, std::vector<int>(present.begin(), present.end()));
+    init_eos(params_file.c_str(), tables, std::vector<int>(present.begin(), present.end()),
+             opt.quiet);
 
     config.time_begin = header.time;
     config = sph::run_config_from_parameters(params, config);
