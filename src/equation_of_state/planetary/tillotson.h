@@ -40,11 +40,13 @@ struct Til_params {
   double c_s_min;
   /* ln(1 K in internal temperature units): s = C_V (y - log_T_ref). */
   double log_T_ref;
-  /* Cold curve: nodes x_i = cold_x0 + i cold_dx (x = ln rho), values u and
-   * du/dx = P / rho. */
+  /* Cold curve: nodes x_i = cold_x0 + i cold_dx (x = ln rho), values u,
+   * du/dx = P / rho and d2u/dx2 = dP/drho|_curve - P / rho (quintic Hermite),
+   * the latter as limits from the right (uxx_r) and from the left (uxx_l)
+   * of each node, since P has kinks at nodes (rho_0 is one). */
   int cold_n;
   double cold_x0, cold_dx, cold_inv_dx;
-  const double *cold_u, *cold_ux;
+  const double *cold_u, *cold_ux, *cold_uxx_r, *cold_uxx_l;
   /* Isentropes: node (i, j) at x_i = isen_x0 + i isen_dx, y_j = isen_y0 +
    * j isen_dy with y = ln(T_0) (internal units); isen[4 (i ny + j) + k] for
    * k = 0..3: u, du/dx, du/dy, d2u/dxdy. */
@@ -280,8 +282,23 @@ static inline double til_brent(const struct til_root_ctx *ctx, double a, double 
 /* ------------------------------------------------------------------------ */
 /* Cold curve.                                                              */
 
-/* u_cold(rho): cubic Hermite in x = ln rho on the tabulated nodes; outside
- * the table, linear in ln rho with the end slope P / rho (C1). */
+/* Quintic Hermite on [0, 1] (values, first and second derivatives at both
+ * ends, h the cell width): error O(h^6) where the curve is smooth. */
+static inline double til_hermite5(double y0, double d0, double s0, double y1, double d1,
+                                  double s1, double h, double t) {
+  const double t2 = t * t, t3 = t2 * t, t4 = t3 * t, t5 = t4 * t;
+  const double h0 = 1. - 10. * t3 + 15. * t4 - 6. * t5;
+  const double h1 = t - 6. * t3 + 8. * t4 - 3. * t5;
+  const double h2 = 0.5 * (t2 - 3. * t3 + 3. * t4 - t5);
+  const double h3 = 10. * t3 - 15. * t4 + 6. * t5;
+  const double h4 = -4. * t3 + 7. * t4 - 3. * t5;
+  const double h5 = 0.5 * (t3 - 2. * t4 + t5);
+  return h0 * y0 + h1 * h * d0 + h2 * h * h * s0 + h3 * y1 + h4 * h * d1 + h5 * h * h * s1;
+}
+
+/* u_cold(rho): quintic Hermite in x = ln rho on the tabulated nodes (the
+ * ODE gives u' and u'' exactly there); outside the table, linear in ln rho
+ * with the end slope P / rho (C1). */
 static inline double til_u_cold_d(const struct Til_params *m, double rho) {
   const double x = til_log_rho(m, rho);
   const double q = (x - m->cold_x0) * m->cold_inv_dx;
@@ -292,8 +309,8 @@ static inline double til_u_cold_d(const struct Til_params *m, double rho) {
   {
     const int i = (int)q;
     const double t = q - i;
-    return til_hermite(m->cold_u[i], m->cold_ux[i], m->cold_u[i + 1], m->cold_ux[i + 1],
-                       m->cold_dx, t);
+    return til_hermite5(m->cold_u[i], m->cold_ux[i], m->cold_uxx_r[i], m->cold_u[i + 1],
+                        m->cold_ux[i + 1], m->cold_uxx_l[i + 1], m->cold_dx, t);
   }
 }
 

@@ -193,7 +193,7 @@ TilSI read_custom(const std::string &path, const std::string &key, Origin &o) {
 }
 
 struct TilStorage : MaterialStorage {
-  std::vector<double> cold_u, cold_ux, isen;
+  std::vector<double> cold_u, cold_ux, cold_uxx_r, cold_uxx_l, isen;
 };
 
 /* du/dx = P(rho, u) / rho with x = ln rho (the cold curve). */
@@ -271,6 +271,17 @@ Grid aligned_grid(double x_lo, double x_hi, double x_0, int n_min) {
   return g;
 }
 
+/* u'' = d(P / rho)/dx = dP/drho|_u + dP/du|_rho P / rho^2 - P / rho along
+ * the cold curve (x = ln rho), evaluated a step dx (+ or -) off the node so
+ * that it is the one-sided limit where P has a kink at the node. */
+double cold_uxx(const Til_params &m, double x, double u, double dx) {
+  const double rho = std::exp(x + dx);
+  const double u_off = u + dx * til_P_d(&m, std::exp(x), u, nullptr, nullptr) / std::exp(x);
+  double P_rho = 0., P_u = 0.;
+  const double P = til_P_d(&m, rho, u_off, &P_rho, &P_u);
+  return P_rho + P_u * P / (rho * rho) - P / rho;
+}
+
 /* The cold curve on cold_n nodes in ln rho over [min(rho_cold_min,
  * rho_min), max(rho_cold_max, rho_max)]: one pass up from rho_0, one down. */
 void build_cold_curve(const RegistryEntry &e, Til_params &m, TilStorage &st) {
@@ -285,6 +296,8 @@ void build_cold_curve(const RegistryEntry &e, Til_params &m, TilStorage &st) {
   m.cold_inv_dx = 1. / g.dx;
   st.cold_u.assign(n, 0.);
   st.cold_ux.assign(n, 0.);
+  st.cold_uxx_r.assign(n, 0.);
+  st.cold_uxx_l.assign(n, 0.);
   gsl_odeiv2_system sys = {cold_rhs, nullptr, 1, &m};
   const double eps_abs = ode_eps_abs_per_u0 * m.u_0;
   for (int dir = 1; dir >= -1; dir -= 2) {
@@ -296,12 +309,18 @@ void build_cold_curve(const RegistryEntry &e, Til_params &m, TilStorage &st) {
         const int s = gsl_odeiv2_driver_apply(drv.d, &x, xi, y);
         if (s != GSL_SUCCESS) integration_failed(e, "cold curve", x, s);
       }
+      const double rho = std::exp(xi);
+      const double P = til_P_d(&m, rho, y[0], nullptr, nullptr);
       st.cold_u[i] = y[0];
-      st.cold_ux[i] = til_P_d(&m, std::exp(xi), y[0], nullptr, nullptr) / std::exp(xi);
+      st.cold_ux[i] = P / rho;
+      st.cold_uxx_r[i] = cold_uxx(m, xi, y[0], +1e-9 * g.dx);
+      st.cold_uxx_l[i] = cold_uxx(m, xi, y[0], -1e-9 * g.dx);
     }
   }
   m.cold_u = st.cold_u.data();
   m.cold_ux = st.cold_ux.data();
+  m.cold_uxx_r = st.cold_uxx_r.data();
+  m.cold_uxx_l = st.cold_uxx_l.data();
 }
 
 /* The isentropes y_j = ln T_0 (T_0 their temperature at rho_0, so u(rho_0)
