@@ -61,14 +61,15 @@ EOS_INLINE float ideal_gas_internal_energy_from_entropy(float density, float ent
 
 /* P = A rho^gamma. */
 EOS_INLINE float ideal_gas_pressure_from_entropy(float density, float entropy) {
+  /* The power is clamped first: 0 * inf must not happen. */
   return ideal_gas_finite(ideal_gas_nonnegative(entropy) *
-                          pow_gamma(ideal_gas_positive(density)));
+                          ideal_gas_finite(pow_gamma(ideal_gas_positive(density))));
 }
 
 /* A = P rho^(-gamma). */
 EOS_INLINE float ideal_gas_entropy_from_pressure(float density, float pressure) {
   return ideal_gas_finite(ideal_gas_nonnegative(pressure) *
-                          pow_minus_gamma(ideal_gas_positive(density)));
+                          ideal_gas_finite(pow_minus_gamma(ideal_gas_positive(density))));
 }
 
 /* c_s = sqrt(gamma A rho^(gamma-1)). */
@@ -79,8 +80,9 @@ EOS_INLINE float ideal_gas_soundspeed_from_entropy(float density, float entropy)
 
 /* A = (gamma-1) u rho^(1-gamma). */
 EOS_INLINE float ideal_gas_entropy_from_internal_energy(float density, float u) {
-  return ideal_gas_finite(hydro_gamma_minus_one * ideal_gas_nonnegative(u) *
-                          pow_minus_gamma_minus_one(ideal_gas_positive(density)));
+  return ideal_gas_finite(
+      hydro_gamma_minus_one * ideal_gas_nonnegative(u) *
+      ideal_gas_finite(pow_minus_gamma_minus_one(ideal_gas_positive(density))));
 }
 
 /* P = (gamma-1) u rho. */
