@@ -31,6 +31,7 @@
 #include "equation_of_state.h"
 #include "tables/table_reader.hpp"
 #include "test_util.hpp"
+#include "../bench/swift_reference.hpp" /* SwiftSesame, SwiftHm80 */
 
 using eoskit::test::rel_err;
 using eoskit::test::TempFile;
@@ -442,183 +443,11 @@ TEST_F(Families, OnlyRequestedMaterialsAreRead) {
   EXPECT_GT(gas_pressure_from_internal_energy(1.f, 1e6f, eos_planetary_id_custom_5), 0.f);
 }
 
-/* ------------------------------------- SWIFT's method, in double ------- */
-
-/* Independent transcription of SWIFT's sesame.h preparation and P(rho, u),
- * in double (the table values rounded to float, as SWIFT's fscanf("%f")). */
-struct SwiftSesame {
-  int nr = 0, nT = 0;
-  std::vector<double> lrho, lu, P;
-  std::vector<char> flagged_P, flagged_u_row; /* entries eoskit repairs */
-  double P_tiny = 0;
-
-  explicit SwiftSesame(const eoskit::tables::SesameTable &t) : nr(t.num_rho), nT(t.num_T) {
-    std::vector<float> rho(nr), u(t.u.size()), p(t.P.size());
-    for (int i = 0; i < nr; ++i) rho[i] = (float)t.rho[i];
-    if (rho[0] == 0) rho[0] = (float)(rho[1] * 1e-5);
-    for (size_t k = 0; k < u.size(); ++k) {
-      u[k] = (float)t.u[k];
-      p[k] = (float)t.P[k];
-    }
-    flagged_P.assign(u.size(), 0);
-    flagged_u_row.assign(nr, 0);
-    for (int i = 0; i < nr; ++i)
-      for (int j = 0; j < nT; ++j) {
-        const size_t k = (size_t)i * nT + j;
-        const double v = t.P[k];
-        bool f = !std::isfinite(v) || v > 1e30;
-        if (!f && j > 0 && j + 1 < nT) {
-          const double a = t.P[k - 1], b = t.P[k + 1];
-          if (a > 0 && b > 0 && v > 0)
-            f = (v > 1e6 * a && v > 1e6 * b) || (1e6 * v < a && 1e6 * v < b);
-        }
-        flagged_P[k] = f;
-        if (!std::isfinite(t.u[k])) flagged_u_row[i] = 1;
-      }
-    float u_tiny = FLT_MAX, Pt = FLT_MAX;
-    for (int i = 0; i < nr; ++i)
-      for (int j = nT - 1; j > 0; --j) {
-        const size_t k = (size_t)i * nT + j;
-        if (u[k] < u[k - 1]) u[k - 1] = u[k];
-        if (u[k] < u_tiny && u[k] > 0) u_tiny = u[k];
-        if (p[k] < Pt && p[k] > 0) Pt = p[k];
-      }
-    u_tiny *= 1e-3f;
-    Pt *= 1e-3f;
-    P_tiny = Pt;
-    lrho.resize(nr);
-    lu.resize(u.size());
-    P.resize(u.size());
-    /* SWIFT stores its log tables as floats (logf): equal logs are
-     * duplicates for its duplicate rule, so the table is kept in float. */
-    for (int i = 0; i < nr; ++i) lrho[i] = logf(rho[i]);
-    for (size_t k = 0; k < u.size(); ++k) {
-      lu[k] = logf(u[k] <= 0 ? u_tiny : u[k]);
-      P[k] = p[k] <= 0 ? Pt : p[k];
-    }
-  }
-
-  static int find(double x, const double *a, int n) {
-    int lo = 0, hi = n;
-    while (hi - lo > 1) {
-      const int mid = (hi + lo) / 2;
-      if (a[mid] <= x)
-        lo = mid;
-      else
-        hi = mid;
-    }
-    if (x < a[0]) return -1;
-    if (a[n - 1] <= x) return n;
-    return lo;
-  }
-  static int clampi(int i, int n) { return i <= -1 ? 0 : (i >= n ? n - 2 : i); }
-
-  /* P, and whether the stencil touches an entry eoskit repairs. */
-  /* P; *budget: the float rounding SWIFT's single-precision evaluation
-   * allows in ln P (input logs, fractions, products), for comparison. */
-  double pressure(double rho, double u, bool *touched, bool *inside, double *budget) const {
-    *touched = false;
-    *inside = true;
-    *budget = 0;
-    if (u <= 0) return 0;
-    const double lr = std::log(rho), lx = std::log(u);
-    const int i = clampi(find(lr, lrho.data(), nr), nr);
-    const double *r1 = &lu[(size_t)i * nT], *r2 = r1 + nT;
-    const int j1 = clampi(find(lx, r1, nT), nT), j2 = clampi(find(lx, r2, nT), nT);
-    const double w = lrho[i + 1] != lrho[i] ? (lr - lrho[i]) / (lrho[i + 1] - lrho[i]) : 1;
-    double f1 = r1[j1 + 1] != r1[j1] ? (lx - r1[j1]) / (r1[j1 + 1] - r1[j1]) : 1;
-    double f2 = r2[j2 + 1] != r2[j2] ? (lx - r2[j2]) / (r2[j2 + 1] - r2[j2]) : 1;
-    const double c1 = f1, c2 = f2;
-    const size_t k1 = (size_t)i * nT + j1, k2 = (size_t)(i + 1) * nT + j2;
-    *inside = w >= 0 && w <= 1 && f1 >= 0 && f1 <= 1 && f2 >= 0 && f2 <= 1;
-    *touched = flagged_u_row[i] || flagged_u_row[i + 1] || flagged_P[k1] || flagged_P[k1 + 1] ||
-               flagged_P[k2] || flagged_P[k2 + 1];
-    double P1 = P[k1], P2 = P[k1 + 1], P3 = P[k2], P4 = P[k2 + 1];
-    if (i > 0 && (f1 < 0 || f2 < 0 || P1 > P2 || P3 > P4)) f1 = f2 = 0;
-    const int nn = (P1 <= 0) + (P2 <= 0) + (P3 <= 0) + (P4 <= 0);
-    if (nn > 0) {
-      if (nn > 2 || P_tiny == 0 || w < 0 || f1 < 0 || f2 < 0) return 0;
-      if (P1 <= 0) P1 = P_tiny;
-      if (P2 <= 0) P2 = P_tiny;
-      if (P3 <= 0) P3 = P_tiny;
-      if (P4 <= 0) P4 = P_tiny;
-    }
-    const double L1 = std::log(P1), L2 = std::log(P2), L3 = std::log(P3), L4 = std::log(P4);
-    const double a = (1 - f1) * L1 + f1 * L2;
-    const double b = (1 - f2) * L3 + f2 * L4;
-    const double e = FLT_EPSILON;
-    auto dfrac = [&](double x, double lo, double hi) {
-      return hi != lo ? e * (std::fabs(x) + std::fabs(lo) + std::fabs(hi)) / std::fabs(hi - lo) : 0.;
-    };
-    const double dw = dfrac(lr, lrho[i], lrho[i + 1]);
-    const double d1 = f1 == 0 ? 0 : dfrac(lx, r1[j1], r1[j1 + 1]);
-    const double d2 = f2 == 0 ? 0 : dfrac(lx, r2[j2], r2[j2 + 1]);
-    *budget = 4 * (std::fabs(b - a) * (dw + e * std::fabs(w)) +
-                   std::fabs(1 - w) * std::fabs(L2 - L1) * (d1 + e * std::fabs(f1)) +
-                   std::fabs(w) * std::fabs(L4 - L3) * (d2 + e * std::fabs(f2)) +
-                   e * (std::fabs(1 - w) * std::fabs(a) + std::fabs(w) * std::fabs(b) +
-                        std::fabs(1 - w) * (std::fabs(1 - f1) * std::fabs(L1) +
-                                            std::fabs(f1) * std::fabs(L2)) +
-                        std::fabs(w) * (std::fabs(1 - f2) * std::fabs(L3) +
-                                        std::fabs(f2) * std::fabs(L4))));
-    /* Where a fraction is within its rounding of a cell edge, float and
-     * double may pick different cells, and SWIFT's below-minimum rule makes
-     * P jump there: no comparison at such knife edges. */
-    auto edge = [](double f, double d) {
-      return d > 0 && (std::fabs(f) <= d || std::fabs(1 - f) <= d);
-    };
-    const double e1 = r1[j1 + 1] != r1[j1] ? dfrac(lx, r1[j1], r1[j1 + 1]) : 0;
-    const double e2 = r2[j2 + 1] != r2[j2] ? dfrac(lx, r2[j2], r2[j2 + 1]) : 0;
-    if (edge(w, dw) || edge(c1, e1) || edge(c2, e2)) *budget = HUGE_VAL;
-    return std::exp((1 - w) * a + w * b);
-  }
-};
-
-/* SWIFT's hm80.h P(rho, u) in double (grid constants as SWIFT's floats). */
-struct SwiftHm80 {
-  int nr, nu;
-  double lr_min, lr_step, lu_min, lu_step;
-  std::vector<double> lP;
-  std::vector<char> flagged;
-  explicit SwiftHm80(const eoskit::tables::Hm80Table &t) : nr(t.num_rho), nu(t.num_u) {
-    const float a = (float)t.log_rho_min, b = (float)t.log_rho_max;
-    const float c = (float)t.log_u_min, d = (float)t.log_u_max;
-    lr_min = a;
-    lu_min = c;
-    lr_step = (float)((b - a) / (nr - 1));
-    lu_step = (float)((d - c) / (nu - 1));
-    lP.resize(t.P.size());
-    flagged.assign(t.P.size(), 0);
-    for (size_t k = 0; k < t.P.size(); ++k) {
-      lP[k] = logf((float)t.P[k]); /* SWIFT's float table */
-      flagged[k] = !(t.P[k] > 0) || !std::isfinite(t.P[k]) || t.P[k] > 1e30;
-    }
-  }
-  double pressure(double rho, double u, bool *touched, bool *inside, double *budget) const {
-    *inside = true;
-    *budget = 0;
-    if (u <= 0) return 0;
-    const double lr = std::log(rho), lx = std::log(u);
-    int i = (int)std::floor((lr - lr_min) / lr_step), j = (int)std::floor((lx - lu_min) / lu_step);
-    i = i <= -1 ? 0 : (i >= nr - 1 ? nr - 2 : i);
-    j = j <= -1 ? 0 : (j >= nu - 1 ? nu - 2 : j);
-    const double fr = (lr - lr_min - i * lr_step) / lr_step, fu = (lx - lu_min - j * lu_step) / lu_step;
-    const size_t k = (size_t)i * nu + j;
-    *inside = fr >= 0 && fr <= 1 && fu >= 0 && fu <= 1;
-    *touched = flagged[k] || flagged[k + 1] || flagged[k + nu] || flagged[k + nu + 1];
-    const double a = (1 - fu) * lP[k] + fu * lP[k + 1];
-    const double b = (1 - fu) * lP[k + nu] + fu * lP[k + nu + 1];
-    const double e = FLT_EPSILON;
-    const double dr = e * (std::fabs(lr) + std::fabs(lr_min) + std::fabs(i * lr_step)) / lr_step;
-    const double du = e * (std::fabs(lx) + std::fabs(lu_min) + std::fabs(j * lu_step)) / lu_step;
-    const double dLu = std::max(std::fabs(lP[k + 1] - lP[k]), std::fabs(lP[k + nu + 1] - lP[k + nu]));
-    *budget = 4 * (std::fabs(b - a) * (dr + e * std::fabs(fr)) + dLu * (du + e * std::fabs(fu)) +
-                   e * (std::fabs(1 - fr) * std::fabs(a) + std::fabs(fr) * std::fabs(b) +
-                        (std::fabs(1 - fr) + std::fabs(fr)) * (std::fabs(1 - fu) + std::fabs(fu)) *
-                            std::max(std::fabs(a), std::fabs(b))));
-    return std::exp((1 - fr) * a + fr * b);
-  }
-};
+/* SWIFT's method, in double: the independent transcriptions of SWIFT's
+ * sesame.h and hm80.h preparation and P(rho, u), shared with the accuracy
+ * benchmark. */
+using bench::SwiftHm80;
+using bench::SwiftSesame;
 
 /* --------------------------------------------------------- real tables -- */
 
