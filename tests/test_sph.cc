@@ -499,7 +499,7 @@ TEST(SphCli, DemoRunsWithoutSnapshots) {
   EXPECT_EQ(cli::run_sph("", o, out, err), 1);
   EXPECT_NE(err.str().find("isothermal"), std::string::npos) << err.str();
   GTEST_SKIP() << "the built-in demo needs an adiabatic gas";
-#endif
+#else
   std::ostringstream out, err;
   cli::SphCliOptions o;
   o.quiet = true;
@@ -510,6 +510,7 @@ TEST(SphCli, DemoRunsWithoutSnapshots) {
   EXPECT_NE(out.str().find("particle-updates/s"), std::string::npos);
   EXPECT_NE(out.str().find("EoS time"), std::string::npos);
   ensure_eos(); /* run_sph cleans up its EoS */
+#endif
 }
 
 TEST(SphCli, MissingParameterFileIsAnError) {
