@@ -4,20 +4,26 @@
 AM_CPPFLAGS = -I$(top_builddir)/src -I$(top_srcdir)/src -I$(srcdir)
 AM_CXXFLAGS = -Wall -Wextra
 
-EXTRA_PROGRAMS = eoskit_bench_accuracy eoskit_speed_bench
+EXTRA_PROGRAMS = eoskit_bench_accuracy eoskit_speed_bench eoskit_error_bench
 eoskit_bench_accuracy_SOURCES = accuracy.cpp eval_counts.cpp eval_counts.hpp swift_reference.hpp
 eoskit_bench_accuracy_LDADD = $(top_builddir)/src/libeoskit.la
 eoskit_bench_accuracy_LDFLAGS = -pthread
 eoskit_speed_bench_SOURCES = speed/speed_bench.cpp
 eoskit_speed_bench_LDADD = $(top_builddir)/src/libeoskit.la
+eoskit_error_bench_SOURCES = error/error_bench.cpp swift_reference.hpp
+eoskit_error_bench_LDADD = $(top_builddir)/src/libeoskit.la
 
-CLEANFILES = $(EXTRA_PROGRAMS) benchmarks-accuracy.tsv
+CLEANFILES = $(EXTRA_PROGRAMS) benchmarks-accuracy.tsv benchmarks-error.tsv \
+  benchmarks-error-*.png
+EXTRA_DIST = plot_error.py
 
 EOSKIT_TABLE_MIRROR ?= $(abs_top_srcdir)/../shared/eos_tables
 
 if EOS_IS_PLANETARY
-bench: eoskit_bench_accuracy$(EXEEXT) eoskit_speed_bench$(EXEEXT)
+bench: eoskit_bench_accuracy$(EXEEXT) eoskit_speed_bench$(EXEEXT) eoskit_error_bench$(EXEEXT)
 	./eoskit_speed_bench$(EXEEXT) --tables '$(EOSKIT_TABLE_MIRROR)'
+	./eoskit_error_bench$(EXEEXT) --tables '$(EOSKIT_TABLE_MIRROR)' --tsv benchmarks-error.tsv
+	-/usr/bin/python3 $(srcdir)/plot_error.py benchmarks-error.tsv .
 	./eoskit_bench_accuracy$(EXEEXT) --tables '$(EOSKIT_TABLE_MIRROR)' --tsv benchmarks-accuracy.tsv
 else
 bench:
