@@ -477,6 +477,8 @@ TEST(SphDriver, ParametersAreReadAndChecked) {
 
 TEST(SphDriver, ResultsDoNotDependOnTheThreadCount) {
   ensure_eos();
+  const size_t saved_min = sph::omp_min_particles;
+  sph::omp_min_particles = 0; /* really use the threads on this small box */
   io::SimHeader h1, h2;
   io::ParticleSet a = random_box(h1, 51), b = random_box(h2, 51);
   const int saved = omp_get_max_threads();
@@ -485,6 +487,7 @@ TEST(SphDriver, ResultsDoNotDependOnTheThreadCount) {
   omp_set_num_threads(2);
   run(b, h2, quiet_config(0.01), std::cerr, nullptr);
   omp_set_num_threads(saved);
+  sph::omp_min_particles = saved_min;
   for (size_t i = 0; i < a.size(); ++i) {
     ASSERT_EQ(a.x[i], b.x[i]) << i;
     ASSERT_EQ(a.u[i], b.u[i]) << i;

@@ -95,7 +95,7 @@ double total_energy(const io::ParticleSet &p) {
 void check_finite(const io::ParticleSet &p, const HydroFields &f, const std::string &where) {
   const size_t N = p.size();
   size_t bad = (size_t)-1;
-#pragma omp parallel for schedule(static) reduction(min : bad)
+#pragma omp parallel for schedule(static) reduction(min : bad) if (N >= omp_min_particles)
   for (size_t i = 0; i < N; ++i) {
     const double vals[] = {f.rho[i], p.u[i], f.P[i], f.c[i], p.x[i][0], p.x[i][1],
                            p.x[i][2], p.v[i][0], p.v[i][1], p.v[i][2]};
@@ -230,7 +230,7 @@ RunSummary run(io::ParticleSet &p, io::SimHeader &header, const RunConfig &confi
     p.P.resize(N);
     p.s.resize(N);
     p.T.resize(N);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (N >= omp_min_particles)
     for (size_t i = 0; i < N; ++i) {
       const float rho = (float)f.rho[i], u = (float)p.u[i];
       const int mat = p.mat_id[i];
@@ -280,7 +280,7 @@ RunSummary run(io::ParticleSet &p, io::SimHeader &header, const RunConfig &confi
     const double half = 0.5 * dt;
 
     /* Kick (half), drift, and the predicted v and u at the new time. */
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (N >= omp_min_particles)
     for (size_t i = 0; i < N; ++i) {
       for (int d = 0; d < 3; ++d) p.v[i][d] += f.a[i][d] * half;
       const double u0 = p.u[i];
@@ -299,7 +299,7 @@ RunSummary run(io::ParticleSet &p, io::SimHeader &header, const RunConfig &confi
     hydro.forces(p.x, v_pred, p.m, p.h, f);
 
     /* Second half kick. */
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (N >= omp_min_particles)
     for (size_t i = 0; i < N; ++i) {
       for (int d = 0; d < 3; ++d) p.v[i][d] += f.a[i][d] * half;
       const double u0 = p.u[i];

@@ -99,7 +99,7 @@ void Hydro::density(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
   long total_iter = 0;
   int max_iter = 0;
 
-#pragma omp parallel reduction(+ : total_iter) reduction(max : max_iter)
+#pragma omp parallel reduction(+ : total_iter) reduction(max : max_iter) if (N >= omp_min_particles)
   {
     std::vector<Candidate> list;
     list.reserve(256);
@@ -230,7 +230,7 @@ double Hydro::equation_of_state(const std::vector<double> &u,
                                 const std::vector<double> &h, HydroFields &out) const {
   const size_t N = u.size();
   const double t0 = omp_get_wtime();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (N >= omp_min_particles)
   for (size_t i = 0; i < N; ++i) {
     const float rho = (float)out.rho[i], ui = (float)u[i];
     const int mat = mat_id[i];
@@ -239,7 +239,7 @@ double Hydro::equation_of_state(const std::vector<double> &u,
   }
   const double t_eos = omp_get_wtime() - t0;
   const double alpha = s_.alpha;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (N >= omp_min_particles)
   for (size_t i = 0; i < N; ++i) {
     const double adiv = std::fabs(out.div_v[i]);
     const double den = adiv + out.curl_v[i] + 1e-4 * out.c[i] / h[i];
@@ -256,11 +256,11 @@ void Hydro::forces(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
   const double gam = kernel_.gamma(), beta = s_.beta;
   /* P f / rho^2 per particle. */
   std::vector<double> pfr2(N);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (N >= omp_min_particles)
   for (size_t i = 0; i < N; ++i) pfr2[i] = out.P[i] * out.f[i] / (out.rho[i] * out.rho[i]);
 
   const std::vector<size_t> &order = grid_.order();
-#pragma omp parallel for schedule(dynamic, 64)
+#pragma omp parallel for schedule(dynamic, 64) if (N >= omp_min_particles)
   for (size_t k = 0; k < N; ++k) {
     const size_t i = order[k];
     const double hi = h[i], inv_hi = 1. / hi, inv_hi_d1 = 1. / (pow_dim(hi, dim) * hi);

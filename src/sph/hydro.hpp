@@ -25,6 +25,11 @@
 
 namespace eoskit::sph {
 
+/* Below this many particles the OpenMP loops run on one thread: forking a
+ * team costs more than the work (the 1D Sod demo ran 10x slower on 2
+ * threads than on 1 without it).  A variable so tests can force threads. */
+inline size_t omp_min_particles = 2048;
+
 struct SphSettings {
   KernelType kernel = KernelType::wendland_c2;
   double eta = 1.2348;          /* SPH:resolution_eta */
