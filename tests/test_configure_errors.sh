@@ -4,7 +4,8 @@
 # runs in the default configuration only (skipped, exit 77, elsewhere).
 set -uo pipefail
 : "${top_srcdir:?}" "${EOSKIT_EOS:?}" "${EOSKIT_GAMMA:?}"
-if [ "$EOSKIT_EOS" != ideal-gas ] || [ "$EOSKIT_GAMMA" != 5/3 ]; then
+if [ "$EOSKIT_EOS" != ideal-gas ] || [ "$EOSKIT_GAMMA" != 5/3 ] ||
+   [ "${EOSKIT_HYDRO_DIMENSION:-3}" != 3 ]; then
   echo "SKIP: runs in the default configuration only"; exit 77
 fi
 work=$(mktemp -d)

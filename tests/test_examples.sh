@@ -106,7 +106,8 @@ run_scene PlanarImpact_iron planar_iron
 run_scene SquareTest_ideal square_ideal
 run_scene SquareTest_planetary square_planetary
 run_scene LayeredShockTube layered
-echo "examples: $pass passed, $fail failed, $skip skipped"
+# Not the "N passed, N failed" form: only check.sh prints that line.
+echo "examples: scenes passed $pass, failed $fail, skipped $skip"
 [ $fail -gt 0 ] && exit 1
 [ $pass -eq 0 ] && exit 77
 exit 0

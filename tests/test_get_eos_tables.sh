@@ -13,7 +13,7 @@
 # Exit status (Automake's conventions): 0 all sub-tests passed, 1 a sub-test
 # failed, 77 skipped (no mirror), 99 hard error (script under test not found).
 # Prints one "PASS: ...", "FAIL: ..." or "SKIP: ..." line per sub-test and a
-# closing "N passed, N failed, N skipped" line.
+# closing count of passed, failed and skipped sub-tests.
 
 # The sub-test functions are called through subtest(), not by name:
 # shellcheck disable=SC2317
@@ -655,6 +655,7 @@ subtest "no curl and no wget: clear error" t_no_downloader
 subtest "download (curl and wget) from a loopback web server" t_download
 subtest "shellcheck is clean" t_shellcheck
 
-echo "test_get_eos_tables: $NPASS passed, $NFAIL failed, $NSKIP skipped"
+# Not the "N passed, N failed" form: only check.sh prints that line.
+echo "test_get_eos_tables: sub-tests passed $NPASS, failed $NFAIL, skipped $NSKIP"
 if [ "$NFAIL" -gt 0 ]; then exit 1; fi
 exit 0

@@ -74,8 +74,9 @@ EOS_INLINE float ideal_gas_entropy_from_pressure(float density, float pressure) 
 
 /* c_s = sqrt(gamma A rho^(gamma-1)). */
 EOS_INLINE float ideal_gas_soundspeed_from_entropy(float density, float entropy) {
-  return ideal_gas_soundspeed(hydro_gamma * pow_gamma_minus_one(ideal_gas_positive(density)) *
-                              ideal_gas_nonnegative(entropy));
+  return ideal_gas_soundspeed(
+      hydro_gamma * (ideal_gas_finite(pow_gamma_minus_one(ideal_gas_positive(density))) *
+                     ideal_gas_nonnegative(entropy)));
 }
 
 /* A = (gamma-1) u rho^(1-gamma). */
