@@ -53,6 +53,10 @@ struct eos_init_options {
   size_t num_material_ids;
   /* Non-zero: report on stderr what is loaded and how long it took. */
   int verbose;
+  /* Planetary: folder of the HDF5 cache of prepared materials (created by
+   * the caller; read-only or missing: built as without a cache).  NULL:
+   * EoS:table_cache_directory if set, else no cache. */
+  const char *cache_directory;
 };
 
 /* Initialises the configured equation of state from a parameter file (NULL

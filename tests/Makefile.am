@@ -18,9 +18,10 @@ test_hdf5_io_CPPFLAGS = $(AM_CPPFLAGS) $(HDF5_CFLAGS)
 test_hdf5_io_LDADD = $(LDADD) $(HDF5_LIBS)
 # Planetary-only tests.
 if EOS_IS_PLANETARY
-check_PROGRAMS += test_tillotson test_table_families test_speed_paths
+check_PROGRAMS += test_tillotson test_table_families test_speed_paths test_table_cache
 endif
-EXTRA_PROGRAMS = test_tillotson test_table_families test_speed_paths
+EXTRA_PROGRAMS = test_tillotson test_table_families test_speed_paths test_table_cache
+test_table_cache_SOURCES = test_table_cache.cc
 test_speed_paths_SOURCES = test_speed_paths.cc
 test_tillotson_SOURCES = test_tillotson.cc test_util.hpp
 test_table_families_SOURCES = test_table_families.cc test_util.hpp

@@ -31,6 +31,9 @@ struct BuildContext {
   const UnitSystem &units;
   std::string table_directory; /* "" when none was given */
   bool verbose;
+  /* Folder of the HDF5 cache of prepared materials (tables/table_cache.hpp);
+   * "" (the default): no cache. */
+  std::string cache_directory = {};
 };
 
 /* The table file of a table material: EoS:planetary_<key>_table_file if set

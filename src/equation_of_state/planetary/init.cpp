@@ -91,13 +91,18 @@ void init(const Parameters &params, const UnitSystem &units, const eos_init_opti
     throw Error(EOS_EINVAL, "too many planetary materials requested (" +
                                 std::to_string(ids.size()) + ", at most " +
                                 std::to_string(eos_planetary_max_loaded) + ")");
+  const std::string cache_directory =
+      options.cache_directory
+          ? options.cache_directory
+          : params.get_string("EoS:table_cache_directory", std::string(),
+                              "a folder for the HDF5 cache of prepared materials");
   clean();
   int slot = 0;
   for (const int id : ids) {
     ++slot;
     const planetary::BuildContext ctx{*planetary::find_material(id), params, units,
                                       options.table_directory ? options.table_directory : "",
-                                      options.verbose != 0};
+                                      options.verbose != 0, cache_directory};
     eos.material[slot] = build_material(ctx);
     eos.slot[id] = (unsigned char)slot;
     if (options.verbose)

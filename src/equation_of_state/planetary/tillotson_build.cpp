@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -21,12 +22,15 @@
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
+#include <gsl/gsl_version.h>
 
 #include "builders.hpp"
 #include "eos/error.hpp"
 #include "eos/parameters.hpp"
 #include "eos/units.hpp"
 #include "registry.hpp"
+#include "tables/cache_schema.hpp"
+#include "tables/table_cache.hpp"
 #include "tillotson.h"
 
 namespace eoskit::planetary {
@@ -369,6 +373,66 @@ void build_isentropes(const RegistryEntry &e, Til_params &m, TilStorage &st,
   m.isen = st.isen.data();
 }
 
+/* The HDF5 cache (tables/table_cache.hpp) of the cold curve and isentropes. */
+std::vector<tables::cache::Array> cache_arrays(TilStorage &st) {
+  namespace N = tables::cache_schema::til;
+  using tables::cache::array;
+  return {array(N::cold_u, st.cold_u), array(N::cold_ux, st.cold_ux),
+          array(N::cold_uxx_r, st.cold_uxx_r), array(N::cold_uxx_l, st.cold_uxx_l),
+          array(N::isen, st.isen)};
+}
+
+void attach(Til_params &m, const TilStorage &st) {
+  m.cold_u = st.cold_u.empty() ? nullptr : st.cold_u.data();
+  m.cold_ux = st.cold_ux.empty() ? nullptr : st.cold_ux.data();
+  m.cold_uxx_r = st.cold_uxx_r.empty() ? nullptr : st.cold_uxx_r.data();
+  m.cold_uxx_l = st.cold_uxx_l.empty() ? nullptr : st.cold_uxx_l.data();
+  m.isen = st.isen.empty() ? nullptr : st.isen.data();
+}
+
+/* The key's source part: every SI parameter (hex float), the grids, the
+ * integration tolerances, the floors and GSL's version. */
+std::string cache_key(const RegistryEntry &e, const TilSI &p, const UnitSystem &u) {
+  std::string k = tables::cache::make_key("Til", e.id, sizeof(Til_params), u) + ";params=";
+  char b[160];
+  for (int i = 0; i < n_par; ++i) {
+    std::snprintf(b, sizeof b, "%s%a", i ? "," : "", p[i]);
+    k += b;
+  }
+  std::snprintf(b, sizeof b, ";grid=%d,%d,%d,%a,%a", cold_n, isen_nx_min, isen_ny,
+                isen_T0_min_K, isen_T0_max_K);
+  k += b;
+  std::snprintf(b, sizeof b, ";ode=%a,%a;floor=%a", ode_eps_rel, ode_eps_abs_per_u0,
+                c_s_floor_fraction);
+  k += b;
+  return k + ";gsl=" + GSL_VERSION;
+}
+
+/* What a loaded entry must satisfy besides its checksums: it is the
+ * material built from these parameters (m0: scalars set before the
+ * integration), with consistent grids. */
+bool valid(const Til_params &m, const Til_params &m0, const TilStorage &st, std::string &why) {
+  /* The 18 float parameters rho_0 ... rho_max are adjacent members. */
+  const size_t par_bytes = offsetof(Til_params, mat_id) - offsetof(Til_params, rho_0);
+  if (m.mat_id != m0.mat_id || std::memcmp(&m.rho_0, &m0.rho_0, par_bytes) != 0 ||
+      std::memcmp(&m.c_s_min, &m0.c_s_min, sizeof m.c_s_min) != 0 ||
+      std::memcmp(&m.log_T_ref, &m0.log_T_ref, sizeof m.log_T_ref) != 0)
+    return why = "parameters differ from the key", false;
+  if (m.cold_n < 2 || m.isen_nx < 2 || m.isen_ny != isen_ny)
+    return why = "grid sizes out of range", false;
+  const size_t nc = (size_t)m.cold_n;
+  if (st.cold_u.size() != nc || st.cold_ux.size() != nc || st.cold_uxx_r.size() != nc ||
+      st.cold_uxx_l.size() != nc || st.isen.size() != 4 * (size_t)m.isen_nx * m.isen_ny)
+    return why = "array sizes do not match the grids", false;
+  const double g[] = {m.cold_x0, m.cold_dx, m.cold_inv_dx, m.isen_x0, m.isen_dx,
+                      m.isen_inv_dx, m.isen_y0, m.isen_dy, m.isen_inv_dy};
+  for (double v : g)
+    if (!std::isfinite(v)) return why = "grid origin or spacing not finite", false;
+  if (!(m.cold_dx > 0) || !(m.isen_dx > 0) || !(m.isen_dy > 0))
+    return why = "grid spacing not positive", false;
+  return true;
+}
+
 std::string resolve(const std::string &file, const std::string &dir) {
   if (file.empty() || file[0] == '/' || dir.empty()) return file;
   if (std::ifstream(file)) return file;
@@ -433,6 +497,30 @@ std::unique_ptr<MaterialStorage> build_tillotson(const BuildContext &ctx, Til_pa
                                     "units (" + ctx.units.describe() + ")");
   }
 
+  std::string cache_file, key, why;
+  if (!ctx.cache_directory.empty()) {
+    const auto t_load = std::chrono::steady_clock::now();
+    cache_file = tables::cache::cache_file(ctx.cache_directory, e.id);
+    key = cache_key(e, p, u);
+    auto st = std::make_unique<TilStorage>();
+    Til_params c{};
+    if (tables::cache::load(cache_file, key, &c, sizeof c, cache_arrays(*st), why) &&
+        valid(c, m, *st, why)) {
+      attach(c, *st);
+      out = c;
+      if (ctx.verbose)
+        std::fprintf(stderr, "eoskit: Tillotson %d (%s): loaded from cache %s in %.2f ms\n", e.id,
+                     e.name, cache_file.c_str(),
+                     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
+                                                               t_load)
+                         .count());
+      return st;
+    }
+    if (ctx.verbose)
+      std::fprintf(stderr, "eoskit: Tillotson %d (%s): cache not used (%s): integrating\n", e.id,
+                   e.name, why.c_str());
+  }
+
   auto st = std::make_unique<TilStorage>();
   GslHandlerOff gsl_off;
   const auto t_cold_start = std::chrono::steady_clock::now();
@@ -450,6 +538,16 @@ std::unique_ptr<MaterialStorage> build_tillotson(const BuildContext &ctx, Til_pa
   m.build_ms_cold_curve = std::chrono::duration<double, std::milli>(t_cold - t_cold_start).count();
   m.build_ms_isentropes = std::chrono::duration<double, std::milli>(t_end - t_cold).count();
   out = m;
+  if (!cache_file.empty()) {
+    Til_params bare = m;
+    attach(bare, TilStorage{});
+    const bool stored =
+        tables::cache::store(cache_file, key, &bare, sizeof bare, cache_arrays(*st), why);
+    if (ctx.verbose)
+      std::fprintf(stderr, "eoskit: Tillotson %d (%s): %s%s\n", e.id, e.name,
+                   stored ? "cache written to " : "cache not written: ",
+                   stored ? cache_file.c_str() : why.c_str());
+  }
   return st;
 }
 
