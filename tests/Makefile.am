@@ -43,4 +43,4 @@ AM_TESTS_ENVIRONMENT = \
     EOSKIT_GAMMA EOSKIT_HYDRO_DIMENSION EOSKIT_TABLE_MIRROR;
 
 clean-local:
-	rm -rf stage c-compat-work
+	rm -rf stage c-compat-work stress-short.log
