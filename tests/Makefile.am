@@ -21,8 +21,8 @@ if EOS_IS_PLANETARY
 check_PROGRAMS += test_tillotson test_table_families test_speed_paths test_table_cache
 endif
 EXTRA_PROGRAMS = test_tillotson test_table_families test_speed_paths test_table_cache
-test_table_cache_SOURCES = test_table_cache.cc
-test_speed_paths_SOURCES = test_speed_paths.cc
+test_table_cache_SOURCES = test_table_cache.cc test_util.hpp
+test_speed_paths_SOURCES = test_speed_paths.cc test_util.hpp
 test_tillotson_SOURCES = test_tillotson.cc test_util.hpp
 test_table_families_SOURCES = test_table_families.cc test_util.hpp
 

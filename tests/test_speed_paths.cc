@@ -27,6 +27,7 @@
 #include "eos.h"
 #include "equation_of_state.h"
 #include "equation_of_state/planetary/batch.h"
+#include "test_util.hpp"
 
 namespace {
 
@@ -73,27 +74,18 @@ std::string hard_sesame_text() {
   for (int i = 1; i < 25; ++i) rho.push_back(1.0 + 0.01 * i); /* crowded */
   for (int i = 1; i < 20; ++i) rho.push_back(1.3 * std::pow(10., 4. * i / 19));
   for (int j = 0; j < 60; ++j) T.push_back(std::pow(10., 0.5 + 5. * j / 59));
-  std::ostringstream o;
-  o.precision(9);
-  o << std::scientific;
-  for (int k = 0; k < 12; ++k) o << "# hard synthetic table, line " << k << "\n";
-  o << 20240101 << "\n" << rho.size() << " " << T.size() << "\n";
-  for (double r : rho) o << r << " ";
-  o << "\n";
-  for (double t : T) o << t << " ";
-  o << "\n";
-  for (size_t j = 0; j < T.size(); ++j)
-    for (size_t i = 0; i < rho.size(); ++i) {
-      const double r = rho[i], t = T[j];
-      const double u_cold = 1e6 * r * r;
-      double u = u_cold + 1e3 * t, P = 0.4 * r * u - 2e5 * (r < 0.05), c = std::sqrt(u), s = std::log(t + 1);
-      if (j % 7 == 3) u *= 0.999;   /* falls with T: forced monotone, duplicates */
-      if (j == 1 && i % 5 == 0) u = -1;  /* u <= 0: SWIFT's u_tiny */
-      if (j % 11 == 5 && i % 3 == 0) c = 0;  /* c <= 0 marker */
-      if (i == 0 || j == 0) u = P = c = s = 0;
-      o << u << " " << P << " " << c << " " << s << "\n";
-    }
-  return o.str();
+  return eoskit::test::sesame_table_text(
+      "hard synthetic table", 20240101, rho, T, [&](size_t i, size_t j) {
+        const double r = rho[i], t = T[j];
+        const double u_cold = 1e6 * r * r;
+        double u = u_cold + 1e3 * t, P = 0.4 * r * u - 2e5 * (r < 0.05), c = std::sqrt(u),
+               s = std::log(t + 1);
+        if (j % 7 == 3) u *= 0.999;           /* falls with T: forced monotone, duplicates */
+        if (j == 1 && i % 5 == 0) u = -1;     /* u <= 0: SWIFT's u_tiny */
+        if (j % 11 == 5 && i % 3 == 0) c = 0; /* c <= 0 marker */
+        if (i == 0 || j == 0) u = P = c = s = 0;
+        return std::array<double, 4>{u, P, c, s};
+      });
 }
 
 int init_with(const std::vector<int> &ids, const std::string &dir, const std::string &yaml) {

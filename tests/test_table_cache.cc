@@ -34,6 +34,7 @@
 #include "equation_of_state.h"
 #include "tables/cache_schema.hpp"
 #include "tables/table_cache.hpp"
+#include "test_util.hpp"
 
 namespace {
 
@@ -93,25 +94,16 @@ std::string synthetic_sesame(double bump = 1.0) {
   std::vector<double> rho = {0}, T = {0};
   for (int i = 0; i < 40; ++i) rho.push_back(std::pow(10., -2 + 6. * i / 39));
   for (int j = 0; j < 30; ++j) T.push_back(std::pow(10., 1 + 5. * j / 29));
-  std::ostringstream o;
-  o.precision(9);
-  o << std::scientific;
-  for (int k = 0; k < 12; ++k) o << "# synthetic cache test table, line " << k << "\n";
-  o << 20240101 << "\n" << rho.size() << " " << T.size() << "\n";
-  for (double r : rho) o << r << " ";
-  o << "\n";
-  for (double t : T) o << t << " ";
-  o << "\n";
-  for (size_t j = 0; j < T.size(); ++j)
-    for (size_t i = 0; i < rho.size(); ++i) {
-      const double r = rho[i], t = T[j];
-      double u = 1e5 * r + 2e3 * t, P = 0.5 * r * u, c = std::sqrt(u), s = 1e3 * std::log(t + 1);
-      if (j == 10 && i == 20) P *= bump;
-      if (j % 9 == 4 && i % 4 == 0) c = 0; /* log_c = -inf entries */
-      if (i == 0 || j == 0) u = P = c = s = 0;
-      o << u << " " << P << " " << c << " " << s << "\n";
-    }
-  return o.str();
+  return eoskit::test::sesame_table_text(
+      "synthetic cache test table", 20240101, rho, T, [&](size_t i, size_t j) {
+        const double r = rho[i], t = T[j];
+        double u = 1e5 * r + 2e3 * t, P = 0.5 * r * u, c = std::sqrt(u),
+               s = 1e3 * std::log(t + 1);
+        if (j == 10 && i == 20) P *= bump;
+        if (j % 9 == 4 && i % 4 == 0) c = 0; /* log_c = -inf entries */
+        if (i == 0 || j == 0) u = P = c = s = 0;
+        return std::array<double, 4>{u, P, c, s};
+      });
 }
 
 struct InitSetup {

@@ -5,7 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <array>
 #include <fstream>
+#include <sstream>
+#include <vector>
 #include <string>
 #include <unistd.h>
 
@@ -50,6 +53,29 @@ inline int init_from_yaml(const std::string &yaml, const int *ids = nullptr, siz
   o.material_ids = ids;
   o.num_material_ids = n;
   return eos_init_with_options(&o);
+}
+
+/* The text of a SESAME-style table in SWIFT's format (12 '#' header lines,
+ * version_date, sizes, the rho and T axes, then "u P c s" for each (T, rho),
+ * rho inner); row(i_rho, j_T) gives {u, P, c, s}. */
+template <class Row>
+std::string sesame_table_text(const char *title, long version, const std::vector<double> &rho,
+                              const std::vector<double> &T, Row row) {
+  std::ostringstream o;
+  o.precision(9);
+  o << std::scientific;
+  for (int k = 0; k < 12; ++k) o << "# " << title << ", line " << k << "\n";
+  o << version << "\n" << rho.size() << " " << T.size() << "\n";
+  for (double r : rho) o << r << " ";
+  o << "\n";
+  for (double t : T) o << t << " ";
+  o << "\n";
+  for (size_t j = 0; j < T.size(); ++j)
+    for (size_t i = 0; i < rho.size(); ++i) {
+      const std::array<double, 4> v = row(i, j);
+      o << v[0] << " " << v[1] << " " << v[2] << " " << v[3] << "\n";
+    }
+  return o.str();
 }
 
 }  // namespace eoskit::test

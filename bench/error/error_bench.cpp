@@ -51,6 +51,7 @@
 #include <vector>
 
 #include "equation_of_state.h"
+#include "equation_of_state/planetary/registry.hpp"
 #include "swift_reference.hpp"
 #include "tables/table_reader.hpp"
 
@@ -183,41 +184,14 @@ void bench_ideal_gas(size_t n, int repeats, size_t n_err) {
   one("T", T_f, T_d);
 }
 
+/* Names and standard table files come from the registry (materials.def). */
 const char *mat_name(int id) {
-  switch (id) {
-    case 100: return "Til_iron";
-    case 101: return "Til_granite";
-    case 102: return "Til_water";
-    case 103: return "Til_basalt";
-    case 104: return "Til_ice";
-    case 200: return "HM80_HHe";
-    case 201: return "HM80_ice";
-    case 202: return "HM80_rock";
-    case 300: return "SESAME_iron";
-    case 301: return "SESAME_basalt";
-    case 302: return "SESAME_water";
-    case 303: return "SS08_water";
-    case 305: return "CMS19_H";
-    case 306: return "CMS19_He";
-    case 307: return "CD21_HHe";
-    default: return "?";
-  }
+  const auto *e = eoskit::planetary::find_material(id);
+  return e ? e->symbol : "?";
 }
-
 const char *table_file(int id) {
-  switch (id) {
-    case 200: return "HM80_HHe.txt";
-    case 201: return "HM80_ice.txt";
-    case 202: return "HM80_rock.txt";
-    case 300: return "SESAME_iron_2140.txt";
-    case 301: return "SESAME_basalt_7530.txt";
-    case 302: return "SESAME_water_7154.txt";
-    case 303: return "SS08_water.txt";
-    case 305: return "CMS19_H.txt";
-    case 306: return "CMS19_He.txt";
-    case 307: return "CD21_HHe.txt";
-    default: return "";
-  }
+  const auto *e = eoskit::planetary::find_material(id);
+  return e ? e->table_file : "";
 }
 
 /* Tillotson states as the speed benchmark: 0.5 - 5 rho_0 (log), u from
