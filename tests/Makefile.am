@@ -35,11 +35,12 @@ EXTRA_DIST = c_hydro.c data/swift_parameter_example.yml check_snapshot_h5py.py
 AM_TESTS_ENVIRONMENT = \
   top_builddir='$(abs_top_builddir)'; top_srcdir='$(abs_top_srcdir)'; \
   srcdir='$(abs_srcdir)'; CC='$(CC)'; CXX='$(CXX)'; \
+  CFLAGS='$(CFLAGS)'; LDFLAGS='$(LDFLAGS)'; \
   C99_STRICT_FLAGS='$(C99_STRICT_FLAGS)'; MAKE='$(MAKE)'; \
   EOSKIT_EOS='$(EOS_NAME)'; EOSKIT_GAMMA='$(GAMMA_NAME)'; \
   EOSKIT_HYDRO_DIMENSION='$(HYDRO_DIMENSION)'; \
   EOSKIT_TABLE_MIRROR="$${EOSKIT_TABLE_MIRROR:-$(abs_top_srcdir)/../shared/eos_tables}"; \
-  export top_builddir top_srcdir srcdir CC CXX C99_STRICT_FLAGS MAKE EOSKIT_EOS \
+  export top_builddir top_srcdir srcdir CC CXX CFLAGS LDFLAGS C99_STRICT_FLAGS MAKE EOSKIT_EOS \
     EOSKIT_GAMMA EOSKIT_HYDRO_DIMENSION EOSKIT_TABLE_MIRROR;
 
 clean-local:

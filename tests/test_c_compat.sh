@@ -32,9 +32,10 @@ export PKG_CONFIG_PATH="$pcdir" PKG_CONFIG_SYSROOT_DIR="$stage"
 cflags=$(pkg-config --cflags eoskit)
 libs=$(pkg-config --libs eoskit)
 libdir=$(pkg-config --variable=libdir eoskit)
-# The installed header must be found through eoskit.pc alone.
+# The installed header must be found through eoskit.pc alone.  The build's
+# CFLAGS/LDFLAGS come along so that a sanitizer build links its runtime.
 # shellcheck disable=SC2086
-$CC $C99_STRICT_FLAGS $cflags "$srcdir/c_hydro.c" $libs -lm -o "$work/c_hydro"
+$CC $C99_STRICT_FLAGS ${CFLAGS:-} $cflags "$srcdir/c_hydro.c" ${LDFLAGS:-} $libs -lm -o "$work/c_hydro"
 args=()
 if [ "$EOSKIT_EOS" = isothermal-gas ]; then
   printf 'EoS:\n  isothermal_internal_energy: 20.26784\n' >"$work/params.yml"

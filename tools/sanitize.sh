@@ -43,7 +43,13 @@ echo "=== sanitize: configure --with-equation-of-state=$eos in $builddir"
   { tail -n 30 configure.log; exit 1; }
 make -j"$jobs" >build.log 2>&1 || { tail -n 40 build.log; exit 1; }
 # Leak checking is on; halt_on_error makes the first report fail the test.
-export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+# As in tools/fuzz.sh: malloc returns NULL for impossible sizes, as it does
+# outside ASan (HDF5 asks for ~2^54 bytes on some corrupted files and handles
+# NULL), and leaks inside libhdf5 itself (HDF5 1.10 keeps state after a
+# failed open, doc/hdf5_io.md) are suppressed; leaks in eoskit are not.
+printf 'leak:libhdf5\n' >lsan.supp
+export LSAN_OPTIONS="suppressions=$PWD/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:allocator_may_return_null=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 export EOSKIT_TABLE_MIRROR="${EOSKIT_TABLE_MIRROR:-$top/../shared/eos_tables}"
 make -j"$jobs" check >check.log 2>&1
