@@ -31,15 +31,7 @@
 
 namespace {
 
-std::string mirror_dir() {
-  const char *e = std::getenv("EOSKIT_TABLE_MIRROR");
-  if (e && *e) return e;
-#ifdef EOSKIT_SOURCE_DIR
-  return std::string(EOSKIT_SOURCE_DIR) + "/../shared/eos_tables";
-#else
-  return "../shared/eos_tables";
-#endif
-}
+using eoskit::test::mirror_dir;
 
 bool have_mirror() {
   struct stat st;

@@ -40,15 +40,7 @@ namespace {
 
 /* ---------------------------------------------------------------- setup -- */
 
-std::string mirror_dir() {
-  const char *e = std::getenv("EOSKIT_TABLE_MIRROR");
-  if (e && *e) return e;
-#ifdef EOSKIT_SOURCE_DIR
-  return std::string(EOSKIT_SOURCE_DIR) + "/../shared/eos_tables";
-#else
-  return "../shared/eos_tables";
-#endif
-}
+using eoskit::test::mirror_dir;
 
 bool is_dir(const std::string &p) {
   struct stat st;

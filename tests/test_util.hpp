@@ -25,6 +25,18 @@ inline double rel_err(double got, double want) {
   return std::fabs(got - want) / std::fmax(std::fabs(want), 1e-300);
 }
 
+/* The EoS table mirror: $EOSKIT_TABLE_MIRROR, else ../shared/eos_tables
+ * beside the source tree. */
+inline std::string mirror_dir() {
+  const char *e = std::getenv("EOSKIT_TABLE_MIRROR");
+  if (e && *e) return e;
+#ifdef EOSKIT_SOURCE_DIR
+  return std::string(EOSKIT_SOURCE_DIR) + "/../shared/eos_tables";
+#else
+  return "../shared/eos_tables";
+#endif
+}
+
 /* A temporary file holding `text`, removed when the object goes. */
 class TempFile {
  public:
