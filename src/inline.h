@@ -9,4 +9,19 @@
 #define EOS_INLINE static inline
 #endif
 
+/* min / max against a bound that is never NaN, as fminf / fmaxf (a NaN x
+ * gives the bound) but one minss / maxss: without -ffast-math GCC calls
+ * libm's fminf, which costs more than the rest of a table lookup. */
+EOS_INLINE float eos_minf(float x, float bound) { return x < bound ? x : bound; }
+EOS_INLINE float eos_maxf(float x, float bound) { return x > bound ? x : bound; }
+EOS_INLINE double eos_min(double x, double bound) { return x < bound ? x : bound; }
+EOS_INLINE double eos_max(double x, double bound) { return x > bound ? x : bound; }
+
+/* floor of a float known to lie well inside the int range, as an int:
+ * (int)floor(x) without a libm call where SSE4.1 is not enabled. */
+EOS_INLINE int eos_ifloorf(float x) {
+  const int i = (int)x;
+  return i - (x < (float)i);
+}
+
 #endif /* EOSKIT_INLINE_H */

@@ -10,6 +10,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "equation_of_state.h"
 #include "registry.hpp"
@@ -48,6 +49,18 @@ std::unique_ptr<MaterialStorage> build_tillotson(const BuildContext &ctx, Til_pa
 #if defined(EOSKIT_PLANETARY_HAVE_TABLES)
 std::unique_ptr<MaterialStorage> build_hm80(const BuildContext &ctx, HM80_params &out);
 std::unique_ptr<MaterialStorage> build_sesame(const BuildContext &ctx, SESAME_params &out);
+
+/* The optional resampled grid of a prepared SESAME-style table
+ * (EoS:table_resample_cells_per_octave, sesame_rs_cell): cpo cells per
+ * octave, a power of 2 from 1 to 256.  Fills out and points p's rs_* fields
+ * at it; false (p unchanged but rs_P = NULL) if it would need more than
+ * kResampleMaxNodes nodes (out.n_rho x out.n_u say how many). */
+struct SesameResampled {
+  std::vector<float> P, c, T, s;
+  size_t n_rho = 0, n_u = 0;
+};
+constexpr size_t kResampleMaxNodes = size_t(1) << 22;
+bool resample_sesame(SESAME_params &p, int cpo, SesameResampled &out);
 #endif
 
 }  // namespace eoskit::planetary

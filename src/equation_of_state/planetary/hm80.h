@@ -47,16 +47,16 @@ struct HM80_params {
 
 EOS_INLINE float hm80_exp(float x) {
   if (!(x > HM80_LOG_MIN)) return 0.f;
-  return expf(fminf(x, HM80_LOG_MAX));
+  return expf(eos_minf(x, HM80_LOG_MAX));
 }
 
 /* exp of a solver result, in double so that u or rho keeps float precision. */
 EOS_INLINE float hm80_exp_d(double x) {
   if (!(x > HM80_LOG_MIN)) return 0.f;
-  return (float)exp(fmin(x, (double)HM80_LOG_MAX));
+  return (float)exp(eos_min(x, (double)HM80_LOG_MAX));
 }
 
-EOS_INLINE float hm80_log_input(float x) { return logf(fminf(x, FLT_MAX)); }
+EOS_INLINE float hm80_log_input(float x) { return logf(eos_minf(x, FLT_MAX)); }
 
 /* SWIFT's cell: floor of the scaled offset, -1 -> 0, >= n-1 -> n-2. */
 struct hm80_cell {
@@ -66,8 +66,8 @@ struct hm80_cell {
 
 EOS_INLINE void hm80_locate(const struct HM80_params *m, float log_rho, float log_u,
                             struct hm80_cell *c) {
-  int i = (int)floor((log_rho - m->log_rho_min) * m->inv_log_rho_step);
-  int j = (int)floor((log_u - m->log_u_min) * m->inv_log_u_step);
+  int i = eos_ifloorf((log_rho - m->log_rho_min) * m->inv_log_rho_step);
+  int j = eos_ifloorf((log_u - m->log_u_min) * m->inv_log_u_step);
   if (i <= -1)
     i = 0;
   else if (i >= m->num_rho - 1)
@@ -83,7 +83,7 @@ EOS_INLINE void hm80_locate(const struct HM80_params *m, float log_rho, float lo
 }
 
 /* Clamps log inputs so that the floor() above stays in int range. */
-EOS_INLINE float hm80_clamp_log(float x) { return fminf(fmaxf(x, -1e4f), 1e4f); }
+EOS_INLINE float hm80_clamp_log(float x) { return eos_minf(eos_maxf(x, -1e4f), 1e4f); }
 
 EOS_INLINE float hm80_bilinear(const float *t, int n_u, const struct hm80_cell *c) {
   const float *a = t + c->i * n_u + c->j, *b = a + n_u;
@@ -123,7 +123,7 @@ EOS_INLINE float HM80_soundspeed_from_internal_energy(float density, float u,
                                                       const struct HM80_params *m) {
   if (!(u > 0.f) || !(density > 0.f)) return m->c_min;
   {
-    const float rho = fminf(density, FLT_MAX), uu = fminf(u, FLT_MAX);
+    const float rho = eos_minf(density, FLT_MAX), uu = eos_minf(u, FLT_MAX);
     struct hm80_cell c;
     hm80_locate(m, hm80_clamp_log(logf(rho)), hm80_clamp_log(logf(uu)), &c);
     {
@@ -133,14 +133,14 @@ EOS_INLINE float HM80_soundspeed_from_internal_energy(float density, float u,
                           m->inv_log_rho_step;
       const double dLdy = ((1. - c.fr) * (a[1] - a[0]) + c.fr * (b[1] - b[0])) *
                           m->inv_log_u_step;
-      const double P = exp(fmin(L, (double)HM80_LOG_MAX));
+      const double P = exp(eos_min(L, (double)HM80_LOG_MAX));
       const double P_rho = P / rho;
       double c2 = P_rho * (dLdx + P_rho / uu * dLdy);
       if (!(c2 > P_rho)) c2 = P_rho;
       {
         const double cs = sqrt(c2);
         if (!(cs > m->c_min)) return m->c_min;
-        return (float)fmin(cs, (double)FLT_MAX);
+        return (float)eos_min(cs, (double)FLT_MAX);
       }
     }
   }
@@ -151,7 +151,7 @@ EOS_INLINE void hm80_isen_row(const struct HM80_params *m, float log_rho, int *i
   struct hm80_cell c;
   hm80_locate(m, hm80_clamp_log(log_rho), m->log_u_min, &c);
   *i = c.i;
-  *w = fminf(fmaxf(c.fr, 0.f), 1.f);
+  *w = eos_minf(eos_maxf(c.fr, 0.f), 1.f);
 }
 
 EOS_INLINE float hm80_isen_v(const struct HM80_params *m, int j, int i, float w) {
@@ -181,15 +181,15 @@ EOS_INLINE float hm80_s_log(const struct HM80_params *m, float log_rho, float lo
 EOS_INLINE float HM80_entropy_from_internal_energy(float density, float u,
                                                    const struct HM80_params *m) {
   const float log_rho = hm80_log_input(density > 0.f ? density : FLT_MIN);
-  const float log_u = (u > 0.f) ? fmaxf(hm80_log_input(u), m->log_u_lo) : m->log_u_lo;
-  return hm80_s_log(m, log_rho, fminf(log_u, m->log_u_hi));
+  const float log_u = (u > 0.f) ? eos_maxf(hm80_log_input(u), m->log_u_lo) : m->log_u_lo;
+  return hm80_s_log(m, log_rho, eos_minf(log_u, m->log_u_hi));
 }
 
 /* u(rho, s): the inverse of the same map. */
 EOS_INLINE float HM80_internal_energy_from_entropy(float density, float entropy,
                                                    const struct HM80_params *m) {
   const float log_rho = hm80_log_input(density > 0.f ? density : FLT_MIN);
-  const float s = (entropy == entropy) ? fminf(fmaxf(entropy, -FLT_MAX), FLT_MAX) : 0.f;
+  const float s = (entropy == entropy) ? eos_minf(eos_maxf(entropy, -FLT_MAX), FLT_MAX) : 0.f;
   int i, lo = 0, hi = m->num_s - 1;
   float w;
   hm80_isen_row(m, log_rho, &i, &w);
@@ -205,7 +205,7 @@ EOS_INLINE float HM80_internal_energy_from_entropy(float density, float entropy,
     const double f = ((double)s - s0) / ((double)s1 - s0);
     const double v0 = hm80_isen_v(m, lo, i, w), v1 = hm80_isen_v(m, lo + 1, i, w);
     const double lu = v0 + f * (v1 - v0);
-    return hm80_exp_d(fmin(fmax(lu, (double)m->log_u_lo), (double)m->log_u_hi));
+    return hm80_exp_d(eos_min(eos_max(lu, (double)m->log_u_lo), (double)m->log_u_hi));
   }
 }
 

@@ -17,6 +17,9 @@
  *  - (rho, s) and (rho, P) functions invert s(u) and P(u) at fixed rho by
  *    bracketed bisection; rho(P, T) and rho(P, u) invert over density.
  *  - P(rho, T): log P bilinear in (log rho, log T).
+ *  - Optional resampled mode (off by default): P, c_s, T and s(rho, u)
+ *    bilinear in (rho, u) on a grid uniform in the inputs' float bits,
+ *    filled from the kernels above; no search, log or exp.
  * Every kernel returns a finite number for any input; sound speeds are > 0.
  * See doc/table_families.md for the policies. */
 #ifndef EOSKIT_PLANETARY_SESAME_H
@@ -24,6 +27,8 @@
 
 #include <float.h>
 #include <math.h>
+#include <stdint.h>
+#include <string.h>
 
 #include "../../inline.h"
 
@@ -54,6 +59,15 @@ struct SESAME_params {
   const float *idx_u_x0, *idx_u_inv;
   /* logf(c) where c > 0, -inf elsewhere (NULL: computed per call). */
   const float *log_c;
+  /* Optional resampled grid (EoS:table_resample_cells_per_octave; rs_P =
+   * NULL: off), see sesame_rs_cell.  Nodes are uniform in the bits of the
+   * float inputs: node i of rho is the float with bits rs_rho_b0 + (i <<
+   * rs_shift), so 2^(23 - rs_shift) cells per octave, and the box holds
+   * bits in [b0, b0 + nb).  Values [i_rho * rs_nu + i_u]. */
+  unsigned int rs_rho_b0, rs_rho_nb, rs_u_b0, rs_u_nb;
+  int rs_shift, rs_nu;
+  float rs_inv; /* 2^-rs_shift */
+  const float *rs_P, *rs_c, *rs_T, *rs_s;
 };
 
 /* Largest argument of expf() with a finite result, and the smallest one
@@ -121,7 +135,7 @@ EOS_INLINE int sesame_clamp_index(int i, int n) {
 
 EOS_INLINE float sesame_exp(float x) {
   if (!(x > SESAME_LOG_MIN)) return 0.f; /* also NaN -> 0 */
-  return expf(fminf(x, SESAME_LOG_MAX));
+  return expf(eos_minf(x, SESAME_LOG_MAX));
 }
 
 /* The interpolation cell of (log rho, log u), exactly as SWIFT computes it. */
@@ -186,15 +200,46 @@ EOS_INLINE void sesame_locate(const struct SESAME_params *m, float log_rho, floa
   }
 }
 
+/* The resampled cell of (rho, u): 1 and the first node's index k and the
+ * fractions if the grid exists and holds the state, else 0 (then the exact
+ * path runs).  Within an octave a float's bits are linear in its value, so
+ * the fractions are linear in rho and u and no log or exp is needed; the
+ * unsigned box test also rejects rho, u <= 0, subnormals, inf and NaN. */
+EOS_INLINE int sesame_rs_cell(const struct SESAME_params *m, float rho, float u, int *k,
+                              float *t_rho, float *t_u) {
+  uint32_t br, bu;
+  if (!m->rs_P) return 0;
+  memcpy(&br, &rho, sizeof br);
+  memcpy(&bu, &u, sizeof bu);
+  br -= m->rs_rho_b0;
+  bu -= m->rs_u_b0;
+  if (br >= m->rs_rho_nb || bu >= m->rs_u_nb) return 0;
+  {
+    const uint32_t mask = ((uint32_t)1 << m->rs_shift) - 1;
+    *k = (int)(br >> m->rs_shift) * m->rs_nu + (int)(bu >> m->rs_shift);
+    *t_rho = (float)(br & mask) * m->rs_inv;
+    *t_u = (float)(bu & mask) * m->rs_inv;
+  }
+  return 1;
+}
+
+/* Bilinear in (rho, u) on one resampled array. */
+EOS_INLINE float sesame_rs_value(const struct SESAME_params *m, const float *v, int k,
+                                 float t_rho, float t_u) {
+  const float *a = v + k, *b = a + m->rs_nu;
+  return (1.f - t_rho) * ((1.f - t_u) * a[0] + t_u * a[1]) +
+         t_rho * ((1.f - t_u) * b[0] + t_u * b[1]);
+}
+
 /* Inputs: non-positive (or NaN) density or u are handled by the callers;
  * +inf is clamped to FLT_MAX so that every log is finite. */
 /* exp of a solver result, in double so that u or rho keeps float precision. */
 EOS_INLINE float sesame_exp_d(double x) {
   if (!(x > SESAME_LOG_MIN)) return 0.f;
-  return (float)exp(fmin(x, (double)SESAME_LOG_MAX));
+  return (float)exp(eos_min(x, (double)SESAME_LOG_MAX));
 }
 
-EOS_INLINE float sesame_log_input(float x) { return logf(fminf(x, FLT_MAX)); }
+EOS_INLINE float sesame_log_input(float x) { return logf(eos_minf(x, FLT_MAX)); }
 
 /* log P on a located cell, SWIFT's method.  With the prepared log table
  * (m->log_P, fast) the four logf() calls of SWIFT's kernel are table reads
@@ -251,6 +296,9 @@ EOS_INLINE float sesame_log_P_rho_u(const struct SESAME_params *m, float log_rho
 /* P(rho, u): SWIFT's method; 0 for u <= 0 (as SWIFT) or rho <= 0. */
 EOS_INLINE float SESAME_pressure_from_internal_energy(float density, float u,
                                                       const struct SESAME_params *m) {
+  int k;
+  float tr, tu;
+  if (sesame_rs_cell(m, density, u, &k, &tr, &tu)) return sesame_rs_value(m, m->rs_P, k, tr, tu);
   if (!(u > 0.f) || !(density > 0.f)) return 0.f;
   return sesame_exp(sesame_log_P_rho_u(m, sesame_log_input(density), sesame_log_input(u)));
 }
@@ -302,6 +350,9 @@ EOS_INLINE float sesame_c_cell(const struct SESAME_params *m, const struct sesam
 /* c_s(rho, u): SWIFT's method; c_tiny where SWIFT returns 0 or c_tiny. */
 EOS_INLINE float SESAME_soundspeed_from_internal_energy(float density, float u,
                                                         const struct SESAME_params *m) {
+  int k;
+  float tr, tu;
+  if (sesame_rs_cell(m, density, u, &k, &tr, &tu)) return sesame_rs_value(m, m->rs_c, k, tr, tu);
   if (!(u > 0.f) || !(density > 0.f)) return m->c_tiny;
   {
     struct sesame_cell c;
@@ -370,6 +421,9 @@ EOS_INLINE float sesame_log_T_rho_u(const struct SESAME_params *m, float log_rho
 /* T(rho, u); 0 for u <= 0 or rho <= 0. */
 EOS_INLINE float SESAME_temperature_from_internal_energy(float density, float u,
                                                          const struct SESAME_params *m) {
+  int k;
+  float tr, tu;
+  if (sesame_rs_cell(m, density, u, &k, &tr, &tu)) return sesame_rs_value(m, m->rs_T, k, tr, tu);
   if (!(u > 0.f) || !(density > 0.f)) return 0.f;
   return sesame_exp(sesame_log_T_rho_u(m, sesame_log_input(density), sesame_log_input(u)));
 }
@@ -380,7 +434,7 @@ EOS_INLINE float sesame_s_log(const struct SESAME_params *m, float log_rho, floa
   struct sesame_cell c;
   sesame_locate(m, log_rho, log_u, &c);
   {
-    const float w = fminf(fmaxf(c.w, 0.f), 1.f);
+    const float w = eos_minf(eos_maxf(c.w, 0.f), 1.f);
     const float a = sesame_row_s(m, c.i_rho, c.j1, c.o1, c.f1, log_u);
     const float b = sesame_row_s(m, c.i_rho + 1, c.j2, c.o2, c.f2, log_u);
     return a + w * (b - a);
@@ -456,7 +510,7 @@ static inline double sesame_solve(int kind, float a, float target, double lo, do
 EOS_INLINE float SESAME_internal_energy_from_entropy(float density, float entropy,
                                                      const struct SESAME_params *m) {
   const float log_rho = sesame_log_input(density > 0.f ? density : FLT_MIN);
-  const float s = (entropy == entropy) ? fminf(fmaxf(entropy, -FLT_MAX), FLT_MAX) : 0.f;
+  const float s = (entropy == entropy) ? eos_minf(eos_maxf(entropy, -FLT_MAX), FLT_MAX) : 0.f;
   const double lo = m->log_u_lo, hi = m->log_u_hi;
   const double F_lo = sesame_F(0, log_rho, lo, s, m);
   const double F_hi = sesame_F(0, log_rho, hi, s, m);
@@ -468,9 +522,14 @@ EOS_INLINE float SESAME_internal_energy_from_entropy(float density, float entrop
 /* s(rho, u); for u <= 0 the entropy at the lowest searched u. */
 EOS_INLINE float SESAME_entropy_from_internal_energy(float density, float u,
                                                      const struct SESAME_params *m) {
+  int k;
+  float tr, tu;
+  if (sesame_rs_cell(m, density, u, &k, &tr, &tu)) return sesame_rs_value(m, m->rs_s, k, tr, tu);
+  {
   const float log_rho = sesame_log_input(density > 0.f ? density : FLT_MIN);
-  const float log_u = (u > 0.f) ? fmaxf(sesame_log_input(u), m->log_u_lo) : m->log_u_lo;
-  return sesame_s_log(m, log_rho, fminf(log_u, m->log_u_hi));
+  const float log_u = (u > 0.f) ? eos_maxf(sesame_log_input(u), m->log_u_lo) : m->log_u_lo;
+  return sesame_s_log(m, log_rho, eos_minf(log_u, m->log_u_hi));
+  }
 }
 
 /* One step of the scan of sesame_u_from_P: F at x; on a sign change

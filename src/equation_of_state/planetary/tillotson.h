@@ -471,7 +471,7 @@ static inline double til_internal_energy_from_pressure_d(const struct Til_params
     if (k <= TIL_HYBRID_SAMPLES)
       u_hi = (double)m->u_iv + ((double)m->u_cv - (double)m->u_iv) * k / TIL_HYBRID_SAMPLES;
     else
-      u_hi = fmax((double)m->u_cv, (double)m->u_0) * pow(16., k - TIL_HYBRID_SAMPLES);
+      u_hi = eos_max((double)m->u_cv, (double)m->u_0) * pow(16., k - TIL_HYBRID_SAMPLES);
     if (!(u_hi > u_lo)) continue;
     f_hi = til_residual(&c, u_hi);
     if (f_hi >= 0.) return til_brent(&c, u_lo, u_hi, f_lo, f_hi, 1e-300);
