@@ -35,6 +35,8 @@
  *     (extrapolation, the below-minimum rule, floored entries).
  *   - nodes whose stencil touches a table defect (doc/tables.md; same
  *     criteria as inspect_*() per node) are excluded and counted.
+ *   - the optional resampled mode (EoS:table_resample_cells_per_octave) at
+ *     4-32 cells per octave: the half table resampled, at the same nodes.
  * Timing: per-thread CPU time, median of --repeats runs over --n random
  * in-table states (in cache), every method of a (material, function)
  * interleaved round-robin in the same run. */
@@ -51,6 +53,7 @@
 #include <vector>
 
 #include "equation_of_state.h"
+#include "equation_of_state/planetary/builders.hpp"
 #include "equation_of_state/planetary/registry.hpp"
 #include "swift_reference.hpp"
 #include "tables/table_reader.hpp"
@@ -586,6 +589,12 @@ void bench_sesame(int id, const std::string &dir, size_t n, int repeats) {
   /* Half-resolution test at the dropped nodes inside the half range. */
   std::vector<double> eP[2], ec[2], eT[2];
   long exP = 0, exc = 0, exT = 0, n_nodes = 0;
+  struct Node {
+    float rho, u;
+    double P0, c0, T0;
+    bool bp, bc, bt;
+  };
+  std::vector<Node> nodes;
   const int i_max = 2 * (hr - 1), j_max = 2 * (hT - 1);
   for (int i = 1; i <= i_max; ++i)
     for (int j = 1; j <= j_max; ++j) {
@@ -609,6 +618,7 @@ void bench_sesame(int id, const std::string &dir, size_t n, int repeats) {
         }
       }
       const double P0 = raw.P[k], c0 = raw.c[k], T0 = raw.T[j];
+      nodes.push_back({rho, u, P0, c0, T0, bp, bc, bt});
       if (bp) {
         ++exP;
       } else {
@@ -656,6 +666,37 @@ void bench_sesame(int id, const std::string &dir, size_t n, int repeats) {
     auto o = [lib](float r, float u) { return SESAME_temperature_from_internal_energy(r, u, lib); };
     auto c = [cub_full](float r, float u) { return cubic_T<true>(cub_full, r, u); };
     emit("T", time_all({loop(d), loop(o), loop(c)}, tin, repeats), eT, exT);
+  }
+
+  /* The optional resampled mode: the half table resampled, at the dropped
+   * nodes (its error includes the half table's own); timed on the full
+   * table resampled the same way, against the O(1) kernel. */
+  for (int cpo : {4, 8, 16, 32}) {
+    eoskit::planetary::SesameResampled rh, rf;
+    SESAME_params hp = half.p, fp = *lib;
+    if (!eoskit::planetary::resample_sesame(hp, cpo, rh) ||
+        !eoskit::planetary::resample_sesame(fp, cpo, rf)) {
+      std::printf("  resampled %d/octave: too many nodes, skipped\n", cpo);
+      continue;
+    }
+    std::vector<double> rP, rc, rT;
+    for (const Node &nd : nodes) {
+      if (!nd.bp) rP.push_back(rel(SESAME_pressure_from_internal_energy(nd.rho, nd.u, &hp), nd.P0));
+      if (!nd.bc) rc.push_back(rel(SESAME_soundspeed_from_internal_energy(nd.rho, nd.u, &hp), nd.c0));
+      if (!nd.bt) rT.push_back(rel(SESAME_temperature_from_internal_energy(nd.rho, nd.u, &hp), nd.T0));
+    }
+    const std::string method = "resampled " + std::to_string(cpo) + "/octave";
+    const std::string ref = "half-resolution test";
+    const SESAME_params *f = &fp;
+    auto P = [f](float r, float u) { return SESAME_pressure_from_internal_energy(r, u, f); };
+    auto c = [f](float r, float u) { return SESAME_soundspeed_from_internal_energy(r, u, f); };
+    auto T = [f](float r, float u) { return SESAME_temperature_from_internal_energy(r, u, f); };
+    const auto t = time_all({loop(P), loop(c), loop(T)}, tin, repeats);
+    add_row("sesame", name, id, "P", method, ref, t[0], stats_of(rP), exP);
+    add_row("sesame", name, id, "c_s", method, ref, t[1], stats_of(rc), exc);
+    add_row("sesame", name, id, "T", method, ref, t[2], stats_of(rT), exT);
+    std::printf("  resampled %d/octave: %zu x %zu nodes (%.1f MB)\n", cpo, rf.n_rho, rf.n_u,
+                16e-6 * rf.n_rho * rf.n_u);
   }
 }
 
@@ -812,6 +853,12 @@ void bench_hm80(int id, const std::string &dir, size_t n, int repeats) {
 
   std::vector<double> eP[2], ec[2], eT[2];
   long exP = 0, exc = 0, exT = 0, n_nodes = 0;
+  struct Node {
+    float rho, u;
+    double P0, c0, T0;
+    bool bp, bc, bt;
+  };
+  std::vector<Node> nodes;
   const int i_max = 2 * (hr - 1), j_max = 2 * (hu - 1);
   for (int i = 1; i <= i_max; ++i)
     for (int j = 1; j <= j_max; ++j) {

@@ -28,6 +28,7 @@
 
 #include "equation_of_state.h"
 #include "equation_of_state/planetary/batch.h"
+#include "equation_of_state/planetary/builders.hpp"
 
 namespace {
 
@@ -232,7 +233,8 @@ int main(int argc, char **argv) {
   std::printf("== SESAME-style P(rho,u), c_s(rho,u): O(1) index maps vs direct (SWIFT) ==\n");
   std::printf("  %-5s %-9s | %9s %9s %6s | %9s %9s %6s | %s\n", "ID", "size", "P direct",
               "P O(1)", "ratio", "c direct", "c O(1)", "ratio", "differing results");
-  for (int id : {300, 301, 302, 303, 305, 306, 307}) {
+  std::vector<int> sesame_ids = {300, 301, 302, 303, 305, 306, 307};
+  for (int id : sesame_ids) {
     const SESAME_params *m = &eos_planetary_material(id)->p.SESAME;
     const Inputs in = sesame_inputs(*m, n, id);
     auto Pd = [m](float r, float u) { return SESAME_pressure_from_internal_energy_direct(r, u, m); };
@@ -247,6 +249,38 @@ int main(int argc, char **argv) {
     std::printf("  %-5d %-9s | %6.1f ns %6.1f ns %5.1fx | %6.1f ns %6.1f ns %5.1fx | %ld of %zu\n", id,
                 size, P.first, P.second, P.first / P.second, c.first, c.second,
                 c.first / c.second, diff, 2 * n);
+  }
+
+  /* ---- the optional resampled mode against the direct method ---- */
+  std::printf("\n== SESAME-style, optional resampled mode (EoS:table_resample_cells_per_octave) "
+              "vs direct; |dP|/P against the exact kernel ==\n");
+  std::printf("  %-5s %-5s | %9s %9s %6s | %9s %9s %6s | %9s %9s\n", "ID", "cells", "P direct",
+              "P resamp", "ratio", "c direct", "c resamp", "ratio", "median", "p95");
+  for (int id : sesame_ids) {
+    const SESAME_params *m = &eos_planetary_material(id)->p.SESAME;
+    const Inputs in = sesame_inputs(*m, n, id);
+    for (int cpo : {8, 16}) {
+      eoskit::planetary::SesameResampled grid;
+      SESAME_params r = *m;
+      if (!eoskit::planetary::resample_sesame(r, cpo, grid)) continue;
+      const SESAME_params *rp = &r;
+      auto Pd = [m](float a, float b) { return SESAME_pressure_from_internal_energy_direct(a, b, m); };
+      auto Pr = [rp](float a, float b) { return SESAME_pressure_from_internal_energy(a, b, rp); };
+      auto cd = [m](float a, float b) { return SESAME_soundspeed_from_internal_energy_direct(a, b, m); };
+      auto cr = [rp](float a, float b) { return SESAME_soundspeed_from_internal_energy(a, b, rp); };
+      const auto P = time_pair(scalar_loop(in, Pd), scalar_loop(in, Pr), n, repeats);
+      const auto c = time_pair(scalar_loop(in, cd), scalar_loop(in, cr), n, repeats);
+      std::vector<double> e;
+      for (size_t k = 0; k < n; ++k) {
+        const double x = Pr(in.rho[k], in.u[k]), y = Pd(in.rho[k], in.u[k]);
+        if (y > 0) e.push_back(std::fabs(x - y) / y);
+      }
+      std::sort(e.begin(), e.end());
+      std::printf("  %-5d %-5d | %6.1f ns %6.1f ns %5.1fx | %6.1f ns %6.1f ns %5.1fx | %9.1e %9.1e\n",
+                  id, cpo, P.first, P.second, P.first / P.second, c.first, c.second,
+                  c.first / c.second, e.empty() ? 0. : e[e.size() / 2],
+                  e.empty() ? 0. : e[e.size() * 95 / 100]);
+    }
   }
 
   /* ---- scalar figures of the other families ---- */
