@@ -12,10 +12,29 @@
 /* min / max against a bound that is never NaN, as fminf / fmaxf (a NaN x
  * gives the bound) but one minss / maxss: without -ffast-math GCC calls
  * libm's fminf, which costs more than the rest of a table lookup. */
+#if defined(__SSE2__)
+/* GCC at -O2 turns the ternaries below into branches, which mispredict
+ * on mixed inputs (and a mispredict also discards the overlapped work of
+ * the next calls); minss / maxss have exactly these semantics. */
+#include <emmintrin.h>
+EOS_INLINE float eos_minf(float x, float bound) {
+  return _mm_cvtss_f32(_mm_min_ss(_mm_set_ss(x), _mm_set_ss(bound)));
+}
+EOS_INLINE float eos_maxf(float x, float bound) {
+  return _mm_cvtss_f32(_mm_max_ss(_mm_set_ss(x), _mm_set_ss(bound)));
+}
+EOS_INLINE double eos_min(double x, double bound) {
+  return _mm_cvtsd_f64(_mm_min_sd(_mm_set_sd(x), _mm_set_sd(bound)));
+}
+EOS_INLINE double eos_max(double x, double bound) {
+  return _mm_cvtsd_f64(_mm_max_sd(_mm_set_sd(x), _mm_set_sd(bound)));
+}
+#else
 EOS_INLINE float eos_minf(float x, float bound) { return x < bound ? x : bound; }
 EOS_INLINE float eos_maxf(float x, float bound) { return x > bound ? x : bound; }
 EOS_INLINE double eos_min(double x, double bound) { return x < bound ? x : bound; }
 EOS_INLINE double eos_max(double x, double bound) { return x > bound ? x : bound; }
+#endif
 
 /* floor of a float known to lie well inside the int range, as an int:
  * (int)floor(x) without a libm call where SSE4.1 is not enabled. */

@@ -138,14 +138,16 @@ void expect_same_cell(const SESAME_params &m, float lr, float lu) {
   ASSERT_TRUE(same_bits(a.w, b.w) && same_bits(a.f1, b.f1) && same_bits(a.f2, b.f2));
 }
 
-/* The maps against the direct method on one loaded SESAME-style material. */
+/* The O(1) path (density map, branch-free row searches) against the direct
+ * method on one loaded SESAME-style material. */
 void check_sesame_material(int id, long *n_checked) {
   const eos_material *mat = eos_planetary_material(id);
   ASSERT_EQ(mat->family, eos_family_SESAME) << id;
   const SESAME_params &m = mat->p.SESAME;
   ASSERT_NE(m.idx_rho, nullptr) << id << ": no index maps were built";
   ASSERT_NE(m.log_c, nullptr);
-  /* sesame_find_map == sesame_find on every probe of every axis. */
+  /* sesame_find_map (density) and sesame_find_branchless (rows) ==
+   * sesame_find on every probe of every axis. */
   const std::vector<float> pr = probe_points(m.log_rho, m.num_rho);
   for (float x : pr)
     ASSERT_EQ(sesame_find_map(x, m.log_rho, m.num_rho, m.idx_rho, m.idx_n_rho, m.idx_rho_x0,
@@ -155,12 +157,10 @@ void check_sesame_material(int id, long *n_checked) {
   const float specials[] = {NAN, INFINITY, -INFINITY, FLT_MAX, -FLT_MAX, 0.f};
   for (int i = 0; i < m.num_rho; ++i) {
     const float *row = m.log_u + (size_t)i * m.num_T;
-    const unsigned short *map = m.idx_u + (size_t)i * (m.idx_n_u + 1);
     std::vector<float> pu = probe_points(row, m.num_T);
     pu.insert(pu.end(), std::begin(specials), std::end(specials));
     for (float x : pu) {
-      ASSERT_EQ(sesame_find_map(x, row, m.num_T, map, m.idx_n_u, m.idx_u_x0[i], m.idx_u_inv[i]),
-                sesame_find(x, row, m.num_T))
+      ASSERT_EQ(sesame_find_branchless(x, row, m.num_T), sesame_find(x, row, m.num_T))
           << id << " row " << i << " log u " << x;
       ++*n_checked;
     }

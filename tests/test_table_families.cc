@@ -596,13 +596,21 @@ TEST_F(Families, RealTablesMatchSwiftAndAreSane) {
         const float lo = x * (1 - 8 * FLT_EPSILON), hi = x * (1 + 8 * FLT_EPSILON);
         return (F(lo) - target) * (F(hi) - target) <= 0 || F(x) == target;
       };
+#if defined(__FMA__) || defined(__ARM_FEATURE_FMA)
+      /* Where P is flat in u or rho (HM80 ice and rock at high density) every
+       * point is a root and the residual is the kernel's rounding, which FMA
+       * contraction (-march=native) changes between inlined copies. */
+      const double tol = 1e-4;
+#else
+      const double tol = 1e-5;
+#endif
       if (!brackets([&](float r) { return (double)gas_pressure_from_density_and_temperature(r, T, id); },
                     rho2, PT) &&
-          e_rhoT > 1e-5)
+          e_rhoT > tol)
         ++not_root;
       if (!brackets([&](float x) { return (double)gas_pressure_from_internal_energy(rho, x, id); }, u2,
                     P) &&
-          e_Pu > 1e-5) {
+          e_Pu > tol) {
         ++not_root;
         if (std::getenv("EOSKIT_DEBUG_FAMILIES"))
           std::printf("Pu %s rho=%.9g u=%.9g P=%.9g u2=%.9g P2=%.9g\n", rt.file, rho, u, P, u2,

@@ -148,7 +148,7 @@ double prepared_bytes(const eos_material &m) {
     const SESAME_params &t = m.p.SESAME;
     const double N = (double)t.num_rho * t.num_T;
     double b = 4. * (t.num_rho + t.num_T + 6 * N); /* log_u P log_P c s log_c */
-    b += 2. * (t.idx_n_rho + 1) + (2. * (t.idx_n_u + 1) + 8.) * t.num_rho; /* maps */
+    b += 2. * (t.idx_n_rho + 1); /* density map */
     return b;
   }
   if (m.family == eos_family_HM80) {

@@ -46,17 +46,14 @@ struct SESAME_params {
   float P_tiny, c_tiny; /* SWIFT's 1e-3 x smallest positive value */
   /* Search ranges of the inverse functions (natural logs). */
   float log_u_lo, log_u_hi, log_rho_lo, log_rho_hi;
-  /* O(1) index maps, built by build_sesame() (NULL: SWIFT's binary search;
-   * both give the same index, see sesame_find_map).  Each map is a uniform
-   * auxiliary grid of idx_n_* cells, k = floor((x - x0) * inv), with
-   * idx_n_* + 1 entries: entry k is the bracketing index at the lower edge
-   * of cell k (the last one at the upper end).  Density: idx_rho; density
-   * row i: idx_u + i * (idx_n_u + 1), origin idx_u_x0[i], inverse spacing
-   * idx_u_inv[i]. */
-  int idx_n_rho, idx_n_u;
+  /* O(1) density index map, built by build_sesame() (NULL: SWIFT's binary
+   * search; both give the same index, see sesame_find_map): a uniform
+   * auxiliary grid of idx_n_rho cells, k = floor((x - x0) * inv), with
+   * idx_n_rho + 1 entries; entry k is the bracketing index at the lower
+   * edge of cell k (the last one at the upper end). */
+  int idx_n_rho;
   float idx_rho_x0, idx_rho_inv;
-  const unsigned short *idx_rho, *idx_u;
-  const float *idx_u_x0, *idx_u_inv;
+  const unsigned short *idx_rho;
   /* logf(c) where c > 0, -inf elsewhere (NULL: computed per call). */
   const float *log_c;
   /* Optional resampled grid (EoS:table_resample_cells_per_octave; rs_P =
@@ -126,6 +123,23 @@ EOS_INLINE int sesame_find_map(float x, const float *a, int n, const unsigned sh
   }
 }
 
+/* The same index as sesame_find without a data-dependent branch: a binary
+ * search of fixed length (it depends on n only) whose steps are
+ * conditional moves, then the two end rules as conditional moves.  The rows
+ * crowd their knots at low T, so no auxiliary grid settles them in one
+ * step; mispredicted branches there cost more than the search (measured:
+ * 24-44 ns per cell against 34-64 ns with per-row maps). */
+EOS_INLINE int sesame_find_branchless(float x, const float *a, int n) {
+  int base = 0, len = n;
+  while (len > 1) {
+    const int half = len >> 1;
+    base = (a[base + half] <= x) ? base + half : base;
+    len -= half;
+  }
+  base = (x < a[0]) ? -1 : base;
+  return (a[n - 1] <= x) ? n : base;
+}
+
 /* SWIFT's edge rule: -1 -> 0, n -> n - 2 (extrapolate from the edge cell). */
 EOS_INLINE int sesame_clamp_index(int i, int n) {
   if (i <= -1) return 0;
@@ -169,7 +183,8 @@ EOS_INLINE void sesame_locate_direct(const struct SESAME_params *m, float log_rh
   c->f2 = sesame_frac(log_u, row2[c->j2], row2[c->j2 + 1]);
 }
 
-/* The same cell through the O(1) index maps when the builder made them. */
+/* The same cell through the O(1) density map (when the builder made it)
+ * and the branch-free row searches. */
 EOS_INLINE void sesame_locate(const struct SESAME_params *m, float log_rho, float log_u,
                               struct sesame_cell *c) {
   const int nT = m->num_T;
@@ -184,12 +199,9 @@ EOS_INLINE void sesame_locate(const struct SESAME_params *m, float log_rho, floa
                                    m->num_rho);
   const float *row1 = m->log_u + i * nT;
   const float *row2 = row1 + nT;
-  const int nu = m->idx_n_u;
   c->i_rho = i;
-  c->j1 = sesame_find_map(log_u, row1, nT, m->idx_u + (long)i * (nu + 1), nu, m->idx_u_x0[i],
-                          m->idx_u_inv[i]);
-  c->j2 = sesame_find_map(log_u, row2, nT, m->idx_u + (long)(i + 1) * (nu + 1), nu,
-                          m->idx_u_x0[i + 1], m->idx_u_inv[i + 1]);
+  c->j1 = sesame_find_branchless(log_u, row1, nT);
+  c->j2 = sesame_find_branchless(log_u, row2, nT);
   c->o1 = c->j1 < 0 ? -1 : (c->j1 >= nT ? 1 : 0);
   c->o2 = c->j2 < 0 ? -1 : (c->j2 >= nT ? 1 : 0);
   c->j1 = sesame_clamp_index(c->j1, nT);

@@ -32,8 +32,7 @@ namespace {
 struct SesameStorage : MaterialStorage {
   std::vector<float> log_rho, log_T, log_u, P, log_P, c, s, log_c;
   /* The O(1) index maps of sesame.h. */
-  std::vector<unsigned short> idx_rho, idx_u;
-  std::vector<float> idx_u_x0, idx_u_inv;
+  std::vector<unsigned short> idx_rho;
   /* The optional resampled grid (not cached: built after loading). */
   SesameResampled resampled;
 };
@@ -42,10 +41,11 @@ struct Hm80Storage : MaterialStorage {
   std::vector<float> log_P, log_T, isen_log_u, isen_s;
 };
 
-/* Cells of the auxiliary grids per table knot: the lookup is one step in
- * a cell with at most one knot, a binary search over the cell's knots
+/* Cells of the density map per table knot: the lookup is one step in a
+ * cell with at most one knot, a binary search over the cell's knots
  * otherwise.  More cells mean fewer crowded cells but larger maps, which
- * random lookups then miss in the cache; 4 was the fastest measured. */
+ * random lookups then miss in the cache; 4 was the fastest measured.  (The
+ * rows use sesame_find_branchless: their knots crowd too much for maps.) */
 constexpr int kIndexCellsPerKnot = 4;
 
 /* The map of a non-decreasing array a[n] (n >= 2) for sesame_find_map:
@@ -66,7 +66,7 @@ void build_index_map(const float *a, int n, int n_map, float &x0, float &inv,
   }
 }
 
-/* Fills the maps and log c of a prepared SESAME table. */
+/* Fills the density map and log c of a prepared SESAME table. */
 void build_sesame_index(SesameStorage &st, SESAME_params &out) {
   const int nr = out.num_rho, nT = out.num_T;
   st.log_c.resize((size_t)nr * nT);
@@ -74,22 +74,12 @@ void build_sesame_index(SesameStorage &st, SESAME_params &out) {
     st.log_c[k] = st.c[k] > 0 ? logf(st.c[k]) : -HUGE_VALF;
   out.log_c = st.log_c.data();
   if (nr > 65535 || nT > 65535 || nr < 2 || nT < 2) return; /* binary search */
-  const int n_rho = kIndexCellsPerKnot * nr, n_u = kIndexCellsPerKnot * nT;
+  const int n_rho = kIndexCellsPerKnot * nr;
   st.idx_rho.resize(n_rho + 1);
   build_index_map(st.log_rho.data(), nr, n_rho, out.idx_rho_x0, out.idx_rho_inv,
                   st.idx_rho.data());
-  st.idx_u.resize((size_t)nr * (n_u + 1));
-  st.idx_u_x0.resize(nr);
-  st.idx_u_inv.resize(nr);
-  for (int i = 0; i < nr; ++i)
-    build_index_map(st.log_u.data() + (size_t)i * nT, nT, n_u, st.idx_u_x0[i], st.idx_u_inv[i],
-                    st.idx_u.data() + (size_t)i * (n_u + 1));
   out.idx_n_rho = n_rho;
-  out.idx_n_u = n_u;
   out.idx_rho = st.idx_rho.data();
-  out.idx_u_x0 = st.idx_u_x0.data();
-  out.idx_u_inv = st.idx_u_inv.data();
-  out.idx_u = st.idx_u.data();
 }
 
 /* Counts of the repairs a build applied, for the verbose report. */
@@ -630,8 +620,7 @@ std::vector<C::Array> cache_arrays(SesameStorage &st) {
           C::array(N::log_u, st.log_u),     C::array(N::P, st.P),
           C::array(N::log_P, st.log_P),     C::array(N::c, st.c),
           C::array(N::s, st.s),             C::array(N::log_c, st.log_c, true),
-          C::array(N::idx_rho, st.idx_rho), C::array(N::idx_u, st.idx_u),
-          C::array(N::idx_u_x0, st.idx_u_x0), C::array(N::idx_u_inv, st.idx_u_inv)};
+          C::array(N::idx_rho, st.idx_rho)};
 }
 std::vector<C::Array> cache_arrays(Hm80Storage &st) {
   namespace N = CS::hm80;
@@ -654,9 +643,6 @@ void attach(SESAME_params &p, const SesameStorage &st) {
   p.s = ptr(st.s);
   p.log_c = ptr(st.log_c);
   p.idx_rho = ptr(st.idx_rho);
-  p.idx_u = ptr(st.idx_u);
-  p.idx_u_x0 = ptr(st.idx_u_x0);
-  p.idx_u_inv = ptr(st.idx_u_inv);
 }
 void attach(HM80_params &p, const Hm80Storage &st) {
   p.log_P = ptr(st.log_P);
@@ -690,19 +676,13 @@ bool valid(const SESAME_params &p, const SesameStorage &st, std::string &why) {
   for (size_t k = 0; k < N; ++k)
     if (!(st.P[k] > 0)) return why = "P not positive", false;
   if (st.idx_rho.empty()) {
-    if (p.idx_n_rho || p.idx_n_u || !st.idx_u.empty() || !st.idx_u_x0.empty() ||
-        !st.idx_u_inv.empty())
-      return why = "index maps inconsistent", false;
+    if (p.idx_n_rho) return why = "index map inconsistent", false;
     return true;
   }
-  if (p.idx_n_rho < 1 || p.idx_n_u < 1 || st.idx_rho.size() != (size_t)p.idx_n_rho + 1 ||
-      st.idx_u.size() != (size_t)nr * (p.idx_n_u + 1) || st.idx_u_x0.size() != (size_t)nr ||
-      st.idx_u_inv.size() != (size_t)nr)
-    return why = "index map sizes do not match", false;
+  if (p.idx_n_rho < 1 || st.idx_rho.size() != (size_t)p.idx_n_rho + 1)
+    return why = "index map size does not match", false;
   for (unsigned short v : st.idx_rho)
     if (v > nr - 2) return why = "density index map out of range", false;
-  for (unsigned short v : st.idx_u)
-    if (v > nT - 2) return why = "u index map out of range", false;
   return true;
 }
 
