@@ -639,15 +639,56 @@ EOS_INLINE float SESAME_pressure_from_density_and_temperature(float density, flo
   return sesame_exp(sesame_log_P_rho_T(m, sesame_log_input(density), sesame_log_input(T)));
 }
 
-/* rho(P, T): the highest density in the table range with P(rho, T) = P
- * (scan from the top, then bisection in log rho); clamped to the table's
- * density range if P is not reached, and the low end of that range for
- * P <= 0, T <= 0 or NaN (no density gives such a pressure). */
+/* The density node interval [i, i + 1] of the first sign change from the
+ * top of log P(rho_i, T) - log_P, with log P read from the prepared table
+ * and interpolated linearly in log T between the two T columns around T
+ * (clamped to them): a cheap guess at the bracket of rho(P, T); -1 if none. */
+EOS_INLINE int sesame_rho_T_bracket(const struct SESAME_params *m, float log_T, float log_P) {
+  const int nT = m->num_T, nr = m->num_rho;
+  const int j = sesame_clamp_index(sesame_find(log_T, m->log_T, nT), nT);
+  const float f = eos_minf(eos_maxf(sesame_frac(log_T, m->log_T[j], m->log_T[j + 1]), 0.f), 1.f);
+  const float *c = m->log_P + j;
+  float prev = (1.f - f) * c[(nr - 1) * nT] + f * c[(nr - 1) * nT + 1] - log_P;
+  int i;
+  for (i = nr - 2; i >= 0; --i) {
+    const float cur = (1.f - f) * c[i * nT] + f * c[i * nT + 1] - log_P;
+    if ((cur < 0.f) != (prev < 0.f)) return i;
+    prev = cur;
+  }
+  return -1;
+}
+
+/* rho(P, T): the highest density in the table range with P(rho, T) = P,
+ * clamped to the table's density range if P is not reached, and the low end
+ * of that range for P <= 0, T <= 0 or NaN (no density gives such a
+ * pressure).  The bracket is first guessed on the table's density nodes
+ * (sesame_rho_T_bracket); if the exact P(rho, T) has a root there (a sign
+ * change and a residual below 1e-5 in ln P after bisection: about 40
+ * evaluations), that root, else the full scan from the top at 2 num_rho
+ * points and bisection (up to 20x more; doc/benchmarks-speed.md). */
 EOS_INLINE float SESAME_density_from_pressure_and_temperature(float P, float T,
                                                               const struct SESAME_params *m) {
   if (!(P > 0.f) || !(T > 0.f)) return sesame_exp_d(m->log_rho_lo);
-  return sesame_exp_d(sesame_solve(2, sesame_log_input(T), sesame_log_input(P),
-                                        m->log_rho_lo, m->log_rho_hi, 2 * m->num_rho, 1, m));
+  {
+    const float log_T = sesame_log_input(T), log_P = sesame_log_input(P);
+    const int i = m->log_P ? sesame_rho_T_bracket(m, log_T, log_P) : -1;
+    if (i >= 0) {
+      const double x0 = m->log_rho[i], x1 = m->log_rho[i + 1];
+      const double F1 = sesame_F(2, log_T, x1, log_P, m);
+      if (F1 == 0.) return sesame_exp_d(x1);
+      {
+        const double F0 = sesame_F(2, log_T, x0, log_P, m);
+        if (F0 == 0.) return sesame_exp_d(x0);
+        if ((F0 < 0.) != (F1 < 0.)) {
+          /* A sign change across a jump of P (not a root) goes to the scan. */
+          const double x = sesame_bisect(2, log_T, log_P, x0, x1, F0, m);
+          if (fabs(sesame_F(2, log_T, x, log_P, m)) < 1e-5) return sesame_exp_d(x);
+        }
+      }
+    }
+    return sesame_exp_d(sesame_solve(2, log_T, log_P, m->log_rho_lo, m->log_rho_hi,
+                                     2 * m->num_rho, 1, m));
+  }
 }
 
 /* rho(P, u): SWIFT's semantics -- the root of P(rho, u) = P closest (in
