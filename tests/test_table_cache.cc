@@ -260,6 +260,32 @@ TEST(TableCache, RoundTripSyntheticAndTillotson) {
     EXPECT_EQ(e.path().string().find(CS::temp_infix), std::string::npos) << e.path();
 }
 
+/* The cache holds u and du/dy of the isentropes only; the two other
+ * columns are recomputed on load and must equal the build's bit for bit,
+ * as must the cold curve. */
+TEST(TableCache, TillotsonTablesFromCacheAreBitIdentical) {
+  SyntheticCase c;
+  c.s.ids = {101};
+  auto snapshot = [&](const std::string &dir) {
+    EXPECT_EQ(init(c.s, dir), EOS_SUCCESS) << eos_last_error_message();
+    const Til_params &p = eos_planetary_material(101)->p.Til;
+    std::vector<double> v(p.isen, p.isen + 4 * (size_t)p.isen_nx * p.isen_ny);
+    v.insert(v.end(), p.cold_u, p.cold_u + p.cold_n);
+    v.insert(v.end(), p.cold_uxx_l, p.cold_uxx_l + p.cold_n);
+    eos_clean();
+    return v;
+  };
+  const auto built = snapshot("");
+  (void)snapshot(c.cache.path()); /* miss: builds and stores */
+  const std::string f = cache_file(c.cache.path(), 101);
+  ASSERT_TRUE(exists(f));
+  const FileId stored = file_id(f);
+  const auto loaded = snapshot(c.cache.path());
+  EXPECT_TRUE(file_id(f) == stored) << "the second init must be a hit";
+  ASSERT_EQ(loaded.size(), built.size());
+  EXPECT_EQ(std::memcmp(loaded.data(), built.data(), built.size() * sizeof(double)), 0);
+}
+
 TEST(TableCache, RoundTripMirroredTables) {
   if (!exists(mirror_dir() + "/SESAME_iron_2140.txt") || !exists(mirror_dir() + "/HM80_ice.txt"))
     GTEST_SKIP() << "no table mirror at " << mirror_dir() << " (set EOSKIT_TABLE_MIRROR)";

@@ -8,16 +8,22 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <random>
 #include <string>
+#include <thread>
 #include <vector>
+
+#include <sys/stat.h>
 
 #include "eos/error.hpp"
 #include "tables/table_reader.hpp"
@@ -200,6 +206,53 @@ TEST_F(TableReaderTest, SesameRoundTripKeepsValuesAndRhoOuterOrder) {
   EXPECT_TRUE(inspect_sesame_table(t).clean());
 }
 
+/* Every value is the very double std::from_chars gives for its token
+ * (correctly rounded), for the spellings the tables use and for the edge
+ * cases of fast decimal conversion (19-20 digits, 2^53 + 1, |exponent|
+ * 22-23, subnormals, the largest double). */
+TEST_F(TableReaderTest, NumbersReadExactlyAsFromChars) {
+  std::mt19937_64 rng(20261215);
+  std::vector<std::string> toks = {
+      "0",      "-0",       "0.0",        "-0.000",       "1",          "5.",
+      ".5",     "-.25",     "1e22",       "1e23",         "1e-22",      "1e-23",
+      "9007199254740992",   "9007199254740993",           "1234567890123456789",
+      "12345678901234567890", "0.1",      "0.30000000000000004",      "1.7976931348623157e308",
+      "4.9e-324", "2.2250738585072014e-308", "123456789e-30", "1E5",   "1e+05",
+      "3.14159265358979323846", "-7.7e-7", "1.59775620e+40", "000012.5000", "1e0"};
+  const char *fmts[] = {"%.9e", "%.17g", "%.3f", "%g", "%.15e", "%.8E", "%.0f", "%.6e"};
+  while (toks.size() < 4000) {
+    std::uniform_real_distribution<double> mant(-10, 10);
+    std::uniform_int_distribution<int> ex(-40, 40), f(0, 7);
+    const double v = mant(rng) * std::pow(10., ex(rng));
+    char b[64];
+    std::snprintf(b, sizeof b, fmts[f(rng)], v);
+    toks.push_back(b);
+  }
+  const int nr = 40, nt = 25;
+  std::string text;
+  for (int k = 0; k < kSesameHeaderLines; ++k) text += "# header\n";
+  text += "20220714\n" + std::to_string(nr) + " " + std::to_string(nt) + "\n";
+  for (int i = 0; i < nr; ++i) text += std::to_string(i + 1) + " ";
+  text += "\n";
+  for (int j = 0; j < nt; ++j) text += std::to_string(10 * j + 1) + " ";
+  text += "\n";
+  for (size_t k = 0; k < toks.size(); ++k) text += toks[k] + (k % 4 == 3 ? "\n" : " ");
+  const SesameTable t = read_sesame_table(write("numbers.txt", text), 20220714);
+  const std::vector<double> *cols[4] = {&t.u, &t.P, &t.c, &t.s};
+  int checked = 0;
+  for (size_t k = 0; k < toks.size(); ++k) {
+    const size_t row = k / 4, i_T = row / nr, i_rho = row % nr;
+    double want = 0;
+    const auto r = std::from_chars(toks[k].data(), toks[k].data() + toks[k].size(), want);
+    ASSERT_TRUE(r.ec == std::errc() && r.ptr == toks[k].data() + toks[k].size()) << toks[k];
+    const double got = (*cols[k % 4])[i_rho * nt + i_T];
+    EXPECT_EQ(std::memcmp(&got, &want, sizeof got), 0)
+        << "'" << toks[k] << "': got " << got << ", from_chars " << want;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 4000);
+}
+
 TEST_F(TableReaderTest, SesameVersionZeroAcceptsAnyVersion) {
   Lines l = sesame_lines();
   l[12] = "19991231";
@@ -284,7 +337,41 @@ TEST_F(TableReaderTest, MissingFileIsEFILE) {
 
 TEST_F(TableReaderTest, DirectoryIsEFILE) {
   const std::string path = dir_.string();
-  expect_error([&] { read_sesame_table(path, 0); }, EOS_EFILE, {path});
+  expect_error([&] { read_sesame_table(path, 0); }, EOS_EFILE, {path, "cannot read"});
+  expect_error([&] { read_hm80_table(path, 0); }, EOS_EFILE, {path, "cannot read"});
+}
+
+/* A pipe has no size: the reader takes it in growing steps.  The content
+ * (padded with blank space past the first 64 KiB step) must read exactly as
+ * the same bytes from a regular file, and an error must still name its
+ * line. */
+TEST_F(TableReaderTest, PipeReadsLikeAFile) {
+  Lines l = sesame_lines(4, 3);
+  l[15] += std::string(150000, ' ');
+  const std::string content = join(l);
+  const std::string path = write("ok.txt", content);
+  const SesameTable want = read_sesame_table(path, 20220714);
+  auto through_fifo = [&](const std::string &text) {
+    const std::string fifo = (dir_ / ("fifo" + std::to_string(++n_))).string();
+    EXPECT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    std::thread writer([&] { std::ofstream(fifo, std::ios::binary) << text; });
+    struct Join {
+      std::thread &t;
+      ~Join() { t.join(); }
+    } join_writer{writer};
+    return read_sesame_table(fifo, 20220714);
+  };
+  const SesameTable got = through_fifo(content);
+  EXPECT_EQ(got.rho, want.rho);
+  EXPECT_EQ(got.T, want.T);
+  EXPECT_EQ(got.u, want.u);
+  EXPECT_EQ(got.P, want.P);
+  EXPECT_EQ(got.c, want.c);
+  EXPECT_EQ(got.s, want.s);
+  Lines bad = l;
+  set_token(bad, 18, 2, "x1.0");
+  expect_error([&] { through_fifo(join(bad)); }, EOS_EPARSE,
+               {"line 18", "'x1.0'", "a sound speed c"});
 }
 
 TEST_F(TableReaderTest, BadExpectedVersionArgumentIsEINVAL) {

@@ -532,6 +532,109 @@ TEST_F(Tillotson, IsentropesAreAdiabats) {
   }
 }
 
+/* u along the isentrope of label y (internal units, u(rho_0) = C_V e^y) at
+ * every node and cell midpoint of the isentrope table, [k] at x = isen_x0 +
+ * k isen_dx / 2: RK4 in long double from rho_0 outward, `sub` steps per
+ * half cell, landing on each point exactly.  The first half cell starts
+ * with steps of 1e-12 and takes at most h / 256: just below rho_0, P falls
+ * from its thermal part to the floor within |mu| ~ 1e-7 - 1e-4, and one
+ * coarse step across that layer would add up to 1e-4 u to cold isentropes.
+ * Elsewhere a kink between nodes still costs the reference O(h^2). */
+std::vector<long double> reference_isentrope(const Til_params &p, double y, int sub) {
+  using L = long double;
+  const Mat m = mat_of(p);
+  auto f = [&](L x, L u) { const L r = std::exp(x); return swift_P<L>(m, r, u) / r; };
+  const long n = 2L * p.isen_nx - 1;
+  const long k0 = 2 * std::lround((std::log((double)p.rho_0) - p.isen_x0) / p.isen_dx);
+  std::vector<L> out(n);
+  out[k0] = (L)p.C_V * std::exp((L)y);
+  for (int dir = 1; dir >= -1; dir -= 2) {
+    L x = std::log((L)p.rho_0), u = out[k0];
+    for (long k = k0 + dir; k >= 0 && k < n; k += dir) {
+      const L x_end = (L)p.isen_x0 + k * ((L)p.isen_dx / 2), h = (x_end - x) / sub;
+      /* The first half cell: steps from 1e-12 up, doubling to h / 256. */
+      const bool first = k == k0 + dir;
+      const L h_max = first ? h / 256 : h;
+      L hq = first ? dir * (L)1e-12 : h;
+      while ((x_end - x) * dir > 0) {
+        if ((x + hq - x_end) * dir > 0) hq = x_end - x;
+        const L k1 = f(x, u), k2 = f(x + hq / 2, u + hq / 2 * k1),
+                k3 = f(x + hq / 2, u + hq / 2 * k2), k4 = f(x + hq, u + hq * k3);
+        u += hq / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+        x += hq;
+        hq = std::fabs(2 * hq) < std::fabs(h_max) ? 2 * hq : h_max;
+      }
+      x = x_end;
+      out[k] = u;
+    }
+  }
+  return out;
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, (size_t)(q * v.size()))];
+}
+
+/* The isentrope table against independent long-double integrations
+ * (doc/tillotson.md quotes these figures), on every 29th isentrope:
+ *  - at the nodes (x_i, y_j): the integration of the table itself;
+ *  - half-way to the next isentrope (mid-cell in y), at the nodes and at
+ *    the midpoints in x: u(rho, s) (bicubic interpolation), s(rho, u) of
+ *    the reference u (as |ds| / C_V), and u -> s -> u.
+ * Errors of u are relative to |u| + 1e-9 u_0.  The largest sit in the few
+ * cells where an isentrope has a kink between nodes (P reaching its floor,
+ * u crossing u_iv or u_cv), where the interpolant is only C1; s is
+ * ill-conditioned where the cold isentropes have merged onto the cold
+ * curve (du/ds -> 0). */
+TEST_F(Tillotson, IsentropeTableAgainstLongDoubleReference) {
+  constexpr int sub = 24;
+  for (const Swift &s : swift_materials) {
+    const Til_params &p = til(s.id);
+    const double u_sc = 1e-9 * p.u_0;
+    std::vector<double> e_node, e_mid_y, e_mid_xy, e_s, e_rt;
+    for (int j = 0; j < p.isen_ny; j += 29) {
+      const double y_j = p.isen_y0 + j * p.isen_dy;
+      const auto ref = reference_isentrope(p, y_j, sub);
+      for (int i = 0; i < p.isen_nx; ++i) {
+        const double u = p.isen[4 * ((size_t)i * p.isen_ny + j)], r = (double)ref[2 * i];
+        e_node.push_back(std::fabs(u - r) / (std::fabs(r) + u_sc));
+      }
+      if (j + 1 >= p.isen_ny) continue;
+      const double y = y_j + 0.5 * p.isen_dy, s_ref = p.C_V * (y - p.log_T_ref);
+      const auto mid = reference_isentrope(p, y, sub);
+      for (size_t k = 0; k < mid.size(); ++k) {
+        const double rho = std::exp(p.isen_x0 + 0.5 * k * p.isen_dx), u_ref = (double)mid[k];
+        const double u_tab = til_internal_energy_from_entropy_d(&p, rho, s_ref);
+        (k % 2 ? e_mid_xy : e_mid_y).push_back(std::fabs(u_tab - u_ref) / (std::fabs(u_ref) + u_sc));
+        const double s_tab = til_entropy_d(&p, rho, u_ref);
+        e_s.push_back(std::fabs(s_tab - s_ref) / p.C_V);
+        e_rt.push_back(rel_err(til_internal_energy_from_entropy_d(&p, rho, s_tab), u_ref));
+      }
+    }
+    std::printf("[ isen   ] %-8s vs long-double RK4, median / 99%% / max: nodes %.1e / %.1e / "
+                "%.1e; u(rho,s) mid-y %.1e / %.1e / %.1e, mid-xy %.1e / %.1e / %.1e; |ds|/C_V "
+                "%.1e / %.1e / %.1e; u->s->u %.1e / %.1e\n",
+                s.name, quantile(e_node, .5), quantile(e_node, .99), quantile(e_node, 1.),
+                quantile(e_mid_y, .5), quantile(e_mid_y, .99), quantile(e_mid_y, 1.),
+                quantile(e_mid_xy, .5), quantile(e_mid_xy, .99), quantile(e_mid_xy, 1.),
+                quantile(e_s, .5), quantile(e_s, .99), quantile(e_s, 1.), quantile(e_rt, .5),
+                quantile(e_rt, 1.));
+    /* Measured (doc/tillotson.md): nodes median <= 2e-10, max 9e-7 (iron,
+     * the reference's own kink error); mid-cell medians 1.5e-7 (the cubic
+     * in y); |ds| / C_V median 1.5e-7; u -> s -> u <= 8e-15. */
+    EXPECT_LE(quantile(e_node, .5), 1e-8) << s.name;
+    EXPECT_LE(quantile(e_node, .99), 1e-5) << s.name;
+    EXPECT_LE(quantile(e_mid_y, .5), 1e-6) << s.name;
+    EXPECT_LE(quantile(e_mid_xy, .5), 1e-6) << s.name;
+    EXPECT_LE(quantile(e_mid_y, .99), 3e-4) << s.name;
+    EXPECT_LE(quantile(e_mid_xy, 1.), 3e-2) << s.name;
+    EXPECT_LE(quantile(e_s, .5), 1e-5) << s.name;
+    EXPECT_LE(quantile(e_rt, 1.), 1e-12) << s.name;
+  }
+}
+
 TEST_F(Tillotson, DensityFromPressureAndTemperature) {
   for (const Swift &s : swift_materials) {
     const Til_params &p = til(s.id);

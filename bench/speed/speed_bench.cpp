@@ -226,8 +226,54 @@ int main(int argc, char **argv) {
   }
   std::printf("  prepared arrays: %.1f MB in all (tables incl. index maps %.1f MB, Tillotson %.1f MB)\n",
               bytes / 1e6, bytes_tables / 1e6, (bytes - bytes_tables) / 1e6);
-  std::printf("  peak RSS after init: %.1f MB (%.1f MB before)\n\n", peak_rss_kb() / 1e3,
+  std::printf("  peak RSS after init: %.1f MB (%.1f MB before)\n", peak_rss_kb() / 1e3,
               rss0 / 1e3);
+  {
+    /* From the HDF5 cache (EoS:table_cache_directory): a fresh folder
+     * filled by one init of all 15, then timed like the text inits (after
+     * the RSS figure, so that it stays that of the text path). */
+    char dir[] = "/tmp/eoskit_speed_cache_XXXXXX";
+    if (!mkdtemp(dir)) {
+      std::perror("mkdtemp");
+      std::exit(1);
+    }
+    auto init_cached = [&](const std::vector<int> &ids) {
+      eos_init_options o{};
+      o.table_directory = tables.c_str();
+      o.material_ids = ids.data();
+      o.num_material_ids = ids.size();
+      o.cache_directory = dir;
+      const double t0 = wall_ms();
+      if (eos_init_with_options(&o) != EOS_SUCCESS) {
+        std::fprintf(stderr, "eos_init failed: %s\n", eos_last_error_message());
+        std::exit(1);
+      }
+      return wall_ms() - t0;
+    };
+    std::vector<int> ids15 = til_ids;
+    ids15.insert(ids15.end(), table_ids.begin(), table_ids.end());
+    eos_clean();
+    init_cached(ids15); /* fill */
+    eos_clean();
+    std::vector<double> c_til, c_tab, c_all;
+    for (int r = 0; r < 5; ++r) {
+      c_til.push_back(init_cached(til_ids));
+      eos_clean();
+      c_tab.push_back(init_cached(table_ids));
+      eos_clean();
+      c_all.push_back(init_cached(ids15));
+      eos_clean();
+    }
+    std::printf("  from the HDF5 cache (median of 5): 5 Tillotson %.1f ms, 10 tables %.1f ms, "
+                "all 15 in one init %.1f ms\n\n",
+                median(c_til), median(c_tab), median(c_all));
+    /* The cache files are eoskit-cache-material-<ID>.h5 (cache_schema.hpp). */
+    for (int id : ids15)
+      std::remove((std::string(dir) + "/eoskit-cache-material-" + std::to_string(id) + ".h5")
+                      .c_str());
+    std::remove(dir);
+    init(all);
+  }
 
   /* ---- SESAME-style: O(1) maps vs direct ---- */
   std::printf("== SESAME-style P(rho,u), c_s(rho,u): O(1) index maps vs direct (SWIFT) ==\n");

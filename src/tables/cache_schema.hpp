@@ -14,7 +14,7 @@
 namespace eoskit::tables::cache_schema {
 
 /* Bump whenever the layout or the meaning of any stored byte changes. */
-inline constexpr int format_version = 1;
+inline constexpr int format_version = 2;
 
 inline constexpr const char *file_prefix = "eoskit-cache-material-";
 inline constexpr const char *file_suffix = ".h5";
@@ -45,7 +45,9 @@ inline constexpr const char *cold_u = "cold_u";
 inline constexpr const char *cold_ux = "cold_ux";
 inline constexpr const char *cold_uxx_r = "cold_uxx_r";
 inline constexpr const char *cold_uxx_l = "cold_uxx_l";
-inline constexpr const char *isen = "isen";
+/* u and du/dy of every isentrope node, [2 (i ny + j) + k]; du/dx and
+ * d2u/dxdy are recomputed from them on load. */
+inline constexpr const char *isen_u_uy = "isen_u_uy";
 }  // namespace til
 namespace sesame {
 inline constexpr const char *log_rho = "log_rho";
@@ -57,9 +59,6 @@ inline constexpr const char *c = "c";
 inline constexpr const char *s = "s";
 inline constexpr const char *log_c = "log_c";
 inline constexpr const char *idx_rho = "idx_rho";
-inline constexpr const char *idx_u = "idx_u";
-inline constexpr const char *idx_u_x0 = "idx_u_x0";
-inline constexpr const char *idx_u_inv = "idx_u_inv";
 }  // namespace sesame
 namespace hm80 {
 inline constexpr const char *log_P = "log_P";

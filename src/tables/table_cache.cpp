@@ -3,6 +3,7 @@
 #include "tables/table_cache.hpp"
 
 #include <hdf5.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -59,39 +60,9 @@ std::size_t elem_size(Array::Kind k) {
   return k == Array::f32 ? sizeof(float) : k == Array::f64 ? sizeof(double)
                                                            : sizeof(unsigned short);
 }
-std::size_t vec_count(const Array &a) {
-  switch (a.kind) {
-    case Array::f32: return static_cast<std::vector<float> *>(a.vec)->size();
-    case Array::f64: return static_cast<std::vector<double> *>(a.vec)->size();
-    default: return static_cast<std::vector<unsigned short> *>(a.vec)->size();
-  }
-}
-void *vec_resize(const Array &a, std::size_t n) {
-  switch (a.kind) {
-    case Array::f32: {
-      auto *v = static_cast<std::vector<float> *>(a.vec);
-      v->resize(n);
-      return v->data();
-    }
-    case Array::f64: {
-      auto *v = static_cast<std::vector<double> *>(a.vec);
-      v->resize(n);
-      return v->data();
-    }
-    default: {
-      auto *v = static_cast<std::vector<unsigned short> *>(a.vec);
-      v->resize(n);
-      return v->data();
-    }
-  }
-}
-const void *vec_data(const Array &a) {
-  switch (a.kind) {
-    case Array::f32: return static_cast<std::vector<float> *>(a.vec)->data();
-    case Array::f64: return static_cast<std::vector<double> *>(a.vec)->data();
-    default: return static_cast<std::vector<unsigned short> *>(a.vec)->data();
-  }
-}
+std::size_t vec_count(const Array &a) { return a.count(a.vec); }
+void *vec_resize(const Array &a, std::size_t n) { return a.resize(a.vec, n); }
+const void *vec_data(const Array &a) { return a.data(a.vec); }
 
 /* Finite (or, if minus_inf, -inf) everywhere, tested on the bits without
  * branches so that the loop vectorises (std::isfinite per element costs as
@@ -220,7 +191,38 @@ bool read_dataset(hid_t loc, const char *name, Array::Kind kind_or_bytes, bool b
   return true;
 }
 
+constexpr std::size_t kHugePage = std::size_t(2) << 20;
+std::size_t mapped_length(std::size_t bytes) {
+  return (bytes + kHugePage - 1) / kHugePage * kHugePage;
+}
+
 }  // namespace
+
+void *big_allocate(std::size_t bytes) {
+  if (bytes < kBigBlock) return ::operator new(bytes);
+  if (bytes > std::size_t(-1) / 2 - 2 * kHugePage) throw std::bad_alloc();
+  const std::size_t len = mapped_length(bytes);
+  /* Over-map by one huge page, then trim to a 2 MiB-aligned range. */
+  void *p = mmap(nullptr, len + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS,
+                 -1, 0);
+  if (p == MAP_FAILED) throw std::bad_alloc();
+  const std::uintptr_t b = reinterpret_cast<std::uintptr_t>(p);
+  const std::uintptr_t a = (b + kHugePage - 1) & ~(std::uintptr_t)(kHugePage - 1);
+  if (a > b) munmap(p, a - b);
+  if (b + kHugePage > a) munmap(reinterpret_cast<void *>(a + len), b + kHugePage - a);
+#ifdef MADV_HUGEPAGE
+  madvise(reinterpret_cast<void *>(a), len, MADV_HUGEPAGE); /* a hint: failure is harmless */
+#endif
+  return reinterpret_cast<void *>(a);
+}
+
+void big_deallocate(void *p, std::size_t bytes) noexcept {
+  if (!p) return;
+  if (bytes < kBigBlock)
+    ::operator delete(p);
+  else
+    munmap(p, mapped_length(bytes));
+}
 
 std::uint64_t xxh64(const void *data, std::size_t len, std::uint64_t seed) {
   const unsigned char *p = static_cast<const unsigned char *>(data);

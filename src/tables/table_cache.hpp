@@ -18,7 +18,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <new>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace eoskit {
@@ -41,23 +43,79 @@ std::string file_digest(const std::string &path);
 std::string make_key(const char *family, int mat_id, std::size_t params_size,
                      const UnitSystem &units);
 
-/* One array the params struct points into: a std::vector<float>,
- * std::vector<double> or std::vector<unsigned short> owned by the storage. */
+/* Storage for the large prepared arrays.  Blocks of kBigBlock bytes or
+ * more are mapped 2 MiB-aligned and advised as transparent huge pages:
+ * first touch of 4 KiB pages costs a page fault each, which on virtual
+ * machines costs more than computing the values (20 ms for the 5 MB of one
+ * Tillotson isentrope table, 0.2 ms with huge pages).  Elements are left
+ * uninitialised by resize(), since every user writes them all (a build, or
+ * a cache read). */
+constexpr std::size_t kBigBlock = std::size_t(1) << 20;
+void *big_allocate(std::size_t bytes);
+void big_deallocate(void *p, std::size_t bytes) noexcept;
+
+template <class T>
+struct BigAllocator {
+  using value_type = T;
+  BigAllocator() = default;
+  template <class U>
+  BigAllocator(const BigAllocator<U> &) {}
+  T *allocate(std::size_t n) {
+    if (n > std::size_t(-1) / sizeof(T)) throw std::bad_alloc();
+    return static_cast<T *>(big_allocate(n * sizeof(T)));
+  }
+  void deallocate(T *p, std::size_t n) noexcept { big_deallocate(p, n * sizeof(T)); }
+  /* Default-initialisation: no zero fill on resize. */
+  template <class U>
+  void construct(U *p) noexcept {
+    ::new (static_cast<void *>(p)) U;
+  }
+  template <class U, class... A>
+  void construct(U *p, A &&...a) {
+    ::new (static_cast<void *>(p)) U(std::forward<A>(a)...);
+  }
+  template <class U>
+  bool operator==(const BigAllocator<U> &) const { return true; }
+  template <class U>
+  bool operator!=(const BigAllocator<U> &) const { return false; }
+};
+template <class T>
+using big_vector = std::vector<T, BigAllocator<T>>;
+
+/* One array the params struct points into: a std::vector or big_vector of
+ * float, double or unsigned short owned by the storage. */
 struct Array {
   enum Kind { f32, f64, u16 } kind;
   const char *name;
   void *vec;
   /* Values allowed besides finite ones (f32/f64): -inf (log of 0). */
-  bool allow_minus_inf = false;
+  bool allow_minus_inf;
+  std::size_t (*count)(const void *vec);
+  const void *(*data)(const void *vec);
+  void *(*resize)(void *vec, std::size_t n);
 };
-inline Array array(const char *name, std::vector<float> &v, bool minus_inf = false) {
-  return {Array::f32, name, &v, minus_inf};
+template <class V>
+Array make_array(Array::Kind kind, const char *name, V &v, bool minus_inf) {
+  return {kind, name, &v, minus_inf,
+          [](const void *p) { return static_cast<const V *>(p)->size(); },
+          [](const void *p) -> const void * { return static_cast<const V *>(p)->data(); },
+          [](void *p, std::size_t n) -> void * {
+            auto *w = static_cast<V *>(p);
+            w->resize(n);
+            return w->data();
+          }};
 }
-inline Array array(const char *name, std::vector<double> &v) {
-  return {Array::f64, name, &v, false};
+template <class A>
+Array array(const char *name, std::vector<float, A> &v, bool minus_inf = false) {
+  return make_array(Array::f32, name, v, minus_inf);
 }
-inline Array array(const char *name, std::vector<unsigned short> &v) {
-  return {Array::u16, name, &v, false};
+template <class A>
+Array array(const char *name, std::vector<double, A> &v) {
+  return make_array(Array::f64, name, v, false);
+}
+template <class A>
+Array array(const char *name, std::vector<unsigned short, A> &v) {
+  return make_array(Array::u16, name, v, false);
 }
 
 /* <dir>/eoskit-cache-material-<id>.h5, or "" when dir is "". */

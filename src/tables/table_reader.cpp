@@ -6,6 +6,10 @@
  * number can contain a newline. */
 #include "table_reader.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <charconv>
 #include <cerrno>
 #include <cmath>
@@ -90,6 +94,58 @@ double out_of_range_value(const char *b, const char *e) {
   return negative ? -0.0 : 0.0;
 }
 
+/* The whole file in one buffer, read() straight into uninitialised memory
+ * (a std::string would zero it first, and fread() copies through its own
+ * buffer): the size of a regular file is known, other files (pipes) are
+ * read to their end in growing steps. */
+class FileText {
+ public:
+  FileText(const char *format, const std::string &path) {
+    errno = 0;
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) fail(format, path, "open", errno);
+    struct Closer {
+      int fd;
+      ~Closer() { ::close(fd); }
+    } closer{fd};
+    struct stat st;
+    if (::fstat(fd, &st) != 0) fail(format, path, "read", errno);
+    if (S_ISDIR(st.st_mode)) fail(format, path, "read", EISDIR);
+    /* The size is only a first guess (capped, as a file may change). */
+    size_t cap = S_ISREG(st.st_mode) && st.st_size > 0 && st.st_size < (1L << 30)
+                     ? static_cast<size_t>(st.st_size) + 1
+                     : size_t(1) << 16;
+    buf_.reset(new char[cap]);
+    for (;;) {
+      if (size_ == cap) {
+        std::unique_ptr<char[]> b(new char[2 * cap]);
+        std::memcpy(b.get(), buf_.get(), size_);
+        buf_ = std::move(b);
+        cap *= 2;
+      }
+      const ssize_t got = ::read(fd, buf_.get() + size_, cap - size_);
+      if (got < 0) {
+        if (errno == EINTR) continue;
+        fail(format, path, "read", errno);
+      }
+      if (got == 0) break;
+      size_ += static_cast<size_t>(got);
+    }
+  }
+
+  const char *data() const { return buf_.get(); }
+  size_t size() const { return size_; }
+
+ private:
+  [[noreturn]] static void fail(const char *format, const std::string &path, const char *what,
+                                int err) {
+    throw Error(EOS_EFILE, std::string("cannot ") + what + " " + format + " table '" + path +
+                               "': " + (err ? std::strerror(err) : "unknown error"));
+  }
+  std::unique_ptr<char[]> buf_;
+  size_t size_ = 0;
+};
+
 struct Token {
   const char *b = nullptr;
   const char *e = nullptr;
@@ -98,7 +154,7 @@ struct Token {
 
 class Parser {
  public:
-  Parser(const char *format, const std::string &path, const std::string &buf)
+  Parser(const char *format, const std::string &path, const FileText &buf)
       : format_(format),
         path_(path),
         p_(buf.data()),
@@ -357,46 +413,6 @@ class Parser {
   int header_lines_ = 0;
 };
 
-struct FileCloser {
-  void operator()(std::FILE *f) const { std::fclose(f); }
-};
-
-std::string read_whole_file(const char *format, const std::string &path) {
-  errno = 0;
-  std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
-  if (!f) {
-    const int err = errno;
-    throw Error(EOS_EFILE, std::string("cannot open ") + format + " table '" +
-                               path + "': " +
-                               (err ? std::strerror(err) : "unknown error"));
-  }
-  std::string buf;
-  /* A size hint saves reallocations; ftell of a directory or a pipe can
-   * be nonsense, so it is only a hint and is capped. */
-  size_t hint = 1 << 16;
-  if (std::fseek(f.get(), 0, SEEK_END) == 0) {
-    const long n = std::ftell(f.get());
-    if (n > 0 && n < (1L << 30)) hint = static_cast<size_t>(n) + 1;
-  }
-  std::rewind(f.get());
-  buf.resize(hint);
-  size_t len = 0;
-  for (;;) {
-    if (len == buf.size()) buf.resize(buf.size() * 2);
-    const size_t got = std::fread(&buf[len], 1, buf.size() - len, f.get());
-    len += got;
-    if (got == 0) break;
-  }
-  if (std::ferror(f.get())) {
-    const int err = errno;
-    throw Error(EOS_EFILE, std::string("cannot read ") + format +
-                               " table '" + path + "': " +
-                               (err ? std::strerror(err) : "read error"));
-  }
-  buf.resize(len);
-  return buf;
-}
-
 void check_expected_version(const char *format, const std::string &path,
                             long expected) {
   if (expected != 0 && (expected < 10000101L || expected > 99991231L))
@@ -428,7 +444,7 @@ auto guarded(const char *what, const char *format, const std::string &path,
 Hm80Table parse_hm80(const std::string &path, long expected_version_date) {
   const char *fmt = "HM80";
   check_expected_version(fmt, path, expected_version_date);
-  const std::string buf = read_whole_file(fmt, path);
+  const FileText buf(fmt, path);
   Parser in(fmt, path, buf);
   in.set_header_lines(kHm80HeaderLines);
 
@@ -494,7 +510,7 @@ SesameTable parse_sesame(const std::string &path,
                          long expected_version_date) {
   const char *fmt = "SESAME";
   check_expected_version(fmt, path, expected_version_date);
-  const std::string buf = read_whole_file(fmt, path);
+  const FileText buf(fmt, path);
   Parser in(fmt, path, buf);
   in.set_header_lines(kSesameHeaderLines);
 
