@@ -215,11 +215,17 @@ static std::unique_ptr<SesameStorage> sesame_from_text(const BuildContext &ctx,
   std::vector<float> rho(nr), T(nT), u(N), P(N), c(N);
   for (int i = 0; i < nr; ++i) rho[i] = (float)t.rho[i];
   for (int j = 0; j < nT; ++j) T[j] = (float)t.T[j];
+  long n_c_big = 0;
   for (size_t k = 0; k < N; ++k) {
     u[k] = (float)t.u[k];
     P[k] = (float)t.P[k];
-    c[k] = (float)t.c[k];
+    /* A sound speed beyond the float range (CMS19 H has 1.6e40 m/s) would
+     * be +inf, and log c with it: clamped, so every prepared value is
+     * finite (the HDF5 cache rejects non-finite arrays). */
+    c[k] = (float)std::min(t.c[k], (double)FLT_MAX);
+    n_c_big += t.c[k] > (double)FLT_MAX;
   }
+  log.add("c beyond the float range clamped to FLT_MAX", n_c_big);
   if (rho[0] == 0) rho[0] = (float)(rho[1] * 1e-5);
   if (T[0] == 0) T[0] = (float)(T[1] * 1e-5);
   float u_tiny = FLT_MAX, P_tiny = FLT_MAX, c_tiny = FLT_MAX;
@@ -313,7 +319,7 @@ static std::unique_ptr<SesameStorage> sesame_from_text(const BuildContext &ctx,
     st->log_u[k] = logf(u[k]) + dlog_u;
     st->P[k] = (float)(P[k] * fP);
     st->log_P[k] = logf(st->P[k]);
-    st->c[k] = (float)(c[k] * fc);
+    st->c[k] = (float)std::min((double)c[k] * fc, (double)FLT_MAX);
     st->s[k] = (float)(s[k] * fs);
   }
   for (int i = 1; i < nr; ++i)
