@@ -513,32 +513,51 @@ static std::unique_ptr<Hm80Storage> hm80_from_text(const BuildContext &ctx,
   {
     const int sub = 8;
     const float rho0 = std::exp(out.log_rho_min);
-    auto P_of = [&](double x, double uu) {
-      return (double)HM80_pressure_from_internal_energy((float)std::exp(x), (float)uu, &out);
+    /* The density-only parts of the RK4 stages (x, x + h/2, x + h of every
+     * substep), the same for all isentropes: ln rho as the kernel computes
+     * it and e^-x.  P is then exactly HM80_pressure_from_internal_energy. */
+    const double h = (double)out.log_rho_step / sub;
+    struct Stage {
+      float rho, log_rho;
+      double exp_mx;
     };
+    std::vector<Stage> stage(3 * (size_t)(nr - 1) * sub);
+    for (int i = 0; i + 1 < nr; ++i) {
+      const double x0 = out.log_rho_min + (double)i * out.log_rho_step;
+      for (int k = 0; k < sub; ++k) {
+        const double x = x0 + k * h, xs[3] = {x, x + h / 2, x + h};
+        for (int q = 0; q < 3; ++q) {
+          Stage &g = stage[3 * ((size_t)i * sub + k) + q];
+          g.rho = (float)std::exp(xs[q]);
+          g.log_rho = hm80_log_input(g.rho);
+          g.exp_mx = std::exp(-xs[q]);
+        }
+      }
+    }
     auto integrate = [&](double log_u0, std::vector<float> &row) {
       row.resize(nr);
       double uu = std::exp(log_u0);
       row[0] = (float)log_u0;
       for (int i = 0; i + 1 < nr; ++i) {
-        const double x0 = out.log_rho_min + (double)i * out.log_rho_step;
-        const double h = (double)out.log_rho_step / sub;
         for (int k = 0; k < sub; ++k) {
-          const double x = x0 + k * h;
-          auto f = [&](double xx, double v) { return P_of(xx, v) * std::exp(-xx); };
-          const double k1 = f(x, uu), k2 = f(x + h / 2, uu + h / 2 * k1);
-          const double k3 = f(x + h / 2, uu + h / 2 * k2), k4 = f(x + h, uu + h * k3);
+          const Stage *g = &stage[3 * ((size_t)i * sub + k)];
+          auto f = [&](const Stage &st, double v) {
+            const float uf = (float)v;
+            const float P = (uf > 0.f && st.rho > 0.f)
+                                ? hm80_exp(hm80_log_P(&out, st.log_rho, hm80_log_input(uf)))
+                                : 0.f;
+            return (double)P * st.exp_mx;
+          };
+          const double k1 = f(g[0], uu), k2 = f(g[1], uu + h / 2 * k1);
+          const double k3 = f(g[1], uu + h / 2 * k2), k4 = f(g[2], uu + h * k3);
           uu += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
         }
         row[i + 1] = (float)std::log(std::min(uu, (double)FLT_MAX));
       }
     };
-    std::vector<std::vector<float>> below, above;
-    for (int k = 0; k < nu; ++k) {
-      std::vector<float> row;
-      integrate(out.log_u_min + (double)k * out.log_u_step, row);
-      above.push_back(std::move(row));
-    }
+    std::vector<std::vector<float>> below, above(nu);
+#pragma omp parallel for schedule(dynamic)
+    for (int k = 0; k < nu; ++k) integrate(out.log_u_min + (double)k * out.log_u_step, above[k]);
     for (int k = 1; k <= 2 * nu; ++k) {
       const double lu0 = out.log_u_min - (double)k * out.log_u_step;
       if (lu0 < out.log_u_lo) break;
