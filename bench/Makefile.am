@@ -30,3 +30,14 @@ bench:
 	@echo "make bench: the accuracy benchmark needs --with-equation-of-state=planetary"
 endif
 .PHONY: bench
+
+# Driver-level error against wall time (bench/driver/ladder.sh, doc/benchmarks-driver.md):
+# `make -C bench bench-driver`, never part of check.  One build runs the ladders its
+# dimension and EoS allow; give the others with EOSKIT_1D / EOSKIT_3D.
+EXTRA_DIST += driver/ladder.sh driver/ladder.py
+CLEANFILES += benchmarks-driver.tsv benchmarks-driver.png
+bench-driver:
+	EOSKIT_TABLE_MIRROR='$(EOSKIT_TABLE_MIRROR)' $(SHELL) $(srcdir)/driver/ladder.sh \
+	  --eoskit '$(abs_top_builddir)/src/eoskit' \
+	  $${EOSKIT_1D:+--eoskit "$$EOSKIT_1D"} $${EOSKIT_3D:+--eoskit "$$EOSKIT_3D"}
+.PHONY: bench-driver

@@ -6,3 +6,6 @@ nobase_dist_doc_DATA = architecture.md parameters.md tables.md tillotson.md tabl
   img/benchmarks-error-ideal_gas-median.png img/benchmarks-error-ideal_gas.png \
   img/benchmarks-error-sesame-median.png img/benchmarks-error-sesame.png \
   img/benchmarks-error-tillotson-median.png img/benchmarks-error-tillotson.png
+nobase_dist_doc_DATA += stability.md stability-square-ideal.tsv stability-square-planetary.tsv \
+  stability-slab.tsv img/stability-square-ideal.png img/stability-square-planetary.png \
+  img/stability-slab.png benchmarks-driver.md benchmarks-driver.tsv img/benchmarks-driver.png

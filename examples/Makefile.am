@@ -7,6 +7,7 @@ EXTRA_DIST = EoSTables/get_eos_tables.sh EoSTables/README.md .gitignore \
   tools/eoskit_eval.py \
   tools/hugoniot.py \
   tools/common.sh \
+  tools/stability.py \
   SodShock_1D/README.md \
   SodShock_1D/sodShock.yml \
   SodShock_1D/makeIC.py \
@@ -32,6 +33,14 @@ EXTRA_DIST = EoSTables/get_eos_tables.sh EoSTables/README.md .gitignore \
   SquareTest/run.sh \
   SquareTest/square_ideal.yml \
   SquareTest/square_planetary.yml \
+  SquareTest/square_ideal_long.yml \
+  SquareTest/square_planetary_long.yml \
+  SettledSlab/README.md \
+  SettledSlab/makeIC.py \
+  SettledSlab/run.sh \
+  SettledSlab/slab_settle.yml \
+  SettledSlab/slab.yml \
+  SettledSlab/slab_long.yml \
   LayeredShockTube/README.md \
   LayeredShockTube/makeIC.py \
   LayeredShockTube/check.py \

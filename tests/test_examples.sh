@@ -29,7 +29,7 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/eoskit_examples.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 pass=0 fail=0 skip=0
 result() { # result NAME STATUS LOGFILE
-  local figs; figs=$(grep -v '^eoskit' "$3" | grep -E "L1|convergence|plateau|SquareTest|LayeredShockTube|FAILED" | tr '\n' ' ')
+  local figs; figs=$(grep -v '^eoskit' "$3" | grep -E "L1|convergence|plateau|SquareTest|LayeredShockTube|^Stability .*: to t|FAILED" | tr '\n' ' ')
   case $2 in
     0) echo "PASS: $1: $figs"; pass=$((pass + 1)) ;;
     77) echo "SKIP: $1: $(cat "$3")"; skip=$((skip + 1)) ;;
@@ -87,6 +87,39 @@ square_planetary() {
   "$EOSKIT" sph square_planetary.yml --quiet &&
   "$PY" "$ex/SquareTest/check.py" square_planetary_0001.hdf5 --max-drift 1
 }
+# Hydro stability, small versions (doc/stability.md has the long runs): a few sound
+# crossings, a snapshot each half crossing, the time series of tools/stability.py.
+square_ideal_stability() {
+  sod_ok && [ "$dim" = 3 ] || { echo "needs a 3D build, ideal-gas or planetary, gamma 5/3 (this: $eos $gamma ${dim}D)"; return 77; }
+  "$PY" "$ex/SquareTest/makeIC.py" --case ideal --n 16 --out square_ideal.hdf5 &&
+  sed 's/time_end: .*/time_end:   1.0/; s/delta_time: .*/delta_time: 0.25/' \
+    "$ex/SquareTest/square_ideal_long.yml" > long.yml &&
+  "$EOSKIT" sph long.yml --quiet &&
+  "$PY" "$ex/tools/stability.py" square_ideal_long_0000.hdf5 --cross 1:0.5 --title "SquareTest ideal" \
+    --max-energy 1e-3 --max-edge 1.5 --max-mach 0.3
+}
+square_planetary_stability() {
+  [ "$eos" = planetary ] && [ "$dim" = 3 ] || { echo "needs a planetary 3D build (this: $eos ${dim}D)"; return 77; }
+  "$PY" "$ex/SquareTest/makeIC.py" --case planetary --n 16 --out square_planetary.hdf5 &&
+  sed 's/time_end: .*/time_end:   4e-4/; s/delta_time: .*/delta_time: 1e-4/' \
+    "$ex/SquareTest/square_planetary_long.yml" > long.yml &&
+  "$EOSKIT" sph long.yml --quiet &&
+  "$PY" "$ex/tools/stability.py" square_planetary_long_0000.hdf5 --cross 1:0.5 \
+    --title "SquareTest planetary" --max-energy 0.05 --max-edge 1.5 --max-mach 0.3
+}
+slab() {
+  [ "$eos" = planetary ] && [ "$dim" = 3 ] || { echo "needs a planetary 3D build (this: $eos ${dim}D)"; return 77; }
+  "$PY" "$ex/SettledSlab/makeIC.py" --nx 32 --nt 6 --out slab_in.hdf5 &&
+  sed 's/time_end: .*/time_end:   1e-4/; s/delta_time: .*/delta_time: 1e-4/' \
+    "$ex/SettledSlab/slab_settle.yml" > settle.yml &&
+  "$EOSKIT" sph settle.yml --quiet &&
+  "$PY" "$ex/SettledSlab/makeIC.py" --from slab_settle_0001.hdf5 --out slab_in.hdf5 &&
+  sed 's/time_end: .*/time_end:   4e-4/; s/delta_time: .*/delta_time: 1e-4/' \
+    "$ex/SettledSlab/slab.yml" > slab.yml &&
+  "$EOSKIT" sph slab.yml --quiet &&
+  "$PY" "$ex/tools/stability.py" slab_0000.hdf5 --cross 1:0.5 --title "SettledSlab" \
+    --max-energy 1e-3 --max-edge 1 --max-mach 0.05
+}
 layered() {
   [ "$eos" = planetary ] && [ "$dim" = 3 ] || { echo "needs a planetary 3D build (this: $eos ${dim}D)"; return 77; }
   for t in SESAME_iron_2140.txt SESAME_water_7154.txt; do
@@ -106,6 +139,9 @@ run_scene PlanarImpact_iron planar_iron
 run_scene SquareTest_ideal square_ideal
 run_scene SquareTest_planetary square_planetary
 run_scene LayeredShockTube layered
+run_scene SquareTest_ideal_stability square_ideal_stability
+run_scene SquareTest_planetary_stability square_planetary_stability
+run_scene SettledSlab slab
 # Not the "N passed, N failed" form: only check.sh prints that line.
 echo "examples: scenes passed $pass, failed $fail, skipped $skip"
 [ $fail -gt 0 ] && exit 1

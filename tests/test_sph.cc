@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <set>
 #include <sstream>
@@ -428,7 +429,7 @@ TEST(SphDriver, NanStopsTheRunNamingTheParticle) {
   }
 }
 
-TEST(SphDriver, NanDuringTheRunIsCaught) {
+TEST(SphDriver, InfiniteVelocityInTheIcsIsCaught) {
   ensure_eos();
   io::SimHeader hd;
   io::ParticleSet p = random_box(hd, 43);
@@ -437,10 +438,88 @@ TEST(SphDriver, NanDuringTheRunIsCaught) {
     run(p, hd, quiet_config(0.01), std::cerr, nullptr);
     FAIL() << "no error";
   } catch (const Error &e) {
-    EXPECT_NE(std::string(e.what()).find("(ID 8, MaterialID 0)"), std::string::npos)
-        << e.what();
+    const std::string m = e.what();
+    EXPECT_NE(m.find("initial conditions: particle 7 (ID 8, MaterialID 0)"), std::string::npos)
+        << m;
+    EXPECT_NE(m.find("v = (inf, "), std::string::npos) << m;
   }
 }
+
+/* A NaN h is reported with the particle's state before density() sees it. */
+TEST(SphDriver, NonFiniteSmoothingLengthNamesTheParticle) {
+  ensure_eos();
+  io::SimHeader hd;
+  io::ParticleSet p = random_box(hd, 45);
+  p.h[3] = std::nan("");
+  try {
+    run(p, hd, quiet_config(0.01), std::cerr, nullptr);
+    FAIL() << "no error";
+  } catch (const Error &e) {
+    const std::string m = e.what();
+    EXPECT_EQ(e.status(), EOS_EDOM);
+    EXPECT_NE(m.find("initial conditions: particle 3 (ID 4, MaterialID 0)"), std::string::npos)
+        << m;
+    EXPECT_NE(m.find("h = nan"), std::string::npos) << m;
+    EXPECT_NE(m.find("not computed yet"), std::string::npos) << m;
+  }
+}
+
+/* A state that goes bad during the run: every IC value is finite, but one
+ * particle at 1e300 m/s makes the viscous force between it and its
+ * neighbours overflow to inf (v_sig mu ~ 1e600), so the first kick and drift
+ * leave non-finite v and x.  The error must name a step (not the ICs) and a
+ * particle whose ID and MaterialID are those of the index it gives. */
+TEST(SphDriver, OverflowDuringTheRunStopsAtThatStep) {
+  ensure_eos();
+  io::SimHeader hd;
+  io::ParticleSet p = random_box(hd, 47);
+  for (size_t i = 0; i < p.size(); ++i) p.id[i] = 1000 + 3 * (long long)i;
+  p.v[p.size() / 2][0] = 1e300;
+  try {
+    run(p, hd, quiet_config(0.01), std::cerr, nullptr);
+    FAIL() << "no error";
+  } catch (const Error &e) {
+    const std::string m = e.what();
+    EXPECT_EQ(e.status(), EOS_EDOM);
+    long step = -1;
+    ASSERT_EQ(std::sscanf(m.c_str(), "sph: step %ld", &step), 1) << m;
+    EXPECT_GE(step, 1) << m;
+    const size_t at = m.find(": particle ");
+    ASSERT_NE(at, std::string::npos) << m;
+    size_t index = 0;
+    long long id = -1;
+    int mat = -1;
+    ASSERT_EQ(std::sscanf(m.c_str() + at, ": particle %zu (ID %lld, MaterialID %d)", &index,
+                          &id, &mat),
+              3)
+        << m;
+    ASSERT_LT(index, p.size());
+    EXPECT_EQ(id, 1000 + 3 * (long long)index) << m;
+    EXPECT_EQ(mat, 0);
+    EXPECT_TRUE(m.find("inf") != std::string::npos || m.find("nan") != std::string::npos) << m;
+    std::printf("[nan-check] %s\n", m.c_str());
+  }
+}
+
+#if defined(EOS_PLANETARY)
+/* A MaterialID that was not loaded evaluates to NaN: the first check stops it. */
+TEST(SphDriver, UnloadedMaterialStopsTheRun) {
+  ensure_eos(); /* material 0 only */
+  io::SimHeader hd;
+  io::ParticleSet p = random_box(hd, 49);
+  p.mat_id[9] = 101;
+  try {
+    run(p, hd, quiet_config(0.01), std::cerr, nullptr);
+    FAIL() << "no error";
+  } catch (const Error &e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("initial conditions: particle 9 (ID 10, MaterialID 101)"),
+              std::string::npos)
+        << m;
+    EXPECT_NE(m.find("P = nan"), std::string::npos) << m;
+  }
+}
+#endif
 
 TEST(SphDriver, ParametersAreReadAndChecked) {
   const Parameters ok = Parameters::from_string(

@@ -94,11 +94,16 @@ double total_energy(const io::ParticleSet &p) {
 
 void check_finite(const io::ParticleSet &p, const HydroFields &f, const std::string &where) {
   const size_t N = p.size();
+  /* Before the first density() the fields are empty: check the particles only. */
+  const bool fields = f.rho.size() == N && f.P.size() == N && f.c.size() == N;
+  const double nan = std::nan("");
   size_t bad = (size_t)-1;
 #pragma omp parallel for schedule(static) reduction(min : bad) if (N >= omp_min_particles)
   for (size_t i = 0; i < N; ++i) {
-    const double vals[] = {f.rho[i], p.u[i], f.P[i], f.c[i], p.x[i][0], p.x[i][1],
-                           p.x[i][2], p.v[i][0], p.v[i][1], p.v[i][2]};
+    const double vals[] = {fields ? f.rho[i] : 0., p.u[i],    fields ? f.P[i] : 0.,
+                           fields ? f.c[i] : 0.,   p.h[i],    p.x[i][0],
+                           p.x[i][1],              p.x[i][2], p.v[i][0],
+                           p.v[i][1],              p.v[i][2]};
     for (double x : vals)
       if (!std::isfinite(x)) {
         bad = std::min(bad, i);
@@ -109,11 +114,12 @@ void check_finite(const io::ParticleSet &p, const HydroFields &f, const std::str
   const size_t i = bad;
   std::ostringstream msg;
   msg << std::setprecision(9) << "sph: " << where << ": particle " << i << " (ID " << p.id[i]
-      << ", MaterialID " << p.mat_id[i] << ") has a non-finite state: rho = " << f.rho[i]
-      << ", u = " << p.u[i] << ", P = " << f.P[i] << ", c_s = " << f.c[i] << ", x = ("
-      << p.x[i][0] << ", " << p.x[i][1] << ", " << p.x[i][2] << "), v = (" << p.v[i][0] << ", "
-      << p.v[i][1] << ", " << p.v[i][2] << "), h = " << p.h[i] << ", m = " << p.m[i]
-      << " (internal units)";
+      << ", MaterialID " << p.mat_id[i] << ") has a non-finite state: rho = "
+      << (fields ? f.rho[i] : nan) << ", u = " << p.u[i] << ", P = " << (fields ? f.P[i] : nan)
+      << ", c_s = " << (fields ? f.c[i] : nan) << ", h = " << p.h[i] << ", x = (" << p.x[i][0]
+      << ", " << p.x[i][1] << ", " << p.x[i][2] << "), v = (" << p.v[i][0] << ", "
+      << p.v[i][1] << ", " << p.v[i][2] << "), m = " << p.m[i] << " (internal units"
+      << (fields ? "" : "; rho, P, c_s not computed yet") << ")";
   throw Error(EOS_EDOM, msg.str());
 }
 
@@ -199,9 +205,11 @@ RunSummary run(io::ParticleSet &p, io::SimHeader &header, const RunConfig &confi
   sum.particles = N;
   sum.threads = omp_get_max_threads();
 
-  /* First density and forces. */
+  /* First density and forces (the ICs checked first, so a bad h or x is
+   * reported with its particle's state rather than by density()). */
   double t = config.time_begin;
   header.time = t;
+  check_finite(p, f, "initial conditions");
   hydro.density(p.x, p.v, p.m, p.h, p.id, f);
   if (header.entropy_ics) {
     for (size_t i = 0; i < N; ++i)
@@ -293,6 +301,12 @@ RunSummary run(io::ParticleSet &p, io::SimHeader &header, const RunConfig &confi
       u_pred[i] = std::max(p.u[i] + f.du_dt[i] * half, 0.5 * p.u[i]);
     }
     t += dt;
+    /* The drifted x, h and half-kicked v, u (rho, P, c_s still of the last step). */
+    {
+      std::ostringstream where;
+      where << "step " << steps + 1 << " (after the drift), t = " << t;
+      check_finite(p, f, where.str());
+    }
 
     hydro.density(p.x, v_pred, p.m, p.h, p.id, f);
     eos_seconds += hydro.equation_of_state(u_pred, p.mat_id, p.h, f);

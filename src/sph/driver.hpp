@@ -4,9 +4,10 @@
  * particles of 2 CFL kernel_gamma h_i / v_sig_i (SWIFT's CFL condition),
  * clamped to [dt_min, dt_max] and shortened to land on snapshot times and
  * t_end.  Internal energies may not drop by more than a factor 2 in one kick
- * (SWIFT's rule).  Every step the state (rho, u, P, c, x, v) of every particle
- * is checked: a NaN or infinity stops the run with an eoskit::Error naming the
- * particle (index, ID, MaterialID, state). */
+ * (SWIFT's rule).  The state (rho, u, P, c, h, x, v) of every particle is
+ * checked before the first density, after every drift and after every step: a
+ * NaN or infinity stops the run with an eoskit::Error naming the step, the
+ * particle (index, ID, MaterialID) and its state. */
 #ifndef EOSKIT_SPH_DRIVER_HPP
 #define EOSKIT_SPH_DRIVER_HPP
 
@@ -77,7 +78,8 @@ RunSummary run(io::ParticleSet &particles, io::SimHeader &header, const RunConfi
 double total_energy(const io::ParticleSet &p);
 
 /* Throws eoskit::Error (EOS_EDOM) naming the first particle with a NaN or
- * infinite rho, u, P, c_s, x or v.  `where` says when ("step 12, t = 0.1"). */
+ * infinite rho, u, P, c_s, h, x or v.  `where` says when ("step 12, t = 0.1").
+ * Fields not computed yet (f empty, before the first density) are skipped. */
 void check_finite(const io::ParticleSet &p, const HydroFields &f, const std::string &where);
 
 /* Prints the summary block. */
