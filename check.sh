@@ -3,22 +3,29 @@
 #
 # Builds each configuration out of tree under build/check/<name> (ideal gas
 # with each adiabatic index and in 1D, isothermal gas, planetary), runs
-# `make check` in each, runs `make distcheck` once, and ends with one line
+# `make check` in each, runs a short fuzz run (if clang is there) and
+# `make distcheck` once, and ends with one line
 #   N passed, N failed, N skipped
 # over all configurations.  Exits non-zero if anything failed.
 # Options: -j N (parallel make jobs, default: number of cores),
-#          --no-distcheck, --only NAME (one configuration, e.g. planetary).
+#          --no-distcheck, --no-fuzz, --fuzz-seconds N (per fuzz target,
+#          default 20), --only NAME (one configuration, e.g. planetary, or
+#          fuzz).
 set -uo pipefail
 top=$(cd "$(dirname "$0")" && pwd)
 jobs=$(nproc 2>/dev/null || echo 2)
 distcheck=1
+fuzz=1
+fuzz_seconds=20
 only=""
 while [ $# -gt 0 ]; do
   case "$1" in
     -j) jobs=$2; shift 2 ;;
     --no-distcheck) distcheck=0; shift ;;
+    --no-fuzz) fuzz=0; shift ;;
+    --fuzz-seconds) fuzz_seconds=$2; shift 2 ;;
     --only) only=$2; shift 2 ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
     *) echo "check.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -71,6 +78,26 @@ for entry in "${configs[@]}"; do
   passed=$((passed + p)); failed=$((failed + f)); skipped=$((skipped + s))
   summary+=("$name: $p passed, $f failed, $s skipped")
 done
+
+# A short libFuzzer run of the table readers and the YAML reader (clang,
+# ASan + UBSan; tools/fuzz.sh, doc in fuzz/README.md).  The HDF5 IC reader's
+# target is left to the documented longer run: HDF5 1.10 itself fails under
+# ASan on some corrupt files.  Skipped (and counted so) without clang.
+if [ "$fuzz" = 1 ] && { [ -z "$only" ] || [ "$only" = fuzz ]; }; then
+  dir="$top/build/check/fuzz"
+  mkdir -p "$dir"
+  echo "=== fuzz: table readers and parameters, ${fuzz_seconds}s per target"
+  if ! command -v clang++ >/dev/null 2>&1; then
+    echo "  SKIP: clang++ not found (apt-get install -y clang libclang-rt-14-dev)"
+    skipped=$((skipped + 1)); summary+=("fuzz: skipped (no clang)")
+  elif "$top/tools/fuzz.sh" --builddir "$dir" -j "$jobs" --seconds "$fuzz_seconds" \
+      --targets "hm80_table sesame_table parameters" >"$dir/fuzz.log" 2>&1; then
+    grep -E '^=== .*: clean' "$dir/fuzz.log" | sed 's/^/  /'
+    passed=$((passed + 1)); summary+=("fuzz: passed")
+  else
+    tail -n 40 "$dir/fuzz.log"; failed=$((failed + 1)); summary+=("fuzz: FAILED (see $dir/fuzz.log)")
+  fi
+fi
 
 if [ "$distcheck" = 1 ] && [ -z "$only" ]; then
   dir="$top/build/check/distcheck"
