@@ -207,6 +207,14 @@ void check_sesame_material(int id, long *n_checked) {
     }
 }
 
+/* Writes the hard table into d and inits material 900 from it, with the
+ * EoS keys in extra (e.g. "  table_resample_cells_per_octave: 8\n"). */
+int init_hard_table(const TempDir &d, const std::string &extra = "") {
+  std::ofstream(d.file("hard.txt")) << hard_sesame_text();
+  return init_with({900}, "/",
+                   "EoS:\n  planetary_custom_0_table_file: " + d.file("hard.txt") + "\n" + extra);
+}
+
 class SpeedPaths : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -221,11 +229,7 @@ class SpeedPaths : public ::testing::Test {
 
 TEST_F(SpeedPaths, SesameIndexMapsEqualDirectOnAHardTable) {
   TempDir d;
-  std::ofstream(d.file("hard.txt")) << hard_sesame_text();
-  ASSERT_EQ(init_with({900}, "/", "EoS:\n  planetary_custom_0_table_file: " + d.file("hard.txt") +
-                                      "\n"),
-            EOS_SUCCESS)
-      << eos_last_error_message();
+  ASSERT_EQ(init_hard_table(d), EOS_SUCCESS) << eos_last_error_message();
   long n = 0;
   check_sesame_material(900, &n);
   std::printf("[ maps   ] hard synthetic table: %ld lookups identical to the direct method\n", n);
@@ -314,8 +318,8 @@ TEST_F(SpeedPaths, BatchEqualsScalar) {
 
 /* ---- The optional resampled mode (EoS:table_resample_cells_per_octave) ---- */
 
-std::string resample_yaml(int cpo, const std::string &extra = "") {
-  return "EoS:\n  table_resample_cells_per_octave: " + std::to_string(cpo) + "\n" + extra;
+std::string resample_yaml(int cpo) {
+  return "EoS:\n  table_resample_cells_per_octave: " + std::to_string(cpo) + "\n";
 }
 
 float bits_to_float(uint32_t b) {
@@ -378,22 +382,16 @@ double check_resampled(int id, const SESAME_params &m) {
 
 TEST_F(SpeedPaths, ResampledModeIsOffByDefault) {
   TempDir d;
-  std::ofstream(d.file("hard.txt")) << hard_sesame_text();
-  ASSERT_EQ(init_with({900}, "/", "EoS:\n  planetary_custom_0_table_file: " + d.file("hard.txt") +
-                                      "\n"),
-            EOS_SUCCESS)
-      << eos_last_error_message();
+  ASSERT_EQ(init_hard_table(d), EOS_SUCCESS) << eos_last_error_message();
   EXPECT_EQ(eos_planetary_material(900)->p.SESAME.rs_P, nullptr);
 }
 
 TEST_F(SpeedPaths, ResampledModeOnAHardTable) {
   TempDir d;
-  std::ofstream(d.file("hard.txt")) << hard_sesame_text();
   for (int cpo : {1, 8, 32}) {
     eos_clean();
-    ASSERT_EQ(init_with({900}, "/",
-                        resample_yaml(cpo, "  planetary_custom_0_table_file: " +
-                                               d.file("hard.txt") + "\n")),
+    ASSERT_EQ(init_hard_table(d, "  table_resample_cells_per_octave: " + std::to_string(cpo) +
+                                     "\n"),
               EOS_SUCCESS)
         << eos_last_error_message();
     const double med = check_resampled(900, eos_planetary_material(900)->p.SESAME);
@@ -421,12 +419,9 @@ TEST_F(SpeedPaths, ResampledModeErrorFallsWithResolution) {
 
 TEST_F(SpeedPaths, ResampledModeRejectsBadSettings) {
   TempDir d;
-  std::ofstream(d.file("hard.txt")) << hard_sesame_text();
-  const std::string file = "  planetary_custom_0_table_file: " + d.file("hard.txt") + "\n";
   for (const char *bad : {"3", "-4", "512", "x"}) {
     eos_clean();
-    ASSERT_EQ(init_with({900}, "/", "EoS:\n  table_resample_cells_per_octave: " +
-                                        std::string(bad) + "\n" + file),
+    ASSERT_EQ(init_hard_table(d, "  table_resample_cells_per_octave: " + std::string(bad) + "\n"),
               EOS_EINVAL)
         << bad;
     const std::string msg = eos_last_error_message();

@@ -411,22 +411,30 @@ TEST(SphSod, PlateauMatchesExactSolution) {
 
 /* ---------------------------------------------------------------------- */
 
+namespace {
+/* The message of the error (EOS_EDOM) a short run of p must stop with. */
+std::string run_error(io::ParticleSet &p, io::SimHeader &hd) {
+  try {
+    run(p, hd, quiet_config(0.01), std::cerr, nullptr);
+  } catch (const Error &e) {
+    EXPECT_EQ(e.status(), EOS_EDOM) << e.what();
+    return e.what();
+  }
+  ADD_FAILURE() << "the run did not stop";
+  return "";
+}
+}  // namespace
+
 TEST(SphDriver, NanStopsTheRunNamingTheParticle) {
   ensure_eos();
   io::SimHeader hd;
   io::ParticleSet p = random_box(hd, 41);
   p.u[5] = std::nan("");
   p.id[5] = 4242;
-  try {
-    run(p, hd, quiet_config(0.01), std::cerr, nullptr);
-    FAIL() << "no error";
-  } catch (const Error &e) {
-    const std::string m = e.what();
-    EXPECT_EQ(e.status(), EOS_EDOM);
-    EXPECT_NE(m.find("particle 5 (ID 4242, MaterialID 0)"), std::string::npos) << m;
-    EXPECT_NE(m.find("non-finite"), std::string::npos) << m;
-    EXPECT_NE(m.find("u = nan"), std::string::npos) << m;
-  }
+  const std::string m = run_error(p, hd);
+  EXPECT_NE(m.find("particle 5 (ID 4242, MaterialID 0)"), std::string::npos) << m;
+  EXPECT_NE(m.find("non-finite"), std::string::npos) << m;
+  EXPECT_NE(m.find("u = nan"), std::string::npos) << m;
 }
 
 TEST(SphDriver, InfiniteVelocityInTheIcsIsCaught) {
@@ -434,15 +442,10 @@ TEST(SphDriver, InfiniteVelocityInTheIcsIsCaught) {
   io::SimHeader hd;
   io::ParticleSet p = random_box(hd, 43);
   p.v[7][0] = INFINITY;
-  try {
-    run(p, hd, quiet_config(0.01), std::cerr, nullptr);
-    FAIL() << "no error";
-  } catch (const Error &e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("initial conditions: particle 7 (ID 8, MaterialID 0)"), std::string::npos)
-        << m;
-    EXPECT_NE(m.find("v = (inf, "), std::string::npos) << m;
-  }
+  const std::string m = run_error(p, hd);
+  EXPECT_NE(m.find("initial conditions: particle 7 (ID 8, MaterialID 0)"), std::string::npos)
+      << m;
+  EXPECT_NE(m.find("v = (inf, "), std::string::npos) << m;
 }
 
 /* A NaN h is reported with the particle's state before density() sees it. */
@@ -451,17 +454,11 @@ TEST(SphDriver, NonFiniteSmoothingLengthNamesTheParticle) {
   io::SimHeader hd;
   io::ParticleSet p = random_box(hd, 45);
   p.h[3] = std::nan("");
-  try {
-    run(p, hd, quiet_config(0.01), std::cerr, nullptr);
-    FAIL() << "no error";
-  } catch (const Error &e) {
-    const std::string m = e.what();
-    EXPECT_EQ(e.status(), EOS_EDOM);
-    EXPECT_NE(m.find("initial conditions: particle 3 (ID 4, MaterialID 0)"), std::string::npos)
-        << m;
-    EXPECT_NE(m.find("h = nan"), std::string::npos) << m;
-    EXPECT_NE(m.find("not computed yet"), std::string::npos) << m;
-  }
+  const std::string m = run_error(p, hd);
+  EXPECT_NE(m.find("initial conditions: particle 3 (ID 4, MaterialID 0)"), std::string::npos)
+      << m;
+  EXPECT_NE(m.find("h = nan"), std::string::npos) << m;
+  EXPECT_NE(m.find("not computed yet"), std::string::npos) << m;
 }
 
 /* A state that goes bad during the run: every IC value is finite, but one
@@ -475,30 +472,24 @@ TEST(SphDriver, OverflowDuringTheRunStopsAtThatStep) {
   io::ParticleSet p = random_box(hd, 47);
   for (size_t i = 0; i < p.size(); ++i) p.id[i] = 1000 + 3 * (long long)i;
   p.v[p.size() / 2][0] = 1e300;
-  try {
-    run(p, hd, quiet_config(0.01), std::cerr, nullptr);
-    FAIL() << "no error";
-  } catch (const Error &e) {
-    const std::string m = e.what();
-    EXPECT_EQ(e.status(), EOS_EDOM);
-    long step = -1;
-    ASSERT_EQ(std::sscanf(m.c_str(), "sph: step %ld", &step), 1) << m;
-    EXPECT_GE(step, 1) << m;
-    const size_t at = m.find(": particle ");
-    ASSERT_NE(at, std::string::npos) << m;
-    size_t index = 0;
-    long long id = -1;
-    int mat = -1;
-    ASSERT_EQ(std::sscanf(m.c_str() + at, ": particle %zu (ID %lld, MaterialID %d)", &index,
-                          &id, &mat),
-              3)
-        << m;
-    ASSERT_LT(index, p.size());
-    EXPECT_EQ(id, 1000 + 3 * (long long)index) << m;
-    EXPECT_EQ(mat, 0);
-    EXPECT_TRUE(m.find("inf") != std::string::npos || m.find("nan") != std::string::npos) << m;
-    std::printf("[nan-check] %s\n", m.c_str());
-  }
+  const std::string m = run_error(p, hd);
+  long step = -1;
+  ASSERT_EQ(std::sscanf(m.c_str(), "sph: step %ld", &step), 1) << m;
+  EXPECT_GE(step, 1) << m;
+  const size_t at = m.find(": particle ");
+  ASSERT_NE(at, std::string::npos) << m;
+  size_t index = 0;
+  long long id = -1;
+  int mat = -1;
+  ASSERT_EQ(std::sscanf(m.c_str() + at, ": particle %zu (ID %lld, MaterialID %d)", &index,
+                        &id, &mat),
+            3)
+      << m;
+  ASSERT_LT(index, p.size());
+  EXPECT_EQ(id, 1000 + 3 * (long long)index) << m;
+  EXPECT_EQ(mat, 0);
+  EXPECT_TRUE(m.find("inf") != std::string::npos || m.find("nan") != std::string::npos) << m;
+  std::printf("[nan-check] %s\n", m.c_str());
 }
 
 #if defined(EOS_PLANETARY)
@@ -508,16 +499,11 @@ TEST(SphDriver, UnloadedMaterialStopsTheRun) {
   io::SimHeader hd;
   io::ParticleSet p = random_box(hd, 49);
   p.mat_id[9] = 101;
-  try {
-    run(p, hd, quiet_config(0.01), std::cerr, nullptr);
-    FAIL() << "no error";
-  } catch (const Error &e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("initial conditions: particle 9 (ID 10, MaterialID 101)"),
-              std::string::npos)
-        << m;
-    EXPECT_NE(m.find("P = nan"), std::string::npos) << m;
-  }
+  const std::string m = run_error(p, hd);
+  EXPECT_NE(m.find("initial conditions: particle 9 (ID 10, MaterialID 101)"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("P = nan"), std::string::npos) << m;
 }
 #endif
 
