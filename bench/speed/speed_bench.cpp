@@ -212,10 +212,13 @@ int main(int argc, char **argv) {
       eos_clean();
       t_tab.push_back(init(table_ids));
       eos_clean();
+      t_all.push_back(init(all));
+      eos_clean();
     }
     std::printf("  5 Tillotson materials          %8.1f ms\n", median(t_til));
     std::printf("  10 mirrored tables (3 HM80, 7 SESAME-style) %8.1f ms\n", median(t_tab));
-    std::printf("  all 16 (ideal gas, 5 Til, 10 tables)        %8.1f ms\n", median(t_til) + median(t_tab));
+    std::printf("  all 16 (ideal gas, 5 Til, 10 tables) in one init %8.1f ms (materials built "
+                "concurrently)\n", median(t_all));
   }
   init(all);
   double bytes = 0, bytes_tables = 0;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <mutex>
 #include <fstream>
 #include <sstream>
 
@@ -24,6 +25,19 @@ void split_key(const std::string &key, std::string &section, std::string &name) 
 }  // namespace
 
 Parameters::Parameters() : file_("(defaults)") {}
+
+/* eos_init builds materials concurrently and every builder reads the
+ * parameters; yaml-cpp promises nothing about concurrent reads, so every
+ * public method holds one process-wide (recursive: getters call lookup) lock. */
+namespace {
+struct ParamsLock {
+  static std::recursive_mutex &mutex() {
+    static std::recursive_mutex m;
+    return m;
+  }
+  std::lock_guard<std::recursive_mutex> guard{mutex()};
+};
+}  // namespace
 
 Parameters Parameters::from_string(const std::string &text, const std::string &name) {
   Parameters p;
@@ -51,6 +65,7 @@ Parameters Parameters::from_file(const std::string &path) {
 }
 
 std::optional<YAML::Node> Parameters::lookup(const std::string &key) const {
+  const ParamsLock lock;
   std::string section, name;
   split_key(key, section, name);
   if (!root_.IsMap()) return std::nullopt;
@@ -62,12 +77,17 @@ std::optional<YAML::Node> Parameters::lookup(const std::string &key) const {
 }
 
 bool Parameters::has_section(const std::string &section) const {
+  const ParamsLock lock;
   return root_.IsMap() && root_[section] && root_[section].IsMap();
 }
 
-bool Parameters::has(const std::string &key) const { return lookup(key).has_value(); }
+bool Parameters::has(const std::string &key) const {
+  const ParamsLock lock;
+  return lookup(key).has_value();
+}
 
 std::vector<std::string> Parameters::keys(const std::string &section) const {
+  const ParamsLock lock;
   std::vector<std::string> out;
   if (!has_section(section)) return out;
   for (const auto &kv : root_[section]) out.push_back(kv.first.as<std::string>());
@@ -75,6 +95,7 @@ std::vector<std::string> Parameters::keys(const std::string &section) const {
 }
 
 std::string Parameters::raw(const YAML::Node &node) const {
+  const ParamsLock lock;
   if (node.IsScalar()) return node.Scalar();
   std::stringstream s;
   s << node;
@@ -82,6 +103,7 @@ std::string Parameters::raw(const YAML::Node &node) const {
 }
 
 std::string Parameters::where(const std::string &key) const {
+  const ParamsLock lock;
   const auto node = lookup(key);
   std::string out = file_;
   if (node) {
@@ -95,10 +117,12 @@ std::string Parameters::where(const std::string &key) const {
 
 void Parameters::invalid(const std::string &key, const std::string &problem,
                          const char *expected) const {
+  const ParamsLock lock;
   throw Error(EOS_EINVAL, where(key) + ": " + problem + " (expected " + expected + ")");
 }
 
 double Parameters::get_double(const std::string &key, const char *expected) const {
+  const ParamsLock lock;
   const auto node = lookup(key);
   if (!node)
     throw Error(EOS_EINVAL, file_ + ": missing required parameter " + key + " (expected " +
@@ -116,10 +140,12 @@ double Parameters::get_double(const std::string &key, const char *expected) cons
 
 double Parameters::get_double(const std::string &key, double fallback,
                               const char *expected) const {
+  const ParamsLock lock;
   return has(key) ? get_double(key, expected) : fallback;
 }
 
 double Parameters::get_positive(const std::string &key, const char *expected) const {
+  const ParamsLock lock;
   const double v = get_double(key, expected);
   if (!(v > 0.)) invalid(key, "not positive", expected);
   return v;
@@ -127,10 +153,12 @@ double Parameters::get_positive(const std::string &key, const char *expected) co
 
 double Parameters::get_positive(const std::string &key, double fallback,
                                 const char *expected) const {
+  const ParamsLock lock;
   return has(key) ? get_positive(key, expected) : fallback;
 }
 
 long Parameters::get_int(const std::string &key, long fallback, const char *expected) const {
+  const ParamsLock lock;
   if (!has(key)) return fallback;
   const auto node = lookup(key);
   if (!node->IsScalar()) invalid(key, "not an integer", expected);
@@ -143,6 +171,7 @@ long Parameters::get_int(const std::string &key, long fallback, const char *expe
 }
 
 bool Parameters::get_flag(const std::string &key, bool fallback) const {
+  const ParamsLock lock;
   if (!has(key)) return fallback;
   const std::string v = lookup(key)->IsScalar() ? lookup(key)->Scalar() : "";
   if (v == "1" || v == "true" || v == "True" || v == "yes") return true;
@@ -151,6 +180,7 @@ bool Parameters::get_flag(const std::string &key, bool fallback) const {
 }
 
 std::string Parameters::get_string(const std::string &key, const char *expected) const {
+  const ParamsLock lock;
   const auto node = lookup(key);
   if (!node)
     throw Error(EOS_EINVAL, file_ + ": missing required parameter " + key + " (expected " +
@@ -161,10 +191,12 @@ std::string Parameters::get_string(const std::string &key, const char *expected)
 
 std::string Parameters::get_string(const std::string &key, const std::string &fallback,
                                    const char *expected) const {
+  const ParamsLock lock;
   return has(key) ? get_string(key, expected) : fallback;
 }
 
 std::string Parameters::dump() const {
+  const ParamsLock lock;
   std::stringstream s;
   s << root_;
   return s.str();

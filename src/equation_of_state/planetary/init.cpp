@@ -4,9 +4,11 @@
  * or, when those are not known, the ones flagged EoS:planetary_use_<name>. */
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <memory>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "eos/error.hpp"
 #include "eos/ideal_gas_thermal.hpp"
@@ -53,7 +55,8 @@ std::set<int> requested_materials(const Parameters &params, const eos_init_optio
   return ids;
 }
 
-eos_material build_material(const planetary::BuildContext &ctx) {
+eos_material build_material(const planetary::BuildContext &ctx,
+                            std::unique_ptr<planetary::MaterialStorage> &storage) {
   const planetary::RegistryEntry &entry = ctx.entry;
   eos_material m{};
   m.mat_id = entry.id;
@@ -65,17 +68,17 @@ eos_material build_material(const planetary::BuildContext &ctx) {
   }
   if (family == "Til") {
     m.family = eos_family_Til;
-    storages.push_back(planetary::build_tillotson(ctx, m.p.Til));
+    storage = planetary::build_tillotson(ctx, m.p.Til);
     return m;
   }
   if (family == "HM80") {
     m.family = eos_family_HM80;
-    storages.push_back(planetary::build_hm80(ctx, m.p.HM80));
+    storage = planetary::build_hm80(ctx, m.p.HM80);
     return m;
   }
   if (family == "SESAME") {
     m.family = eos_family_SESAME;
-    storages.push_back(planetary::build_sesame(ctx, m.p.SESAME));
+    storage = planetary::build_sesame(ctx, m.p.SESAME);
     return m;
   }
   throw Error(EOS_EMATERIAL, std::string("material ") + std::to_string(entry.id) + " (" +
@@ -97,17 +100,37 @@ void init(const Parameters &params, const UnitSystem &units, const eos_init_opti
           : params.get_string("EoS:table_cache_directory", std::string(),
                               "a folder for the HDF5 cache of prepared materials");
   clean();
+  /* The materials are independent: built concurrently (the builders' own
+   * OpenMP loops then run inside one thread), installed in ID order, and
+   * the first failure in ID order is the one reported, as in a serial
+   * build. */
+  const std::vector<int> list(ids.begin(), ids.end());
+  const long n = (long)list.size();
+  std::vector<eos_material> built(n);
+  std::vector<std::unique_ptr<planetary::MaterialStorage>> owned(n);
+  std::vector<std::exception_ptr> failed(n);
+#pragma omp parallel for schedule(dynamic, 1) if (n > 1)
+  for (long k = 0; k < n; ++k) {
+    try {
+      const planetary::BuildContext ctx{*planetary::find_material(list[k]), params, units,
+                                        options.table_directory ? options.table_directory : "",
+                                        options.verbose != 0, cache_directory};
+      built[k] = build_material(ctx, owned[k]);
+    } catch (...) {
+      failed[k] = std::current_exception();
+    }
+  }
+  for (long k = 0; k < n; ++k)
+    if (failed[k]) std::rethrow_exception(failed[k]);
   int slot = 0;
-  for (const int id : ids) {
+  for (long k = 0; k < n; ++k) {
     ++slot;
-    const planetary::BuildContext ctx{*planetary::find_material(id), params, units,
-                                      options.table_directory ? options.table_directory : "",
-                                      options.verbose != 0, cache_directory};
-    eos.material[slot] = build_material(ctx);
-    eos.slot[id] = (unsigned char)slot;
+    eos.material[slot] = built[k];
+    eos.slot[list[k]] = (unsigned char)slot;
+    if (owned[k]) storages.push_back(std::move(owned[k]));
     if (options.verbose)
-      std::fprintf(stderr, "eoskit: loaded material %d (%s)\n", id,
-                   planetary::find_material(id)->name);
+      std::fprintf(stderr, "eoskit: loaded material %d (%s)\n", list[k],
+                   planetary::find_material(list[k])->name);
   }
   eos.num_loaded = slot;
   init_units = units;

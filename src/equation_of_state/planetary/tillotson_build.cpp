@@ -8,6 +8,7 @@
  * Dormand-Prince steps, cells with a kink or a large error estimate redone
  * with step-size control.  See doc/tillotson.md. */
 #include <algorithm>
+#include <mutex>
 #include <array>
 #include <cerrno>
 #include <chrono>
@@ -212,10 +213,32 @@ int cold_rhs(double x, const double y[], double f[], void *params) {
   return GSL_SUCCESS;
 }
 
-/* Keeps GSL's abort-on-error handler off while we integrate. */
+/* Keeps GSL's abort-on-error handler off while we integrate.  The handler
+ * is process-wide and eos_init builds materials concurrently, so the first
+ * integration to start turns it off and the last to end restores it. */
 struct GslHandlerOff {
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
-  ~GslHandlerOff() { gsl_set_error_handler(old); }
+  static std::mutex &mutex() {
+    static std::mutex m;
+    return m;
+  }
+  static int &depth() {
+    static int d = 0;
+    return d;
+  }
+  static gsl_error_handler_t *&saved() {
+    static gsl_error_handler_t *h = nullptr;
+    return h;
+  }
+  GslHandlerOff() {
+    const std::lock_guard<std::mutex> lock(mutex());
+    if (depth()++ == 0) saved() = gsl_set_error_handler_off();
+  }
+  ~GslHandlerOff() {
+    const std::lock_guard<std::mutex> lock(mutex());
+    if (--depth() == 0) gsl_set_error_handler(saved());
+  }
+  GslHandlerOff(const GslHandlerOff &) = delete;
+  GslHandlerOff &operator=(const GslHandlerOff &) = delete;
 };
 
 struct Driver {
