@@ -223,11 +223,90 @@ void check_neighbours(bool periodic, unsigned seed) {
       if (r2 < R * R) brute.insert(j);
     }
     EXPECT_EQ(found, brute) << (periodic ? "periodic" : "open") << " query " << q;
+    /* collect_within: the same entries in the same order, minus the skipped
+     * one, with the same separations. */
+    NeighbourList list;
+    const size_t skip = (q * 37) % N;
+    size_t skip_entry = N;
+    for (size_t e = 0; e < N; ++e)
+      if (g.order()[e] == skip) skip_entry = e;
+    g.collect_within(xi, R, skip_entry, list);
+    std::vector<size_t> visited;
+    std::vector<std::array<double, 4>> seps;
+    g.for_each_entry_within(xi, R, [&](size_t e, const double *dx, double r2) {
+      if (e == skip_entry) return;
+      visited.push_back(e);
+      seps.push_back({dx[0], dx[1], dx[2], r2});
+    });
+    ASSERT_EQ(list.n, visited.size()) << "query " << q;
+    for (size_t n = 0; n < list.n; ++n) {
+      ASSERT_EQ(list.e[n], visited[n]);
+      EXPECT_EQ(list.dx[n], seps[n][0]);
+      EXPECT_EQ(list.dy[n], seps[n][1]);
+      EXPECT_EQ(list.dz[n], seps[n][2]);
+      EXPECT_EQ(list.r2[n], seps[n][3]);
+    }
   }
 }
 }  // namespace
 
 TEST(SphNeighbours, EqualBruteForcePeriodic) { check_neighbours(true, 11); }
+
+/* A periodic box thinner than one cell in y: every query takes the
+ * minimum-image path there. */
+TEST(SphNeighbours, ThinPeriodicBoxMatchesBruteForce) {
+  if (D < 2) GTEST_SKIP() << "needs 2D or 3D";
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(0., 1.);
+  Domain dom;
+  dom.dim = D;
+  dom.periodic = true;
+  dom.box = {1., 0.04, D >= 3 ? 0.5 : 1.};
+  std::vector<Vec3> x(800);
+  for (auto &p : x)
+    for (int d = 0; d < 3; ++d) p[d] = d < D ? U(rng) * dom.box[d] : 0.;
+  CellGrid g;
+  g.build(x, dom, 0.05);
+  for (size_t q = 0; q < 40; ++q) {
+    const Vec3 xi = x[q * 13];
+    const double R = 0.0199 * (0.2 + 0.8 * U(rng));
+    NeighbourList list;
+    g.collect_within(xi, R, x.size(), list);
+    std::set<size_t> found, brute;
+    for (size_t n = 0; n < list.n; ++n) found.insert(g.order()[list.e[n]]);
+    for (size_t j = 0; j < x.size(); ++j) {
+      double r2 = 0.;
+      for (int d = 0; d < D; ++d) {
+        double s = xi[d] - x[j][d];
+        s -= dom.box[d] * std::round(s / dom.box[d]);
+        r2 += s * s;
+      }
+      if (r2 < R * R) brute.insert(j);
+    }
+    EXPECT_EQ(found, brute) << "query " << q;
+  }
+}
+
+/* The driver's compile-time kernels give the run-time kernel's values. */
+TEST(SphKernel, FixedKernelsMatchTheRunTimeKernel) {
+  auto check = [](auto k) {
+    using K = decltype(k);
+    const Kernel rt(K::type, K::dim);
+    EXPECT_EQ(K::gamma, rt.gamma());
+    for (double u = 0.; u < 1.2 * K::gamma; u += 0.0137) {
+      double w, dw, w2, dw2, w3, dw3;
+      rt.deval(u, w, dw);
+      K::deval(u, w2, dw2);
+      K::deval_x(u * K::inv_gamma, w3, dw3);
+      EXPECT_EQ(w, w2) << rt.name() << " " << K::dim << "D u = " << u;
+      EXPECT_EQ(dw, dw2) << rt.name() << " " << K::dim << "D u = " << u;
+      EXPECT_NEAR(w3, w, 1e-14 * rt.root()) << rt.name() << " " << K::dim << "D u = " << u;
+      EXPECT_NEAR(dw3, dw, 1e-13 * rt.root()) << rt.name() << " " << K::dim << "D u = " << u;
+    }
+  };
+  for (KernelType t : {KernelType::wendland_c2, KernelType::cubic_spline})
+    for (int d = 1; d <= 3; ++d) with_fixed_kernel(t, d, check);
+}
 TEST(SphNeighbours, EqualBruteForceOpen) { check_neighbours(false, 12); }
 
 /* ---------------------------------------------------------------------- */
@@ -542,8 +621,8 @@ TEST(SphDriver, ParametersAreReadAndChecked) {
 
 TEST(SphDriver, ResultsDoNotDependOnTheThreadCount) {
   ensure_eos();
-  const size_t saved_min = sph::omp_min_particles;
-  sph::omp_min_particles = 0; /* really use the threads on this small box */
+  const double saved_min = sph::omp_min_work;
+  sph::omp_min_work = 0.; /* really use the threads on this small box */
   io::SimHeader h1, h2;
   io::ParticleSet a = random_box(h1, 51), b = random_box(h2, 51);
   const int saved = omp_get_max_threads();
@@ -552,7 +631,7 @@ TEST(SphDriver, ResultsDoNotDependOnTheThreadCount) {
   omp_set_num_threads(2);
   run(b, h2, quiet_config(0.01), std::cerr, nullptr);
   omp_set_num_threads(saved);
-  sph::omp_min_particles = saved_min;
+  sph::omp_min_work = saved_min;
   for (size_t i = 0; i < a.size(); ++i) {
     ASSERT_EQ(a.x[i], b.x[i]) << i;
     ASSERT_EQ(a.u[i], b.u[i]) << i;

@@ -26,12 +26,17 @@ Hydro::Hydro(const SphSettings &settings, const Domain &domain)
       half_box_min_ = std::min(half_box_min_, 0.5 * domain.box[d]);
 }
 
-namespace {
+bool Hydro::use_threads(size_t N) const {
+  double ngb = mean_ngb_;
+  if (!(ngb > 0.)) {
+    const double H = kernel_.gamma() * s_.eta;
+    const int d = domain_.dim;
+    ngb = d == 1 ? 2. * H : d == 2 ? 3.14159265358979 * H * H : 4.18879020478639 * H * H * H;
+  }
+  return use_threads_for((double)N * std::max(ngb, 1.));
+}
 
-struct Candidate {
-  size_t j;
-  double r;
-};
+namespace {
 
 /* Failure inside a parallel loop: the lowest particle index wins, so the
  * message does not depend on the thread schedule. */
@@ -61,9 +66,18 @@ void atomic_max(std::atomic<double> &a, double v) {
 void Hydro::density(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
                     const std::vector<double> &m, std::vector<double> &h,
                     const std::vector<long long> &id, HydroFields &out) {
+  with_fixed_kernel(s_.kernel, domain_.dim,
+                    [&](auto k) { density_impl<decltype(k)>(x, v, m, h, id, out); });
+}
+
+template <class K>
+void Hydro::density_impl(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
+                         const std::vector<double> &m, std::vector<double> &h,
+                         const std::vector<long long> &id, HydroFields &out) {
+  constexpr int dim = K::dim;
+  constexpr double gam = K::gamma;
   const size_t N = x.size();
-  const int dim = domain_.dim;
-  const double gam = kernel_.gamma(), root = kernel_.root();
+  const double root = kernel_.root();
   const double eta_d = pow_dim(s_.eta, dim);
   out.resize(N);
   if (N == 0) return;
@@ -85,24 +99,34 @@ void Hydro::density(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
       }
   }
   grid_.build(x, domain_, std::min(0.5 * gam * h_lo, half_box_min_));
+  const std::vector<size_t> &order = grid_.order();
+  const bool threads = use_threads(N);
 
+  /* Masses and velocities in entry order (the neighbour loops read them
+   * contiguously). */
+  sorted_m_.resize(N);
+  sorted_v_.resize(N);
   if (reach_size_ != N) {
     reach_.reset(new std::atomic<double>[N]);
     reach_size_ = N;
   }
-  for (size_t i = 0; i < N; ++i) reach_[i].store(0., std::memory_order_relaxed);
+#pragma omp parallel for schedule(static) if (threads)
+  for (size_t e = 0; e < N; ++e) {
+    sorted_m_[e] = m[order[e]];
+    sorted_v_[e] = v[order[e]];
+    reach_[e].store(0., std::memory_order_relaxed);
+  }
 
   /* A periodic kernel may not reach beyond half the box (minimum image). */
   const double h_cap = std::min(s_.h_max, 0.999 * half_box_min_ / gam);
-  const std::vector<size_t> &order = grid_.order();
   FirstFailure failure;
-  long total_iter = 0;
+  long total_iter = 0, total_ngb = 0;
   int max_iter = 0;
 
-#pragma omp parallel reduction(+ : total_iter) reduction(max : max_iter) if (N >= omp_min_particles)
+#pragma omp parallel reduction(+ : total_iter, total_ngb) reduction(max : max_iter) if (threads)
   {
-    std::vector<Candidate> list;
-    list.reserve(256);
+    NeighbourList list;
+    std::vector<double> cr, cm; /* r and m of the candidates */
 #pragma omp for schedule(dynamic, 64)
     for (size_t k = 0; k < N; ++k) {
       const size_t i = order[k];
@@ -110,30 +134,35 @@ void Hydro::density(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
       double hi = std::min(h[i], h_cap);
       double lo = 0., up = std::numeric_limits<double>::infinity();
       double R = 0.;
+      /* Candidates within 1.15 H: h rarely moves further in one step. */
       auto gather = [&](double radius) {
         R = std::min(radius, half_box_min_);
         list.clear();
-        grid_.for_each_within(x[i], R, [&](size_t j, const double *, double r2) {
-          if (j != i) list.push_back({j, std::sqrt(r2)});
-        });
+        grid_.collect_within(x[i], R, k, list);
+        if (cr.size() < list.n) {
+          cr.resize(list.e.size());
+          cm.resize(list.e.size());
+        }
+        for (size_t n = 0; n < list.n; ++n) {
+          cr[n] = std::sqrt(list.r2[n]);
+          cm[n] = sorted_m_[list.e[n]];
+        }
       };
-      gather(1.25 * gam * hi);
-
+      gather(1.15 * gam * hi);
       bool done = false;
       int it = 0;
       double rho = 0., rho_dh = 0.;
       for (; it < s_.max_h_iterations && !done; ++it) {
-        if (gam * hi > R) gather(1.25 * gam * hi);
-        const double inv_h = 1. / hi;
+        if (gam * hi > R) gather(1.15 * gam * hi);
+        const double inv_H = 1. / (gam * hi);
         double n_sum = mi * root, dn_sum = -dim * mi * root, dn_dh_r = 0.;
-        for (const Candidate &c : list) {
-          const double u = c.r * inv_h;
-          if (u >= gam) continue;
+        for (size_t n = 0; n < list.n; ++n) {
+          const double x_n = cr[n] * inv_H, u = gam * x_n, mj = cm[n];
           double w, dw;
-          kernel_.deval(u, w, dw);
-          n_sum += m[c.j] * w;
-          dn_sum -= m[c.j] * (dim * w + u * dw);
-          dn_dh_r -= m[c.j] * u * dw; /* h d(sum m w)/dh */
+          K::deval_x(x_n, w, dw); /* zero beyond the support */
+          n_sum += mj * w;
+          dn_sum -= mj * (dim * w + u * dw);
+          dn_dh_r -= mj * u * dw; /* h d(sum m w)/dh */
         }
         const double h_d = pow_dim(hi, dim);
         rho = n_sum / h_d;
@@ -194,21 +223,22 @@ void Hydro::density(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
       /* Velocity divergence and curl at the converged h; reach of the
        * neighbours for the force search. */
       const double inv_h = 1. / hi, H = gam * hi;
+      const Vec3 &vi = sorted_v_[k];
       double div = 0., rot[3] = {0., 0., 0.};
       int ngb = 0;
-      atomic_max(reach_[i], H);
-      for (const Candidate &c : list) {
-        const double u = c.r * inv_h;
+      atomic_max(reach_[k], H);
+      for (size_t n = 0; n < list.n; ++n) {
+        const double r = cr[n], u = r * inv_h;
         if (u >= gam) continue;
         ++ngb;
-        const size_t j = c.j;
-        atomic_max(reach_[j], H);
+        const size_t e = list.e[n];
+        atomic_max(reach_[e], H);
         double w, dw;
-        kernel_.deval(u, w, dw);
-        double dx[3];
-        grid_.separation(x[i], x[j], dx);
-        const double dv[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-        const double fac = c.r > 0. ? m[j] * dw / c.r : 0.;
+        K::deval_x(u * K::inv_gamma, w, dw);
+        const Vec3 &vj = sorted_v_[e];
+        const double dv[3] = {vi[0] - vj[0], vi[1] - vj[1], vi[2] - vj[2]};
+        const double dx[3] = {list.dx[n], list.dy[n], list.dz[n]};
+        const double fac = r > 0. ? cm[n] * dw / r : 0.;
         div -= fac * (dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2]);
         rot[0] += fac * (dv[1] * dx[2] - dv[2] * dx[1]);
         rot[1] += fac * (dv[2] * dx[0] - dv[0] * dx[2]);
@@ -218,10 +248,12 @@ void Hydro::density(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
       out.div_v[i] = div * norm;
       out.curl_v[i] = std::sqrt(rot[0] * rot[0] + rot[1] * rot[1] + rot[2] * rot[2]) * norm;
       out.num_ngb[i] = ngb;
+      total_ngb += ngb;
     }
   }
   failure.raise(EOS_ENOCONV);
   mean_iter_ = (double)total_iter / (double)N;
+  mean_ngb_ = (double)total_ngb / (double)N;
   max_iter_ = max_iter;
 }
 
@@ -230,7 +262,7 @@ double Hydro::equation_of_state(const std::vector<double> &u,
                                 const std::vector<double> &h, HydroFields &out) const {
   const size_t N = u.size();
   const double t0 = omp_get_wtime();
-#pragma omp parallel for schedule(static) if (N >= omp_min_particles)
+#pragma omp parallel for schedule(static) if (use_threads(N))
   for (size_t i = 0; i < N; ++i) {
     const float rho = (float)out.rho[i], ui = (float)u[i];
     const int mat = mat_id[i];
@@ -239,7 +271,7 @@ double Hydro::equation_of_state(const std::vector<double> &u,
   }
   const double t_eos = omp_get_wtime() - t0;
   const double alpha = s_.alpha;
-#pragma omp parallel for schedule(static) if (N >= omp_min_particles)
+#pragma omp parallel for schedule(static) if (use_threads(N))
   for (size_t i = 0; i < N; ++i) {
     const double adiv = std::fabs(out.div_v[i]);
     const double den = adiv + out.curl_v[i] + 1e-4 * out.c[i] / h[i];
@@ -251,54 +283,88 @@ double Hydro::equation_of_state(const std::vector<double> &u,
 void Hydro::forces(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
                    const std::vector<double> &m, const std::vector<double> &h,
                    HydroFields &out) const {
-  const size_t N = x.size();
-  const int dim = domain_.dim;
-  const double gam = kernel_.gamma(), beta = s_.beta;
-  /* P f / rho^2 per particle. */
-  std::vector<double> pfr2(N);
-#pragma omp parallel for schedule(static) if (N >= omp_min_particles)
-  for (size_t i = 0; i < N; ++i) pfr2[i] = out.P[i] * out.f[i] / (out.rho[i] * out.rho[i]);
+  with_fixed_kernel(s_.kernel, domain_.dim,
+                    [&](auto k) { forces_impl<decltype(k)>(x, v, m, h, out); });
+}
 
+template <class K>
+void Hydro::forces_impl(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
+                        const std::vector<double> &m, const std::vector<double> &h,
+                        HydroFields &out) const {
+  constexpr int dim = K::dim;
+  constexpr double gam = K::gamma;
+  const double beta = s_.beta;
+  const size_t N = x.size();
   const std::vector<size_t> &order = grid_.order();
-#pragma omp parallel for schedule(dynamic, 64) if (N >= omp_min_particles)
-  for (size_t k = 0; k < N; ++k) {
-    const size_t i = order[k];
-    const double hi = h[i], inv_hi = 1. / hi, inv_hi_d1 = 1. / (pow_dim(hi, dim) * hi);
-    const double Hi = gam * hi, Hi2 = Hi * Hi;
-    const double rhoi = out.rho[i], ci = out.c[i], bi = out.balsara[i], pi = pfr2[i];
-    const Vec3 &vi = v[i];
-    double ax = 0., ay = 0., az = 0., du = 0., hdt = 0., vsig = 2. * ci;
-    const double R = std::max(Hi, reach_[i].load(std::memory_order_relaxed));
-    grid_.for_each_within(x[i], R, [&](size_t j, const double *dx, double r2) {
-      if (j == i) return;
-      const double hj = h[j], Hj = gam * hj;
-      if (r2 >= Hi2 && r2 >= Hj * Hj) return;
-      const double r = std::sqrt(r2), r_inv = 1. / r;
-      double wi, wi_dx, wj, wj_dx;
-      kernel_.deval(r * inv_hi, wi, wi_dx);
-      kernel_.deval(r / hj, wj, wj_dx);
-      const double wi_dr = wi_dx * inv_hi_d1;
-      const double wj_dr = wj_dx / (pow_dim(hj, dim) * hj);
-      const double dvdr =
-          (vi[0] - v[j][0]) * dx[0] + (vi[1] - v[j][1]) * dx[1] + (vi[2] - v[j][2]) * dx[2];
-      const double mu = std::min(dvdr, 0.) * r_inv;
-      const double vs = ci + out.c[j] - beta * mu;
-      const double rho_ij = 0.5 * (rhoi + out.rho[j]);
-      const double visc = -0.25 * vs * mu * (bi + out.balsara[j]) / rho_ij;
-      const double visc_acc = 0.5 * visc * (wi_dr + wj_dr) * r_inv;
-      const double acc = (pi * wi_dr + pfr2[j] * wj_dr) * r_inv + visc_acc;
-      const double mj = m[j];
-      ax -= mj * acc * dx[0];
-      ay -= mj * acc * dx[1];
-      az -= mj * acc * dx[2];
-      du += mj * (pi * dvdr * r_inv * wi_dr + 0.5 * visc_acc * dvdr);
-      hdt -= mj * dvdr * r_inv / out.rho[j] * wi_dr;
-      vsig = std::max(vsig, vs);
-    });
-    out.a[i] = {ax, ay, az};
-    out.du_dt[i] = du;
-    out.h_dt[i] = hdt * hi / dim;
-    out.v_sig[i] = vsig;
+  const bool threads = use_threads(N);
+
+  /* What the pair terms need of the neighbour, in entry order. */
+  sources_.resize(N);
+#pragma omp parallel for schedule(static) if (threads)
+  for (size_t e = 0; e < N; ++e) {
+    const size_t j = order[e];
+    ForceSource &s = sources_[e];
+    const double hj = h[j], rho = out.rho[j];
+    s.v = v[j];
+    s.inv_H = 1. / (gam * hj);
+    s.inv_h_d1 = 1. / (pow_dim(hj, dim) * hj);
+    s.H2 = gam * hj * gam * hj;
+    s.m = m[j];
+    s.c = out.c[j];
+    s.rho = rho;
+    s.balsara = out.balsara[j];
+    s.pfr2 = out.P[j] * out.f[j] / (rho * rho);
+    s.m_over_rho = m[j] / rho;
+  }
+
+#pragma omp parallel if (threads)
+  {
+    NeighbourList list;
+#pragma omp for schedule(dynamic, 64)
+    for (size_t k = 0; k < N; ++k) {
+      const size_t i = order[k];
+      const ForceSource &si = sources_[k];
+      const double hi = h[i], inv_Hi = si.inv_H, inv_hi_d1 = si.inv_h_d1;
+      const double Hi2 = si.H2;
+      const double rhoi = si.rho, ci = si.c, bi = si.balsara, pi = si.pfr2;
+      const Vec3 &vi = si.v;
+      double ax = 0., ay = 0., az = 0., du = 0., hdt = 0., vsig = 2. * ci;
+      list.clear();
+      grid_.collect_within(x[i], std::max(gam * hi, reach_[k].load(std::memory_order_relaxed)),
+                           k, list);
+      /* Branch-free: a candidate outside both supports has zero kernel
+       * gradients and is kept out of v_sig by the mask. */
+      for (size_t n = 0; n < list.n; ++n) {
+        const ForceSource &sj = sources_[list.e[n]];
+        const double dx[3] = {list.dx[n], list.dy[n], list.dz[n]}, r2 = list.r2[n];
+        const bool pair = r2 < Hi2 || r2 < sj.H2;
+        const double r = std::sqrt(r2), r_inv = 1. / r;
+        double wi, wi_dx, wj, wj_dx;
+        K::deval_x(r * inv_Hi, wi, wi_dx);
+        K::deval_x(r * sj.inv_H, wj, wj_dx);
+        const double wi_dr = wi_dx * inv_hi_d1;
+        const double wj_dr = wj_dx * sj.inv_h_d1;
+        const double dvdr =
+            (vi[0] - sj.v[0]) * dx[0] + (vi[1] - sj.v[1]) * dx[1] + (vi[2] - sj.v[2]) * dx[2];
+        const double mu = std::min(dvdr, 0.) * r_inv;
+        const double vs = ci + sj.c - beta * mu;
+        const double rho_ij = 0.5 * (rhoi + sj.rho);
+        const double visc = -0.25 * vs * mu * (bi + sj.balsara) / rho_ij;
+        const double visc_acc = 0.5 * visc * (wi_dr + wj_dr) * r_inv;
+        const double acc = (pi * wi_dr + sj.pfr2 * wj_dr) * r_inv + visc_acc;
+        const double mj = sj.m;
+        ax -= mj * acc * dx[0];
+        ay -= mj * acc * dx[1];
+        az -= mj * acc * dx[2];
+        du += mj * (pi * dvdr * r_inv * wi_dr + 0.5 * visc_acc * dvdr);
+        hdt -= sj.m_over_rho * dvdr * r_inv * wi_dr;
+        vsig = std::max(vsig, pair ? vs : 0.);
+      }
+      out.a[i] = {ax, ay, az};
+      out.du_dt[i] = du;
+      out.h_dt[i] = hdt * hi / dim;
+      out.v_sig[i] = vsig;
+    }
   }
 }
 

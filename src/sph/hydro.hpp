@@ -25,10 +25,14 @@
 
 namespace eoskit::sph {
 
-/* Below this many particles the OpenMP loops run on one thread: forking a
- * team costs more than the work (the 1D Sod demo ran 10x slower on 2
- * threads than on 1 without it).  A variable so tests can force threads. */
-inline size_t omp_min_particles = 2048;
+/* Below this much work the OpenMP loops run on one thread: forking a team
+ * costs more than the work.  Work is counted in neighbour interactions
+ * (particles x mean neighbours), because a 1D particle has ~4 neighbours
+ * and a 3D one ~60-100: counting particles, 3,600 1D particles ran 15x
+ * slower on two busy threads than on one.  Plain O(N) loops count 16 per
+ * particle.  A variable so that tests can force threads. */
+inline double omp_min_work = 1e5;
+inline bool use_threads_for(double work) { return work >= omp_min_work; }
 
 struct SphSettings {
   KernelType kernel = KernelType::wendland_c2;
@@ -88,7 +92,27 @@ class Hydro {
   double mean_h_iterations() const { return mean_iter_; }
   int max_h_iterations_used() const { return max_iter_; }
 
+  /* Whether loops over N particles use the OpenMP threads: the work is
+   * N times the last density()'s mean neighbour count (before the first,
+   * the count that eta gives). */
+  bool use_threads(size_t N) const;
+
  private:
+  /* What a neighbour contributes to the force sums, in grid entry order. */
+  struct ForceSource {
+    Vec3 v;
+    double inv_H, inv_h_d1, H2; /* 1/H, 1/h^(d+1), H^2 (H = kernel_gamma h) */
+    double m, c, rho, balsara, pfr2, m_over_rho; /* pfr2 = P f / rho^2 */
+  };
+  template <class K>
+  void density_impl(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
+                    const std::vector<double> &m, std::vector<double> &h,
+                    const std::vector<long long> &id, HydroFields &out);
+  template <class K>
+  void forces_impl(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
+                   const std::vector<double> &m, const std::vector<double> &h,
+                   HydroFields &out) const;
+
   SphSettings s_;
   Domain domain_;
   Kernel kernel_;
@@ -97,7 +121,10 @@ class Hydro {
   /* Force search radius: max(H_i, H_j over every j that has i within H_j). */
   std::unique_ptr<std::atomic<double>[]> reach_;
   size_t reach_size_ = 0;
-  double mean_iter_ = 0.;
+  std::vector<double> sorted_m_; /* masses and velocities in entry order */
+  std::vector<Vec3> sorted_v_;
+  mutable std::vector<ForceSource> sources_;
+  double mean_iter_ = 0., mean_ngb_ = 0.;
   int max_iter_ = 0;
 };
 

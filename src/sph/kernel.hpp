@@ -30,27 +30,94 @@ inline const char *kernel_key(KernelType t) {
   return t == KernelType::wendland_c2 ? "wendland_C2" : "cubic_spline";
 }
 
+/* kernel_gamma = H / h and the normalisation of w (Dehnen & Aly 2012). */
+constexpr double kernel_gamma_of(KernelType t, int dim) {
+  return t == KernelType::wendland_c2
+             ? (dim == 1 ? 1.620185 : dim == 2 ? 1.897367 : 1.936492)
+             : (dim == 1 ? 1.732051 : dim == 2 ? 1.778002 : 1.825742);
+}
+constexpr double kernel_constant_of(KernelType t, int dim) {
+  constexpr double pi = 3.14159265358979323846;
+  return t == KernelType::wendland_c2 ? (dim == 1 ? 5. / 4. : dim == 2 ? 7. / pi : 21. / (2. * pi))
+                                      : (dim == 1 ? 8. / 3. : dim == 2 ? 80. / (7. * pi) : 16. / pi);
+}
+
+/* The kernel shape p(x) and dp/dx for x = r / H in [0, 1).  Wendland C2 in
+ * 2D/3D: (1-x)^4 (1+4x); in 1D (1-x)^3 (1+3x), the 1D Wendland C2 function
+ * (SWIFT has none in 1D; gamma from the same definition).  Cubic spline:
+ * the M4 B-spline, 1/2 - 3x^2 + 3x^3 below 1/2 and (1-x)^3 above. */
+template <KernelType T, int D>
+inline void kernel_shape(double x, double &p, double &dp) {
+  if constexpr (T == KernelType::wendland_c2) {
+    const double y = 1. - x;
+    if constexpr (D == 1) {
+      const double y2 = y * y;
+      p = y2 * y * (1. + 3. * x);
+      dp = -12. * x * y2;
+    } else {
+      const double y3 = y * y * y;
+      p = y3 * y * (1. + 4. * x);
+      dp = -20. * x * y3;
+    }
+  } else if (x < 0.5) {
+    p = (3. * x - 3.) * x * x + 0.5;
+    dp = (9. * x - 6.) * x;
+  } else {
+    const double y = 1. - x;
+    p = y * y * y;
+    dp = -3. * y * y;
+  }
+}
+
+/* One kernel with its type and dimension fixed at compile time, for the
+ * driver's loops: w(u) and dw/du for u = r / h, zero for u >= gamma. */
+template <KernelType T, int D>
+struct FixedKernel {
+  static constexpr KernelType type = T;
+  static constexpr int dim = D;
+  static constexpr double gamma = kernel_gamma_of(T, D);
+  static constexpr double inv_gamma = 1. / gamma;
+  static constexpr double c_d = kernel_constant_of(T, D) *
+                                (D == 1 ? inv_gamma : D == 2 ? inv_gamma * inv_gamma
+                                                             : inv_gamma * inv_gamma * inv_gamma);
+  static constexpr double c_d1 = c_d * inv_gamma;
+  /* w and dw/du at x = r / H = u / gamma.  Branch-free: beyond the support
+   * x is clamped to 1, where w = dw = 0 (a product x = r * (1 / H) may
+   * round to just below 1 at r = H: w ~ 1e-64 there). */
+  static inline void deval_x(double x, double &w, double &dw) {
+    x = x < 1. ? x : 1.;
+    double p, dp;
+    kernel_shape<T, D>(x, p, dp);
+    w = c_d * p;
+    dw = c_d1 * dp;
+  }
+  static inline void deval(double u, double &w, double &dw) { deval_x(u / gamma, w, dw); }
+};
+
+/* Calls f(FixedKernel<T, D>{}) for a run-time kernel type and dimension. */
+template <class F>
+inline decltype(auto) with_fixed_kernel(KernelType t, int dim, F &&f) {
+  if (t == KernelType::wendland_c2) {
+    if (dim == 1) return f(FixedKernel<KernelType::wendland_c2, 1>{});
+    if (dim == 2) return f(FixedKernel<KernelType::wendland_c2, 2>{});
+    return f(FixedKernel<KernelType::wendland_c2, 3>{});
+  }
+  if (dim == 1) return f(FixedKernel<KernelType::cubic_spline, 1>{});
+  if (dim == 2) return f(FixedKernel<KernelType::cubic_spline, 2>{});
+  return f(FixedKernel<KernelType::cubic_spline, 3>{});
+}
+
+/* The kernel chosen at run time (SPH:kernel, any dimension): the same values
+ * as FixedKernel. */
 class Kernel {
  public:
   explicit Kernel(KernelType type = KernelType::wendland_c2, int dim = hydro_dimension)
       : type_(type), dim_(dim) {
-    constexpr double pi = 3.14159265358979323846;
-    if (type == KernelType::wendland_c2) {
-      /* 2D/3D: (1-x)^4 (1+4x); 1D: (1-x)^3 (1+3x), the 1D Wendland C2
-       * function (SWIFT has none in 1D; gamma from the same definition). */
-      static const double g[3] = {1.620185, 1.897367, 1.936492};
-      static const double c[3] = {5. / 4., 7. / pi, 21. / (2. * pi)};
-      gamma_ = g[dim - 1];
-      constant_ = c[dim - 1];
-    } else {
-      static const double g[3] = {1.732051, 1.778002, 1.825742};
-      static const double c[3] = {8. / 3., 80. / (7. * pi), 16. / pi};
-      gamma_ = g[dim - 1];
-      constant_ = c[dim - 1];
-    }
-    const double ig = 1. / gamma_;
-    igamma_d_ = dim == 1 ? ig : dim == 2 ? ig * ig : ig * ig * ig;
-    igamma_d1_ = igamma_d_ * ig;
+    gamma_ = kernel_gamma_of(type, dim);
+    inv_gamma_ = 1. / gamma_;
+    const double ig = inv_gamma_, c = kernel_constant_of(type, dim);
+    c_d_ = c * (dim == 1 ? ig : dim == 2 ? ig * ig : ig * ig * ig);
+    c_d1_ = c_d_ * ig;
     root_ = value(0.);
   }
 
@@ -75,26 +142,15 @@ class Kernel {
     }
     double p, dp;
     if (type_ == KernelType::wendland_c2) {
-      const double y = 1. - x;
-      if (dim_ == 1) {
-        const double y2 = y * y;
-        p = y2 * y * (1. + 3. * x);
-        dp = -12. * x * y2;
-      } else {
-        const double y3 = y * y * y;
-        p = y3 * y * (1. + 4. * x);
-        dp = -20. * x * y3;
-      }
-    } else if (x < 0.5) {
-      p = (3. * x - 3.) * x * x + 0.5;
-      dp = (9. * x - 6.) * x;
+      if (dim_ == 1)
+        kernel_shape<KernelType::wendland_c2, 1>(x, p, dp);
+      else
+        kernel_shape<KernelType::wendland_c2, 3>(x, p, dp);
     } else {
-      const double y = 1. - x;
-      p = y * y * y;
-      dp = -3. * y * y;
+      kernel_shape<KernelType::cubic_spline, 3>(x, p, dp);
     }
-    w = constant_ * igamma_d_ * p;
-    dw = constant_ * igamma_d1_ * dp;
+    w = c_d_ * p;
+    dw = c_d1_ * dp;
   }
 
   inline double value(double u) const {
@@ -106,7 +162,7 @@ class Kernel {
  private:
   KernelType type_;
   int dim_;
-  double gamma_ = 0., constant_ = 0., igamma_d_ = 0., igamma_d1_ = 0., root_ = 0.;
+  double gamma_ = 0., inv_gamma_ = 0., c_d_ = 0., c_d1_ = 0., root_ = 0.;
 };
 
 }  // namespace eoskit::sph

@@ -53,6 +53,8 @@ void CellGrid::build(const std::vector<Vec3> &x, const Domain &domain, double ce
     if (d >= dim) {
       n_[d] = 1;
       inv_cs_[d] = 0.;
+      cw_[d] = 1.;
+      pad_[d] = 0.;
       continue;
     }
     const double n = std::max(1., std::floor(ext[d] / cs));
@@ -60,6 +62,8 @@ void CellGrid::build(const std::vector<Vec3> &x, const Domain &domain, double ce
     /* Periodic: the cells tile the box exactly; open: the last cell holds
      * the particles at the upper edge. */
     inv_cs_[d] = periodic_[d] ? n / ext[d] : 1. / cs;
+    cw_[d] = 1. / inv_cs_[d];
+    pad_[d] = 1e-9 * cw_[d];
   }
 
   const size_t ncell = (size_t)n_[0] * (size_t)n_[1] * (size_t)n_[2];
