@@ -54,7 +54,7 @@ sod1d() {
 sod3d() {
   sod_ok && [ "$dim" = 3 ] || { echo "needs a 3D build, ideal-gas or planetary, gamma 5/3 (this: $eos $gamma ${dim}D)"; return 77; }
   "$PY" "$ex/SodShock_3D/check.py" --params "$ex/SodShock_3D/sodShock.yml" --eoskit "$EOSKIT" \
-    --ladder 16,24 --nt 12 --max-l1 0.06 --min-slope 0.1
+    --ladder 16,24 --nt 12 --max-l1 0.025 --min-slope 0.5
 }
 planar() {
   [ "$eos" = planetary ] && [ "$dim" = 3 ] || { echo "needs a planetary 3D build (this: $eos ${dim}D)"; return 77; }

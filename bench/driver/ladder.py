@@ -110,11 +110,12 @@ def sod_run(eoskit, dim, nx, nt, kernel, work, threads):
     ic = os.path.join(d, "sodShock.hdf5")
     src = os.path.join(EXAMPLES, "SodShock_%dD" % dim, "sodShock.yml")
     F = 1.0
+    eta = swift_ic.resolution_eta(src)
     if kernel == "wendland_C2":
-        sod.make_ic(ic, nx, nt, dim)
+        sod.make_ic(ic, nx, nt, dim, eta=eta)
     else:
         # Probe: the t = 0 SPH density of uncorrected masses with this kernel.
-        sod.make_ic(ic, nx, nt, dim, mass_correction=False)
+        sod.make_ic(ic, nx, nt, dim, mass_correction=False, eta=eta)
         write_params(src, os.path.join(d, "probe.yml"), kernel, time_end=1e-9)
         run_driver(eoskit, "probe.yml", d, threads, repeats=1)
         s0 = swift_ic.read_snapshot(os.path.join(d, "sodShock_0000.hdf5"))

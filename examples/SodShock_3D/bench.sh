@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Particle-updates per second of `eoskit sph` on the Sod 3D scene, at two sizes
-# (~26k and ~99k particles) and 1 and 2 threads.  Runs t = 0 -> 0.02 (a tenth of
-# the scene: 10-20 steps) without snapshots; prints one line per run and a table.
+# (24,624 and 99,792 particles: SWIFT's reference runs) and 1 and 2 threads.
+# Runs t = 0 -> 0.05 (a quarter of the scene) without snapshots; prints one line
+# per run and a table.
 #   ./bench.sh [THREADS...]     (default: 1 2)
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -10,9 +11,9 @@ require_build "ideal-gas planetary" 3 5/3
 threads=("$@"); [ ${#threads[@]} -eq 0 ] && threads=(1 2)
 work=$(mktemp -d /tmp/eoskit_bench.XXXXXX)
 trap 'rm -rf "$work"' EXIT
-sed -e 's/^\(  *time_end: *\).*/\10.02/' sodShock.yml > "$work/bench.yml"
+sed -e 's/^\(  *time_end: *\).*/\10.05/' sodShock.yml > "$work/bench.yml"
 printf '%-10s %-8s %-8s %-14s %s\n' N threads steps updates/s wall
-for size in "72 18" "112 28"; do
+for size in "38 24" "154 24"; do
   set -- $size
   "$PYTHON" makeIC.py --nx "$1" --nt "$2" --out "$work/sodShock.hdf5" >/dev/null
   for t in "${threads[@]}"; do

@@ -1,4 +1,5 @@
 # Sod shock tube in 3D (SWIFT's examples/HydroTests/SodShock_3D, eoskit version).
+# eta = 1.487 (~93 neighbours with Wendland C2): the set-up of SWIFT's reference runs.
 # SI internal units (the ICs carry /Units in SI too).
 InternalUnitSystem:
   UnitMass_in_cgs:     1000.
@@ -19,7 +20,7 @@ Snapshots:
   delta_time: 0.2
 
 SPH:
-  resolution_eta:   1.2348
+  resolution_eta:   1.487
   CFL_condition:    0.1
   h_tolerance:      1e-4
   viscosity_alpha:  1.5

@@ -27,20 +27,24 @@ X_INTERFACE = 1.0
 # The L1 norm is taken away from the mirror interface at x = 0 / 2 (its waves
 # reach x < 0.26 and x > 1.65 by t = 0.2).
 L1_REGION = (0.5, 1.5)
-JITTER_3D = 0.3  # lattice displacement: jitter * a * U(-1/2, 1/2), i.e. +-0.15 a
+# Optional lattice displacement: jitter * a * U(-1/2, 1/2).  Off by default:
+# the issue's SWIFT reference runs use perfect lattices.
+JITTER_3D = 0.0
 
 
-def make_ic(path, nx, nt, dim, jitter=None, mass_correction=True, seed=1):
+def make_ic(path, nx, nt, dim, jitter=None, mass_correction=True, seed=1,
+            eta=swift_ic.ETA):
     """Writes the Sod ICs: nx left cells along x (left spacing a = 1/nx), nt
     across in 2D/3D (the right block has nx/r, nt/2 with r = 2 in 3D, 8 in 1D).
     Returns the number of particles.
 
     mass_correction: the particle mass is rho_L a^d / F, F being the SPH
     density of the perfect lattice over the nominal one (the Wendland C2 self
-    contribution, 1.0168 in 1D, 1.0184 in 3D), so the SPH densities start at
-    rho_L and rho_R instead of 1.7-1.8 % above them (masses stay equal).  For
-    a displaced lattice F is the mean SPH density of the left block itself
-    (computed here with the driver's kernel and h rule; ~1.029 in 3D)."""
+    contribution, 1.0168 in 1D, 1.0184 in 3D at eta = 1.2348, 1.0037 in 3D at
+    eta = 1.487), so the SPH densities start at rho_L and rho_R instead of
+    above them (masses stay equal).  For a displaced lattice F is the mean SPH
+    density of the left block itself (computed here with the driver's kernel
+    and h rule; ~1.029 in 3D).  eta: SPH:resolution_eta of the run (h and F)."""
     ratio = 8 if dim == 1 else 2
     if nx % ratio or (dim > 1 and nt % 2):
         raise ValueError("nx must be a multiple of %d and nt even" % ratio)
@@ -59,14 +63,14 @@ def make_ic(path, nx, nt, dim, jitter=None, mass_correction=True, seed=1):
         pos[:, 1:dim] %= Lt
     F = 1.0
     if mass_correction:
-        F = (swift_ic.jittered_lattice_density_factor(offsets, dim) if jitter > 0.0
-             else swift_ic.lattice_density_factor(dim))
+        F = (swift_ic.jittered_lattice_density_factor(offsets, dim, eta) if jitter > 0.0
+             else swift_ic.lattice_density_factor(dim, eta))
     m = LEFT[0] * a ** dim / F
     u_L = LEFT[2] / ((GAMMA - 1.0) * LEFT[0])
     u_R = RIGHT[2] / ((GAMMA - 1.0) * RIGHT[0])
     u = np.concatenate([np.full(len(left), u_L), np.full(len(right), u_R)])
-    h = np.concatenate([np.full(len(left), swift_ic.ETA * a),
-                        np.full(len(right), swift_ic.ETA * ratio * a)])
+    h = np.concatenate([np.full(len(left), eta * a),
+                        np.full(len(right), eta * ratio * a)])
     swift_ic.write_ics(path, pos, np.zeros_like(pos), m, h, u, 0, box, dim, periodic=True)
     return len(pos)
 

@@ -20,7 +20,8 @@ def run_one(eoskit, params, nx, nt, dim, workdir, threads):
     """Makes ICs of resolution nx, runs them to t = 0.2, returns (N, L1 dict)."""
     d = os.path.join(workdir, "nx%d" % nx)
     os.makedirs(d, exist_ok=True)
-    n = sod.make_ic(os.path.join(d, "sodShock.hdf5"), nx, nt, dim)
+    n = sod.make_ic(os.path.join(d, "sodShock.hdf5"), nx, nt, dim,
+                    eta=swift_ic.resolution_eta(params))
     cmd = [eoskit, "sph", os.path.abspath(params), "--quiet", "--output", d]
     if threads:
         cmd += ["--threads", str(threads)]

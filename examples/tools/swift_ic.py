@@ -28,6 +28,21 @@ WENDLAND_NORM = {1: 5.0 / 4.0, 2: 7.0 / math.pi, 3: 21.0 / (2.0 * math.pi)}
 ETA = 1.2348  # SPH:resolution_eta default
 
 
+def resolution_eta(params_path, default=ETA):
+    """SPH:resolution_eta of a SWIFT-style parameter file (the default if absent)."""
+    section = None
+    with open(params_path) as f:
+        for line in f:
+            line = line.split("#", 1)[0].rstrip()
+            if not line.strip():
+                continue
+            if not line[0].isspace():
+                section = line.strip().rstrip(":")
+            elif section == "SPH" and line.strip().startswith("resolution_eta:"):
+                return float(line.split(":", 1)[1])
+    return default
+
+
 def wendland_c2(r, h, dim):
     """W(r, h) of the driver's Wendland C2 kernel in `dim` dimensions."""
     H = WENDLAND_GAMMA[dim] * h
@@ -46,7 +61,7 @@ def lattice_density_factor(dim, eta=ETA):
     h = eta (m / rho)^(1/dim) as the driver does.  F > 1 is the kernel's
     self-contribution bias (about 2 % in 3D, Dehnen & Aly 2012).  Giving the
     particles m = rho_target a^dim / F makes the SPH density equal rho_target."""
-    n = 4  # index offsets: H / a < 2.5 for eta 1.2348
+    n = int(math.ceil(WENDLAND_GAMMA[dim] * eta)) + 1  # index offsets beyond H / a
     rng = np.arange(-n, n + 1, dtype=float)
     grids = np.meshgrid(*([rng] * dim), indexing="ij")
     r = np.sqrt(sum(g ** 2 for g in grids)).ravel()
@@ -60,11 +75,13 @@ def lattice_density_factor(dim, eta=ETA):
     return F
 
 
-def jittered_lattice_density_factor(offsets, dim, eta=ETA, reach=3):
+def jittered_lattice_density_factor(offsets, dim, eta=ETA, reach=None):
     """Like lattice_density_factor, for a periodic block of a displaced lattice:
     offsets[i, j, k, :dim] are the displacements (units of the spacing) of the
     cell-centred points; returns the mean over the points of rho_SPH a^d / m,
     h solved self-consistently per point (fixed point, as the driver's h)."""
+    if reach is None:  # index offsets beyond H / a plus the displacement
+        reach = int(math.ceil(WENDLAND_GAMMA[dim] * eta)) + 1
     shape = offsets.shape[:dim]
     base = np.stack(np.meshgrid(*[np.arange(n, dtype=float) for n in shape], indexing="ij"),
                     axis=-1)
