@@ -206,7 +206,8 @@ void check_neighbours(bool periodic, unsigned seed) {
   g.build(x, dom, 0.05);
   for (size_t q = 0; q < 60; ++q) {
     const Vec3 xi = x[(q * 37) % N];
-    const double R = 0.03 + 0.3 * U(rng);
+    /* Up to just below half the 0.7 box: some ranges need 15 of its 14 cells. */
+    const double R = 0.03 + 0.319 * U(rng);
     std::set<size_t> found;
     g.for_each_within(xi, R, [&](size_t j, const double *dx, double r2) {
       EXPECT_TRUE(found.insert(j).second) << "duplicate neighbour " << j;

@@ -82,8 +82,9 @@ void Hydro::density_impl(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
   out.resize(N);
   if (N == 0) return;
 
-  /* The grid: cells of half the smallest kernel support (capped at ~2N
-   * cells by the grid itself). */
+  /* The grid: cells of 0.7 of the smallest kernel support (capped at ~2N
+   * cells by the grid itself).  0.5 and 1.0 were 5-10 % slower on Sod 3D
+   * and the planar impact. */
   double h_lo = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < N; ++i) {
     h[i] = std::clamp(h[i], s_.h_min, s_.h_max);
@@ -98,7 +99,7 @@ void Hydro::density_impl(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
         throw Error(EOS_EINVAL, msg.str());
       }
   }
-  grid_.build(x, domain_, std::min(0.5 * gam * h_lo, half_box_min_));
+  grid_.build(x, domain_, std::min(0.7 * gam * h_lo, half_box_min_));
   const std::vector<size_t> &order = grid_.order();
   const bool threads = use_threads(N);
 

@@ -89,8 +89,9 @@ class CellGrid {
 
  private:
   /* Unwrapped cell indices [lo, hi] of direction d touched by [xlo, xhi]
-   * (clipped to the grid when open); `full` when a periodic range covers
-   * every cell, where one shift per cell is not a minimum image. */
+   * (clipped to the grid when open).  Up to n cells, the periodic range
+   * [lo, hi] holds each cell once, and one shift per cell is the minimum
+   * image of every entry within R; `full` when it would need more. */
   struct Range {
     long lo, hi;
     bool full;
@@ -100,7 +101,7 @@ class CellGrid {
     if (n == 1) return {0, 0, periodic_[d]};
     long lo = (long)std::floor((xlo - origin_[d]) * inv_cs_[d]);
     long hi = (long)std::floor((xhi - origin_[d]) * inv_cs_[d]);
-    if (periodic_[d]) return {lo, hi, hi - lo + 1 >= n};
+    if (periodic_[d]) return {lo, hi, hi - lo + 1 > n};
     return {std::max(lo, 0L), std::min(hi, n - 1), false};
   }
   /* Wrapped index and image shift of unwrapped cell k of direction d. */
