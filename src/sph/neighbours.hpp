@@ -68,8 +68,6 @@ class CellGrid {
 
   /* Sorted entry -> particle (cell order, for cache-friendly loops). */
   const std::vector<size_t> &order() const { return index_; }
-  /* The particles' positions in entry order. */
-  const std::vector<Vec3> &sorted_positions() const { return xs_; }
   double cell_size() const { return cs_; }
   size_t num_cells() const { return offset_.empty() ? 0 : offset_.size() - 1; }
 
@@ -249,13 +247,14 @@ inline void CellGrid::collect_within(const Vec3 &xi, double R, size_t skip,
 }
 
 /* Every cell of the directions the sphere touches, minimum image per entry:
- * for periodic ranges that cover the whole box. */
+ * for periodic ranges that need more cells than the box has, and periodic
+ * boxes one cell thick. */
 template <class F>
 void CellGrid::slow_query(const Vec3 &xi, double R, F &&f) const {
   const double R2 = R * R;
   long lo[3], cnt[3];
   for (int d = 0; d < 3; ++d) {
-    const Range r = range(d, xi[d] - R, xi[d] + R);
+    const Range r = range(d, xi[d] - R - pad_[d], xi[d] + R + pad_[d]);
     const long n = n_[d];
     if (r.full) {
       lo[d] = 0;
