@@ -135,7 +135,8 @@ void Hydro::density_impl(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
       double hi = std::min(h[i], h_cap);
       double lo = 0., up = std::numeric_limits<double>::infinity();
       double R = 0.;
-      /* Candidates within 1.15 H: h rarely moves further in one step. */
+      /* Candidates within 1.05 H: h rarely grows more in one step (1.15 was
+       * 7 % slower on Sod 3D; a larger h gathers again). */
       auto gather = [&](double radius) {
         R = std::min(radius, half_box_min_);
         list.clear();
@@ -149,12 +150,12 @@ void Hydro::density_impl(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
           cm[n] = sorted_m_[list.e[n]];
         }
       };
-      gather(1.15 * gam * hi);
+      gather(1.05 * gam * hi);
       bool done = false;
       int it = 0;
       double rho = 0., rho_dh = 0.;
       for (; it < s_.max_h_iterations && !done; ++it) {
-        if (gam * hi > R) gather(1.15 * gam * hi);
+        if (gam * hi > R) gather(1.05 * gam * hi);
         const double inv_H = 1. / (gam * hi);
         double n_sum = mi * root, dn_sum = -dim * mi * root, dn_dh_r = 0.;
         for (size_t n = 0; n < list.n; ++n) {
