@@ -98,7 +98,7 @@ void check_finite(const io::ParticleSet &p, const HydroFields &f, const std::str
   const bool fields = f.rho.size() == N && f.P.size() == N && f.c.size() == N;
   const double nan = std::nan("");
   size_t bad = (size_t)-1;
-#pragma omp parallel for schedule(static) reduction(min : bad) if (use_threads_for(16. * (double)N))
+#pragma omp parallel for schedule(static) reduction(min : bad) if (use_threads_for_particles(N))
   for (size_t i = 0; i < N; ++i) {
     const double vals[] = {fields ? f.rho[i] : 0., p.u[i],    fields ? f.P[i] : 0.,
                            fields ? f.c[i] : 0.,   p.h[i],    p.x[i][0],
@@ -238,7 +238,7 @@ RunSummary run(io::ParticleSet &p, io::SimHeader &header, const RunConfig &confi
     p.P.resize(N);
     p.s.resize(N);
     p.T.resize(N);
-#pragma omp parallel for schedule(static) if (use_threads_for(16. * (double)N))
+#pragma omp parallel for schedule(static) if (use_threads_for_particles(N))
     for (size_t i = 0; i < N; ++i) {
       const float rho = (float)f.rho[i], u = (float)p.u[i];
       const int mat = p.mat_id[i];
@@ -288,7 +288,7 @@ RunSummary run(io::ParticleSet &p, io::SimHeader &header, const RunConfig &confi
     const double half = 0.5 * dt;
 
     /* Kick (half), drift, and the predicted v and u at the new time. */
-#pragma omp parallel for schedule(static) if (use_threads_for(16. * (double)N))
+#pragma omp parallel for schedule(static) if (use_threads_for_particles(N))
     for (size_t i = 0; i < N; ++i) {
       for (int d = 0; d < 3; ++d) p.v[i][d] += f.a[i][d] * half;
       const double u0 = p.u[i];
@@ -313,7 +313,7 @@ RunSummary run(io::ParticleSet &p, io::SimHeader &header, const RunConfig &confi
     hydro.forces(p.x, v_pred, p.m, p.h, f);
 
     /* Second half kick. */
-#pragma omp parallel for schedule(static) if (use_threads_for(16. * (double)N))
+#pragma omp parallel for schedule(static) if (use_threads_for_particles(N))
     for (size_t i = 0; i < N; ++i) {
       for (int d = 0; d < 3; ++d) p.v[i][d] += f.a[i][d] * half;
       const double u0 = p.u[i];

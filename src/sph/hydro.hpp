@@ -30,9 +30,11 @@ namespace eoskit::sph {
  * (particles x mean neighbours), because a 1D particle has ~4 neighbours
  * and a 3D one ~60-100: counting particles, 3,600 1D particles ran 15x
  * slower on two busy threads than on one.  Plain O(N) loops count 16 per
- * particle.  A variable so that tests can force threads. */
+ * particle (use_threads_for_particles).  A variable so that tests can force
+ * threads. */
 inline double omp_min_work = 1e5;
 inline bool use_threads_for(double work) { return work >= omp_min_work; }
+inline bool use_threads_for_particles(size_t N) { return use_threads_for(16. * (double)N); }
 
 struct SphSettings {
   KernelType kernel = KernelType::wendland_c2;

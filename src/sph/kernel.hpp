@@ -41,6 +41,11 @@ constexpr double kernel_constant_of(KernelType t, int dim) {
   return t == KernelType::wendland_c2 ? (dim == 1 ? 5. / 4. : dim == 2 ? 7. / pi : 21. / (2. * pi))
                                       : (dim == 1 ? 8. / 3. : dim == 2 ? 80. / (7. * pi) : 16. / pi);
 }
+/* The factor of w: constant / gamma^dim, so that W = w / h^d with w = c_d p(x). */
+constexpr double kernel_norm_of(KernelType t, int dim) {
+  const double ig = 1. / kernel_gamma_of(t, dim);
+  return kernel_constant_of(t, dim) * (dim == 1 ? ig : dim == 2 ? ig * ig : ig * ig * ig);
+}
 
 /* The kernel shape p(x) and dp/dx for x = r / H in [0, 1).  Wendland C2 in
  * 2D/3D: (1-x)^4 (1+4x); in 1D (1-x)^3 (1+3x), the 1D Wendland C2 function
@@ -77,9 +82,7 @@ struct FixedKernel {
   static constexpr int dim = D;
   static constexpr double gamma = kernel_gamma_of(T, D);
   static constexpr double inv_gamma = 1. / gamma;
-  static constexpr double c_d = kernel_constant_of(T, D) *
-                                (D == 1 ? inv_gamma : D == 2 ? inv_gamma * inv_gamma
-                                                             : inv_gamma * inv_gamma * inv_gamma);
+  static constexpr double c_d = kernel_norm_of(T, D);
   static constexpr double c_d1 = c_d * inv_gamma;
   /* w and dw/du at x = r / H = u / gamma.  Branch-free: beyond the support
    * x is clamped to 1, where w = dw = 0 (a product x = r * (1 / H) may
@@ -114,10 +117,8 @@ class Kernel {
   explicit Kernel(KernelType type = KernelType::wendland_c2, int dim = hydro_dimension)
       : type_(type), dim_(dim) {
     gamma_ = kernel_gamma_of(type, dim);
-    inv_gamma_ = 1. / gamma_;
-    const double ig = inv_gamma_, c = kernel_constant_of(type, dim);
-    c_d_ = c * (dim == 1 ? ig : dim == 2 ? ig * ig : ig * ig * ig);
-    c_d1_ = c_d_ * ig;
+    c_d_ = kernel_norm_of(type, dim);
+    c_d1_ = c_d_ * (1. / gamma_);
     root_ = value(0.);
   }
 
@@ -162,7 +163,7 @@ class Kernel {
  private:
   KernelType type_;
   int dim_;
-  double gamma_ = 0., inv_gamma_ = 0., c_d_ = 0., c_d1_ = 0., root_ = 0.;
+  double gamma_ = 0., c_d_ = 0., c_d1_ = 0., root_ = 0.;
 };
 
 }  // namespace eoskit::sph

@@ -89,7 +89,8 @@ class CellGrid {
   /* Unwrapped cell indices [lo, hi] of direction d touched by [xlo, xhi]
    * (clipped to the grid when open).  Up to n cells, the periodic range
    * [lo, hi] holds each cell once, and one shift per cell is the minimum
-   * image of every entry within R; `full` when it would need more. */
+   * image of every entry within R; `full` when it would need more (or the
+   * direction is periodic and one cell thick). */
   struct Range {
     long lo, hi;
     bool full;
@@ -154,9 +155,7 @@ void CellGrid::walk(const Vec3 &xi, double R, Run &&run, Entry &&entry) const {
   const Range rx = range(0, xi[0] - R - pad_[0], xi[0] + R + pad_[0]);
   const Range ry = range(1, xi[1] - R - pad_[1], xi[1] + R + pad_[1]);
   const Range rz = range(2, xi[2] - R - pad_[2], xi[2] + R + pad_[2]);
-  if ((rx.full && n_[0] > 1) || (ry.full && n_[1] > 1) || (rz.full && n_[2] > 1) ||
-      (n_[0] == 1 && periodic_[0]) || (n_[1] == 1 && periodic_[1]) ||
-      (n_[2] == 1 && periodic_[2])) {
+  if (rx.full || ry.full || rz.full) {
     slow_query(xi, R, entry);
     return;
   }
