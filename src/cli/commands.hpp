@@ -28,9 +28,11 @@ struct InfoOptions {
  * matrix.  Returns the exit status. */
 int run_info(std::ostream &out, std::ostream &err, const InfoOptions &opt);
 
-/* eoskit materials: the material registry as a Markdown table (the source
- * of doc/materials.md).  Returns the exit status. */
-int run_materials(std::ostream &out);
+/* eoskit materials: the material registry as Markdown tables (the source of
+ * doc/materials.md), or (list) one line per material for get_eos_tables.sh
+ * (examples/EoSTables/materials.list).  Returns the exit status. */
+enum class MaterialsFormat { markdown, list };
+int run_materials(std::ostream &out, MaterialsFormat format = MaterialsFormat::markdown);
 
 }  // namespace eoskit::cli
 

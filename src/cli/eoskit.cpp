@@ -8,9 +8,11 @@
 #include "eoskit_config.h"
 
 int main(int argc, char **argv) {
+  /* Named explicitly: argv[0] is libtool's src/.libs/eoskit in a build tree. */
   CLI::App app{"eoskit " EOSKIT_VERSION
-               ": SWIFT-style equations of state for SPH (configured: " EOSKIT_EOS_NAME
-               ", gamma = " EOSKIT_GAMMA_NAME ")"};
+                   ": SWIFT-style equations of state for SPH (configured: " EOSKIT_EOS_NAME
+                   ", gamma = " EOSKIT_GAMMA_NAME ")",
+               "eoskit"};
   app.set_version_flag("--version", std::string("eoskit ") + EOSKIT_VERSION + " (" +
                                         EOSKIT_EOS_NAME + ", gamma " + EOSKIT_GAMMA_NAME +
                                         ")");
@@ -24,8 +26,12 @@ int main(int argc, char **argv) {
   info_cmd->add_option("--tables", info.tables, "Folder holding the EoS tables")
       ->check(CLI::ExistingDirectory);
 
+  bool materials_list = false;
   auto *materials_cmd = app.add_subcommand(
       "materials", "Print the material registry of this build as a Markdown table");
+  materials_cmd->add_flag("--list", materials_list,
+                          "One line per material (ID symbol kind family file bytes sha256), "
+                          "the table list of get_eos_tables.sh");
 
   eoskit::cli::EvalOptions eval;
   auto *eval_cmd = app.add_subcommand(
@@ -83,7 +89,9 @@ int main(int argc, char **argv) {
   CLI11_PARSE(app, argc, argv);
 
   if (*info_cmd) return eoskit::cli::run_info(std::cout, std::cerr, info);
-  if (*materials_cmd) return eoskit::cli::run_materials(std::cout);
+  if (*materials_cmd)
+    return eoskit::cli::run_materials(std::cout, materials_list ? eoskit::cli::MaterialsFormat::list
+                                                                : eoskit::cli::MaterialsFormat::markdown);
   if (*eval_cmd) return eoskit::cli::run_eval(std::cin, std::cout, std::cerr, eval);
   if (*stress_cmd) return eoskit::cli::run_stress(stress, std::cout, std::cerr);
   if (*sph_cmd) return eoskit::cli::run_sph(sph_params, sph, std::cout, std::cerr);

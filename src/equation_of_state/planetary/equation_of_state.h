@@ -21,8 +21,7 @@
 
 /* MaterialIDs, SWIFT's numbering, from the registry. */
 enum eos_planetary_material_id {
-#define EOS_MATERIAL(id, symbol, family, name, key, file, version, source) \
-  eos_planetary_id_##symbol = id,
+#define EOS_MATERIAL(id, symbol, ...) eos_planetary_id_##symbol = id,
 #include "materials.def"
 #undef EOS_MATERIAL
 };

@@ -791,15 +791,15 @@ std::unique_ptr<MaterialStorage> build_tillotson(const BuildContext &ctx, Til_pa
   const RegistryEntry &e = ctx.entry;
   TilSI p{};
   Origin origin;
-  if (e.id >= 190 && e.id <= 199) {
-    const std::string key = std::string("EoS:planetary_") + e.key + "_param_file";
+  if (e.kind == MaterialKind::custom) {
+    const std::string key = file_key(e);
     const std::string file = resolve(
         ctx.params.get_string(key, "the path of a custom Tillotson parameter file (SWIFT's format)"),
         ctx.table_directory);
     p = read_custom(file, key, origin);
   } else if (!preset(e.id, p)) {
     throw Error(EOS_EMATERIAL, "material " + std::to_string(e.id) + " (" + e.name +
-                                   ") is not a Tillotson material (expected 100-104 or 190-199)");
+                                   ") has no built-in Tillotson parameters");
   }
   validate(p, origin);
 
