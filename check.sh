@@ -6,7 +6,11 @@
 # `make check` in each, runs a short fuzz run (if clang is there) and
 # `make distcheck` once, and ends with one line
 #   N passed, N failed, N skipped
-# over all configurations.  Exits non-zero if anything failed.
+# over all configurations, counting test cases (tests/case_driver.sh: each
+# GoogleTest case and each checked line of a test script; known failures,
+# XFAIL, are listed on the line before).  Exits non-zero if anything failed.
+# EOSKIT_REQUIRE_TABLES=1 turns a real-table case without its table into a
+# failure (CI, where the table mirror is).
 # Options: -j N (parallel make jobs, default: number of cores),
 #          --no-distcheck, --no-fuzz, --fuzz-seconds N (per fuzz target,
 #          default 20), --only NAME (one configuration, e.g. planetary, or
@@ -25,7 +29,7 @@ while [ $# -gt 0 ]; do
     --no-fuzz) fuzz=0; shift ;;
     --fuzz-seconds) fuzz_seconds=$2; shift 2 ;;
     --only) only=$2; shift 2 ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     *) echo "check.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -47,7 +51,7 @@ configs=(
   "planetary|--with-equation-of-state=planetary"
 )
 
-passed=0 failed=0 skipped=0
+passed=0 failed=0 skipped=0 xfailed=0
 summary=()
 count() { # sums one Automake count (PASS, FAIL, ...) from a test-suite.log
   awk -v k="$2" '$1 == "#" && $2 == k":" { s += $3 } END { print s + 0 }' "$1"
@@ -73,10 +77,13 @@ for entry in "${configs[@]}"; do
   fi
   p=$(count "$suite" PASS); f=$(($(count "$suite" FAIL) + $(count "$suite" ERROR) + $(count "$suite" XPASS)))
   s=$(count "$suite" SKIP)
+  x=$(count "$suite" XFAIL)
   grep -E '^(PASS|FAIL|SKIP|ERROR|XFAIL|XPASS):' "$log" | sed "s/^/  /"
   [ "$f" -gt 0 ] && { echo "--- failures in $name:"; cat "$suite"; }
-  passed=$((passed + p)); failed=$((failed + f)); skipped=$((skipped + s))
-  summary+=("$name: $p passed, $f failed, $s skipped")
+  passed=$((passed + p)); failed=$((failed + f)); skipped=$((skipped + s)); xfailed=$((xfailed + x))
+  extra=""
+  [ "$x" -gt 0 ] && extra=", $x expected failures"
+  summary+=("$name: $p passed, $f failed, $s skipped$extra")
 done
 
 # A short libFuzzer run of the table readers and the YAML reader (clang,
@@ -113,5 +120,7 @@ fi
 
 echo "=== summary"
 for line in "${summary[@]}"; do echo "  $line"; done
+# Known failures (XFAIL: run, reported, not counted as passed); an XPASS fails.
+[ "$xfailed" -gt 0 ] && echo "$xfailed expected failures (XFAIL lines above: known, not passed)"
 echo "$passed passed, $failed failed, $skipped skipped"
 [ "$failed" -eq 0 ]

@@ -30,7 +30,16 @@ dist_check_SCRIPTS = test_c_compat.sh test_eoskit_program.sh test_get_eos_tables
   test_configure_errors.sh test_hdf5_snapshot_h5py.sh test_examples.sh test_stress.sh
 TESTS = $(check_PROGRAMS) $(dist_check_SCRIPTS)
 
-EXTRA_DIST = c_hydro.c data/swift_parameter_example.yml check_snapshot_h5py.py
+# One result per case (case_driver.sh): a GoogleTest case or a script's
+# "PASS:/FAIL:/SKIP:" line, so that a skipped case is counted as a skip.
+TEST_EXTENSIONS = .sh
+LOG_DRIVER = $(SHELL) $(srcdir)/case_driver.sh
+AM_LOG_DRIVER_FLAGS = --format gtest
+SH_LOG_DRIVER = $(SHELL) $(srcdir)/case_driver.sh
+AM_SH_LOG_DRIVER_FLAGS = --format lines
+
+EXTRA_DIST = c_hydro.c data/swift_parameter_example.yml check_snapshot_h5py.py \
+  case_driver.sh tables.sh
 
 AM_TESTS_ENVIRONMENT = \
   top_builddir='$(abs_top_builddir)'; top_srcdir='$(abs_top_srcdir)'; \
@@ -39,7 +48,7 @@ AM_TESTS_ENVIRONMENT = \
   C99_STRICT_FLAGS='$(C99_STRICT_FLAGS)'; MAKE='$(MAKE)'; \
   EOSKIT_EOS='$(EOS_NAME)'; EOSKIT_GAMMA='$(GAMMA_NAME)'; \
   EOSKIT_HYDRO_DIMENSION='$(HYDRO_DIMENSION)'; \
-  EOSKIT_TABLE_MIRROR="$${EOSKIT_TABLE_MIRROR:-$(abs_top_srcdir)/../shared/eos_tables}"; \
+  . '$(abs_srcdir)/tables.sh'; EOSKIT_TABLE_MIRROR=$$(eoskit_table_dir '$(abs_top_srcdir)'); \
   export top_builddir top_srcdir srcdir CC CXX CFLAGS LDFLAGS C99_STRICT_FLAGS MAKE EOSKIT_EOS \
     EOSKIT_GAMMA EOSKIT_HYDRO_DIMENSION EOSKIT_TABLE_MIRROR;
 

@@ -8,6 +8,8 @@ trap 'rm -rf "$work"' EXIT
 fails=0
 pass() { echo "PASS: $1"; }
 fail() { echo "FAIL: $1"; fails=$((fails + 1)); }
+# shellcheck disable=SC1091  # tests/tables.sh
+. "${srcdir:-$(dirname "$0")}/tables.sh"
 params=()
 if [ "$EOSKIT_EOS" = isothermal-gas ]; then
   printf 'EoS:\n  isothermal_internal_energy: 3\n' >"$work/p.yml"
@@ -21,6 +23,11 @@ for sub in "" info eval; do
   "$eoskit" $sub --help >"$work/help" 2>&1 && grep -qi usage "$work/help" &&
     pass "eoskit $sub --help" || fail "eoskit $sub --help"
 done
+# The program's name, not libtool's src/.libs/eoskit or lt-eoskit.
+if "$eoskit" --help 2>&1 | grep -q '^Usage: eoskit \[OPTIONS\] SUBCOMMAND' &&
+   ! "$eoskit" --help 2>&1 | grep -q '\.libs\|lt-eoskit'; then
+  pass "eoskit --help names the program 'eoskit'"
+else fail "eoskit --help names the program"; "$eoskit" --help 2>&1 | head -n 3; fi
 "$eoskit" >/dev/null 2>&1 && fail "no subcommand should fail" || pass "no subcommand: non-zero exit"
 "$eoskit" bogus >/dev/null 2>&1 && fail "unknown subcommand" || pass "unknown subcommand: non-zero"
 
@@ -50,7 +57,12 @@ fi
 
 # Planetary: only the materials in the input are loaded.  The table folder
 # holds just SESAME iron, so reading any other table would fail.
-if [ "$EOSKIT_EOS" = planetary ] && [ -f "${EOSKIT_TABLE_MIRROR:-/nonexistent}/SESAME_iron_2140.txt" ]; then
+missing=""
+[ "$EOSKIT_EOS" = planetary ] && missing=$(eoskit_missing_tables "${EOSKIT_TABLE_MIRROR:-}" SESAME_iron_2140.txt)
+if [ -n "$missing" ]; then
+  if eoskit_tables_required; then fail "planetary eval with tables: $missing (EOSKIT_REQUIRE_TABLES=1)"
+  else echo "SKIP: planetary eval with tables (lazy loading, missing-table message): $missing"; fi
+elif [ "$EOSKIT_EOS" = planetary ]; then
   mkdir -p "$work/tables"
   cp "$EOSKIT_TABLE_MIRROR/SESAME_iron_2140.txt" "$work/tables/"
   if printf '300 8000 1e6\n101 2700 1e6\n' | "$eoskit" eval --tables "$work/tables" >"$work/out" 2>"$work/err" &&
@@ -67,12 +79,36 @@ if [ "$EOSKIT_EOS" = planetary ] && [ -f "${EOSKIT_TABLE_MIRROR:-/nonexistent}/S
   else fail "missing-table message"; cat "$work/err"; fi
 fi
 
-# The materials doc is generated from the registry and must stay equal to it.
+# The materials doc and get_eos_tables.sh's table list are generated from the
+# registry and must stay equal to it.
 if [ "$EOSKIT_EOS" = planetary ] && [ -n "${top_srcdir:-}" ]; then
   if "$eoskit" materials | diff - "$top_srcdir/doc/materials.md" >"$work/diff"; then
     pass "doc/materials.md equals 'eoskit materials'"
   else fail "doc/materials.md is stale: regenerate it with 'eoskit materials > doc/materials.md'"
     head -n 20 "$work/diff"; fi
+  if "$eoskit" materials --list | diff - "$top_srcdir/examples/EoSTables/materials.list" >"$work/diff"; then
+    pass "examples/EoSTables/materials.list equals 'eoskit materials --list'"
+  else fail "examples/EoSTables/materials.list is stale: regenerate it with 'eoskit materials --list > examples/EoSTables/materials.list'"
+    head -n 20 "$work/diff"; fi
+  # The list has every table of the registry, with its size and checksum.
+  if [ "$(awk '$3 == "table" && $5 != "-" && $6 ~ /^[0-9]+$/ && length($7) == 64 && $7 !~ /[^0-9a-f]/' \
+          "$top_srcdir/examples/EoSTables/materials.list" | wc -l)" -eq 14 ]; then
+    pass "materials.list: 14 tables, each with its size and SHA-256"
+  else fail "materials.list: 14 tables with size and SHA-256"; fi
+
+  # info: one line for the custom slots nobody configured, a row (and a note)
+  # for one that is configured, and a count of what was probed and loaded.
+  printf 'EoS:\n  planetary_Til_custom_3_param_file: %s/no_such_file.txt\n' "$work" >"$work/custom.yml"
+  "$eoskit" info --params "$work/custom.yml" >"$work/info" 2>&1
+  if grep -q '^  190-192, 194-199, 900-909: custom slots, not configured' "$work/info" &&
+     grep -q '^  193  custom Tillotson 3 .*(not loaded: see note 1)' "$work/info" &&
+     grep -q "^note 1: 193: .*no_such_file.txt" "$work/info" &&
+     [ "$(grep -c '^note ' "$work/info")" -eq 1 ] &&
+     grep -q '^  200-202, 300-307, 400-402: tables, not looked for: no table folder' "$work/info" &&
+     grep -q '^Probed 7 of the 40 materials: 6 loaded with every function ok, 0 loaded with a failing function, 1 not loaded (notes below); 19 custom slots not configured; 14 tables without a table folder.' "$work/info" &&
+     ! grep -q 'materials loaded: 0' "$work/info"; then
+    pass "info: one line for unconfigured custom slots, a row for a configured one, probed vs loaded"
+  else fail "info: custom slots and the probed/loaded summary"; cat "$work/info"; fi
 fi
 
 echo "test_eoskit_program: $fails failure(s)"

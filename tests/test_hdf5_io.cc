@@ -875,11 +875,12 @@ TEST(Hdf5IcCorrupt, CorruptedBytes) {
               successes);
 }
 
-/* For tests/test_hdf5_snapshot_h5py.sh: writes a snapshot where
+/* For tests/test_hdf5_snapshot_h5py.sh, which runs it by name
+ * (--gtest_also_run_disabled_tests): writes a snapshot where
  * $EOSKIT_H5PY_SNAPSHOT says. */
-TEST(Hdf5Snapshot, WriteForH5py) {
+TEST(Hdf5Snapshot, DISABLED_WriteForH5py) {
   const char *out = std::getenv("EOSKIT_H5PY_SNAPSHOT");
-  if (!out) GTEST_SKIP() << "EOSKIT_H5PY_SNAPSHOT not set";
+  ASSERT_TRUE(out) << "EOSKIT_H5PY_SNAPSHOT not set";
   const Parameters params = Parameters::from_string(sample_yaml, "sample.yml");
   eoskit::io::write_snapshot(out, sample_particles(16), SimHeader{{1., 2., 3.}, 3, 0.25, true},
                              UnitSystem::from_parameters(params), params);

@@ -16,6 +16,6 @@ PYTHON=$found
 work=$(mktemp -d "${TMPDIR:-/tmp}/eoskit-h5py-XXXXXX") || exit 99
 trap 'rm -rf "$work"' EXIT
 EOSKIT_H5PY_SNAPSHOT="$work/snap_0000.hdf5" ./test_hdf5_io \
-  --gtest_filter=Hdf5Snapshot.WriteForH5py >"$work/log" 2>&1 || { cat "$work/log"; exit 1; }
+  --gtest_also_run_disabled_tests --gtest_filter=Hdf5Snapshot.DISABLED_WriteForH5py >"$work/log" 2>&1 || { cat "$work/log"; exit 1; }
 test -f "$work/snap_0000.hdf5" || { echo "no snapshot written"; cat "$work/log"; exit 1; }
 "$PYTHON" "$srcdir/check_snapshot_h5py.py" "$work/snap_0000.hdf5"

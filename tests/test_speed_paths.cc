@@ -4,7 +4,7 @@
  *    the direct reference (SESAME_*_direct), on synthetic tables built to be
  *    hard for the maps (crowded knots, duplicate knots, huge outlier gaps,
  *    points exactly on knots, NaN, 0, denormals, +-inf) and on every
- *    mirrored table (skipped only when the mirror is absent);
+ *    mirrored table (skipped only when its tables are absent; tests/tables.sh);
  *  - the batch API (batch.h) equals the scalar functions bit-for-bit, for
  *    one material and for mixed, unsorted MaterialIDs, including unloaded
  *    and out-of-range IDs (NaN, as the scalar functions), every chunk
@@ -33,12 +33,7 @@
 
 namespace {
 
-using eoskit::test::mirror_dir;
-
-bool have_mirror() {
-  struct stat st;
-  return stat((mirror_dir() + "/SESAME_iron_2140.txt").c_str(), &st) == 0;
-}
+using eoskit::test::table_dir;
 
 class TempDir {
  public:
@@ -236,10 +231,11 @@ TEST_F(SpeedPaths, SesameIndexMapsEqualDirectOnAHardTable) {
 }
 
 TEST_F(SpeedPaths, SesameIndexMapsEqualDirectOnMirroredTables) {
-  if (!have_mirror()) GTEST_SKIP() << "no table mirror at " << mirror_dir();
+  EOSKIT_NEED_TABLES("SESAME_iron_2140.txt", "SESAME_basalt_7530.txt", "SESAME_water_7154.txt",
+                     "SS08_water.txt", "CMS19_H.txt", "CMS19_He.txt", "CD21_HHe.txt");
   const std::vector<int> ids = {300, 301, 302, 303, 305, 306, 307};
   TempDir d;
-  ASSERT_EQ(init_with(ids, mirror_dir(), "EoS:\n  planetary_use_SESAME_iron: 1\n"), EOS_SUCCESS)
+  ASSERT_EQ(init_with(ids, table_dir(), "EoS:\n  planetary_use_SESAME_iron: 1\n"), EOS_SUCCESS)
       << eos_last_error_message();
   for (int id : ids) {
     long n = 0;
@@ -275,12 +271,9 @@ void expect_batch_equals_scalar(const char *what, const std::vector<float> &rho,
   ASSERT_EQ(sentinel, 3.f);
 }
 
-TEST_F(SpeedPaths, BatchEqualsScalar) {
-  std::vector<int> ids = {0, 100, 101, 102, 103, 104};
-  const bool mirror = have_mirror();
-  if (mirror) ids.insert(ids.end(), {201, 300, 303, 307});
-  ASSERT_EQ(init_with(ids, mirror ? mirror_dir() : "/", "EoS:\n  planetary_use_idg_def: 1\n"),
-            EOS_SUCCESS)
+/* Batch against scalar for the materials `ids`, tables from `tables`. */
+void check_batch_equals_scalar(const std::vector<int> &ids, const std::string &tables) {
+  ASSERT_EQ(init_with(ids, tables, "EoS:\n  planetary_use_idg_def: 1\n"), EOS_SUCCESS)
       << eos_last_error_message();
   std::vector<int> pool = ids;
   pool.push_back(202);   /* known but not loaded: NaN */
@@ -314,6 +307,13 @@ TEST_F(SpeedPaths, BatchEqualsScalar) {
                                eos_batch_entropy_from_internal_energy,
                                eos_batch_entropy_from_internal_energy_block);
   }
+}
+
+TEST_F(SpeedPaths, BatchEqualsScalar) { check_batch_equals_scalar({0, 100, 101, 102, 103, 104}, "/"); }
+
+TEST_F(SpeedPaths, BatchEqualsScalarWithTables) {
+  EOSKIT_NEED_TABLES("HM80_ice.txt", "SESAME_iron_2140.txt", "SS08_water.txt", "CD21_HHe.txt");
+  check_batch_equals_scalar({0, 100, 101, 102, 103, 104, 201, 300, 303, 307}, table_dir());
 }
 
 /* ---- The optional resampled mode (EoS:table_resample_cells_per_octave) ---- */
@@ -400,12 +400,12 @@ TEST_F(SpeedPaths, ResampledModeOnAHardTable) {
 }
 
 TEST_F(SpeedPaths, ResampledModeErrorFallsWithResolution) {
-  if (!have_mirror()) GTEST_SKIP() << "no table mirror at " << mirror_dir();
+  EOSKIT_NEED_TABLES("SESAME_basalt_7530.txt", "CD21_HHe.txt");
   for (int id : {301, 307}) {
     double prev = 1.;
     for (int cpo : {4, 16}) {
       eos_clean();
-      ASSERT_EQ(init_with({id}, mirror_dir(), resample_yaml(cpo)), EOS_SUCCESS)
+      ASSERT_EQ(init_with({id}, table_dir(), resample_yaml(cpo)), EOS_SUCCESS)
           << eos_last_error_message();
       const double med = check_resampled(id, eos_planetary_material(id)->p.SESAME);
       std::printf("[ resamp ] material %d, %d cells per octave: median |dP|/P %.2e\n", id, cpo,
@@ -428,10 +428,12 @@ TEST_F(SpeedPaths, ResampledModeRejectsBadSettings) {
     EXPECT_NE(msg.find("table_resample_cells_per_octave"), std::string::npos) << msg;
     EXPECT_NE(msg.find("power of 2"), std::string::npos) << msg;
   }
-  if (!have_mirror()) return;
-  eos_clean();
+}
+
+TEST_F(SpeedPaths, ResampledModeRefusesTooFineAGridForAWideTable) {
+  EOSKIT_NEED_TABLES("SESAME_basalt_7530.txt");
   /* Too fine for a wide table: a clear error naming the material. */
-  ASSERT_EQ(init_with({301}, mirror_dir(), resample_yaml(256)), EOS_EINVAL);
+  ASSERT_EQ(init_with({301}, table_dir(), resample_yaml(256)), EOS_EINVAL);
   const std::string msg = eos_last_error_message();
   EXPECT_NE(msg.find("301"), std::string::npos) << msg;
   EXPECT_NE(msg.find("fewer cells per octave"), std::string::npos) << msg;

@@ -12,8 +12,9 @@
  *    place) are detected, rebuilt and rewritten, never used;
  *  - a cache folder that is missing or not a folder does not break
  *    initialisation.
- * EOSKIT_CACHE_BENCH=1 also times the 5 Tillotson + 10 mirrored tables from
- * text and from the cache (TableCache.InitTimes, skipped otherwise). */
+ * TableCache.DISABLED_InitTimes (run it with --gtest_also_run_disabled_tests
+ * --gtest_filter=*InitTimes) times the 5 Tillotson + 10 mirrored tables from
+ * text and from the cache. */
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -40,7 +41,7 @@ namespace {
 
 namespace CS = eoskit::tables::cache_schema;
 
-using eoskit::test::mirror_dir;
+using eoskit::test::table_dir;
 
 bool exists(const std::string &p) {
   struct stat st;
@@ -287,13 +288,12 @@ TEST(TableCache, TillotsonTablesFromCacheAreBitIdentical) {
 }
 
 TEST(TableCache, RoundTripMirroredTables) {
-  if (!exists(mirror_dir() + "/SESAME_iron_2140.txt") || !exists(mirror_dir() + "/HM80_ice.txt"))
-    GTEST_SKIP() << "no table mirror at " << mirror_dir() << " (set EOSKIT_TABLE_MIRROR)";
+  EOSKIT_NEED_TABLES("SESAME_iron_2140.txt", "HM80_ice.txt");
   TempDir d, cache;
   InitSetup s;
   s.params_file = d.file("params.yml");
   std::ofstream(s.params_file) << "EoS:\n  planetary_use_SESAME_iron: 1\n";
-  s.table_dir = mirror_dir();
+  s.table_dir = table_dir();
   s.ids = {300, 201};
   const auto want = fresh(s);
   EXPECT_EQ(cached(s, cache.path()), want);
@@ -407,16 +407,17 @@ TEST(TableCache, ParameterFileNamesTheCacheFolder) {
 
 /* Initialisation of the 5 Tillotson materials and the 10 mirrored tables,
  * from text and from the cache, median of runs. */
-TEST(TableCache, InitTimes) {
-  if (!std::getenv("EOSKIT_CACHE_BENCH")) GTEST_SKIP() << "set EOSKIT_CACHE_BENCH=1 to time";
-  if (!exists(mirror_dir() + "/SS08_water.txt")) GTEST_SKIP() << "no table mirror";
+TEST(TableCache, DISABLED_InitTimes) {
+  EOSKIT_NEED_TABLES("HM80_HHe.txt", "HM80_ice.txt", "HM80_rock.txt", "SESAME_iron_2140.txt",
+                     "SESAME_basalt_7530.txt", "SESAME_water_7154.txt", "SS08_water.txt",
+                     "CMS19_H.txt", "CMS19_He.txt", "CD21_HHe.txt");
   TempDir d, cache;
   InitSetup til, tab;
   til.params_file = tab.params_file = d.file("params.yml");
   std::ofstream(d.file("params.yml")) << "EoS:\n  planetary_use_Til_iron: 1\n";
   til.ids = {100, 101, 102, 103, 104};
   tab.ids = {200, 201, 202, 300, 301, 302, 303, 305, 306, 307};
-  til.table_dir = tab.table_dir = mirror_dir();
+  til.table_dir = tab.table_dir = table_dir();
   const int runs = std::getenv("EOSKIT_CACHE_BENCH_RUNS") ? std::atoi(std::getenv("EOSKIT_CACHE_BENCH_RUNS")) : 5;
   auto time_ms = [&](const InitSetup &s, const std::string &dir) {
     const auto t0 = std::chrono::steady_clock::now();

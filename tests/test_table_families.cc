@@ -8,8 +8,8 @@
  *  - every function finite on a sweep including extremes; round trips;
  *  - errors (version mismatch, missing table) naming key and path;
  *  - the ten mirrored tables load and give sane values.
- * Real-table tests are skipped only when the mirror (EOSKIT_TABLE_MIRROR)
- * does not exist. */
+ * Real-table tests are skipped (with EOSKIT_REQUIRE_TABLES=1: failed) only
+ * when their tables are not in the table folder (tests/tables.sh). */
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
@@ -40,12 +40,7 @@ namespace {
 
 /* ---------------------------------------------------------------- setup -- */
 
-using eoskit::test::mirror_dir;
-
-bool is_dir(const std::string &p) {
-  struct stat st;
-  return stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
-}
+using eoskit::test::table_dir;
 
 /* A temporary directory, removed with everything in it. */
 class TempDir {
@@ -509,8 +504,10 @@ void compare_with_swift(const RealTable &rt, const Ref &ref, double lr_lo, doubl
 }
 
 TEST_F(Families, RealTablesMatchSwiftAndAreSane) {
-  const std::string dir = mirror_dir();
-  if (!is_dir(dir)) GTEST_SKIP() << "table mirror " << dir << " not found";
+  EOSKIT_NEED_TABLES("HM80_HHe.txt", "HM80_ice.txt", "HM80_rock.txt", "SESAME_iron_2140.txt",
+                     "SESAME_basalt_7530.txt", "SESAME_water_7154.txt", "SS08_water.txt",
+                     "CMS19_H.txt", "CMS19_He.txt", "CD21_HHe.txt");
+  const std::string dir = table_dir();
   for (const RealTable &rt : kReal) {
     SCOPED_TRACE(rt.file);
     const std::string path = dir + "/" + rt.file;
@@ -633,8 +630,8 @@ TEST_F(Families, RealTablesMatchSwiftAndAreSane) {
 }
 
 TEST_F(Families, Iron2140EntropyIsDerivedNotZero) {
-  const std::string dir = mirror_dir();
-  if (!is_dir(dir)) GTEST_SKIP() << "table mirror " << dir << " not found";
+  EOSKIT_NEED_TABLES("SESAME_iron_2140.txt");
+  const std::string dir = table_dir();
   ASSERT_EQ(init("EoS: {}\n", {300}, dir), EOS_SUCCESS) << eos_last_error_message();
   const auto id = eos_planetary_id_SESAME_iron;
   const float s1 = gas_entropy_from_internal_energy(7800.f, 1e5f, id);

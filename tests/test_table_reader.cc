@@ -1,9 +1,9 @@
 /* Tests of the HM80 and SESAME-style table readers (src/tables).
  *
  * Synthetic tables, small and written into a temporary directory, exercise
- * every error path and the index order; the real tables of the mirror
- * (EOSKIT_TABLE_MIRROR, default ../shared/eos_tables beside the source tree)
- * check dimensions, spot values read off the files by hand, and the defects
+ * every error path and the index order; the ten real tables of the mirror
+ * (found as tests/tables.sh says: EOSKIT_TABLE_MIRROR, ../shared/eos_tables
+ * beside the source tree, or examples/EoSTables) check dimensions, spot values read off the files by hand, and the defects
  * that the mirror's README documents. */
 #include <gtest/gtest.h>
 
@@ -27,6 +27,7 @@
 
 #include "eos/error.hpp"
 #include "tables/table_reader.hpp"
+#include "test_util.hpp"
 
 namespace fs = std::filesystem;
 using eoskit::Error;
@@ -803,37 +804,13 @@ TEST(InspectHm80, FindsEachDefectKind) {
 /* ---------------------------------------------------------------------- */
 /* The real tables of the mirror. */
 
-/* EOSKIT_TABLE_MIRROR wins; otherwise <source>/../shared/eos_tables, where
- * <source> is EOSKIT_SOURCE_DIR if the build defines it, else found from
- * this file's path or, when that path is relative to some other build
- * directory, from the working directory and its parents. */
-std::string mirror_dir() {
-  if (const char *env = std::getenv("EOSKIT_TABLE_MIRROR"); env && *env)
-    return env;
-  const fs::path rel = fs::path("..") / "shared" / "eos_tables";
-#ifdef EOSKIT_SOURCE_DIR
-  return (fs::path(EOSKIT_SOURCE_DIR) / rel).string();
-#else
-  /* This file is <source>/tests/test_table_reader.cc. */
-  fs::path src = fs::path(__FILE__).parent_path().parent_path();
-  if (src.empty()) src = ".";
-  const fs::path first = src / rel;
-  if (fs::is_directory(first) || fs::path(__FILE__).is_absolute())
-    return first.string();
-  fs::path up = ".";
-  for (int depth = 0; depth < 3; ++depth, up /= "..")
-    if (fs::is_directory(up / rel)) return (up / rel).string();
-  return first.string();
-#endif
-}
-
 class RealTables : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = mirror_dir();
-    if (!fs::is_directory(dir_))
-      GTEST_SKIP() << "no table mirror at " << dir_
-                   << " (set EOSKIT_TABLE_MIRROR)";
+    EOSKIT_NEED_TABLES("HM80_HHe.txt", "HM80_ice.txt", "HM80_rock.txt", "SESAME_iron_2140.txt",
+                       "SESAME_basalt_7530.txt", "SESAME_water_7154.txt", "SS08_water.txt",
+                       "CMS19_H.txt", "CMS19_He.txt", "CD21_HHe.txt");
+    dir_ = eoskit::test::table_dir();
   }
   std::string path(const char *name) const { return (dir_ / name).string(); }
   SesameTable sesame(const char *name, long version = 20220714) const {

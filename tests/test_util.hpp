@@ -10,6 +10,9 @@
 #include <sstream>
 #include <vector>
 #include <string>
+#include <dirent.h>
+#include <initializer_list>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "eos.h"
@@ -25,17 +28,78 @@ inline double rel_err(double got, double want) {
   return std::fabs(got - want) / std::fmax(std::fabs(want), 1e-300);
 }
 
-/* The EoS table mirror: $EOSKIT_TABLE_MIRROR, else ../shared/eos_tables
- * beside the source tree. */
-inline std::string mirror_dir() {
+/* The folder of the real EoS tables, by the rule of tests/tables.sh:
+ * $EOSKIT_TABLE_MIRROR, else ../shared/eos_tables beside the source tree,
+ * else the source tree's examples/EoSTables once get_eos_tables.sh has put a
+ * table there; "" when none. */
+inline std::string table_dir() {
   const char *e = std::getenv("EOSKIT_TABLE_MIRROR");
   if (e && *e) return e;
 #ifdef EOSKIT_SOURCE_DIR
-  return std::string(EOSKIT_SOURCE_DIR) + "/../shared/eos_tables";
+  const std::string top = EOSKIT_SOURCE_DIR;
 #else
-  return "../shared/eos_tables";
+  /* This file is <top>/tests/test_util.hpp. */
+  std::string top = __FILE__;
+  for (int up = 0; up < 2; ++up) {
+    const size_t slash = top.find_last_of('/');
+    top.erase(slash == std::string::npos ? 0 : slash);
+  }
+  if (top.empty()) top = ".";
 #endif
+  struct stat st;
+  const std::string mirror = top + "/../shared/eos_tables";
+  if (::stat(mirror.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) return mirror;
+  const std::string fetched = top + "/examples/EoSTables";
+  if (DIR *d = ::opendir(fetched.c_str())) {
+    bool any = false;
+    while (const dirent *f = ::readdir(d)) {
+      const std::string n = f->d_name;
+      any = any || (n.size() > 4 && n.compare(n.size() - 4, 4, ".txt") == 0);
+    }
+    ::closedir(d);
+    if (any) return fetched;
+  }
+  return "";
 }
+
+/* Why the real tables `files` cannot be used ("" when they all can). */
+inline std::string missing_tables(std::initializer_list<const char *> files) {
+  const std::string dir = table_dir();
+  if (dir.empty())
+    return "no EoS tables (set EOSKIT_TABLE_MIRROR=DIR, or fetch them: "
+           "examples/EoSTables/get_eos_tables.sh)";
+  std::string missing;
+  struct stat st;
+  for (const char *f : files)
+    if (::stat((dir + "/" + f).c_str(), &st) != 0) missing += std::string(" ") + f;
+  if (missing.empty()) return "";
+  return "not in the table folder " + dir + ":" + missing +
+         " (fetch them: examples/EoSTables/get_eos_tables.sh --only" + missing + ")";
+}
+
+/* EOSKIT_REQUIRE_TABLES=1 (set by CI, where the mirror is): a missing table
+ * fails the test instead of skipping it. */
+inline bool tables_required() {
+  const char *e = std::getenv("EOSKIT_REQUIRE_TABLES");
+  return e && std::string(e) == "1";
+}
+
+}  // namespace eoskit::test
+
+/* First statement of a real-table test (or of its fixture's SetUp): skips
+ * it, naming what is missing, unless the table folder holds every file
+ * given (none: just a folder); with EOSKIT_REQUIRE_TABLES=1 it fails. */
+#define EOSKIT_NEED_TABLES(...)                                                     \
+  do {                                                                              \
+    const std::string eoskit_missing_ = eoskit::test::missing_tables({__VA_ARGS__}); \
+    if (!eoskit_missing_.empty()) {                                                 \
+      if (eoskit::test::tables_required())                                          \
+        FAIL() << eoskit_missing_ << " (EOSKIT_REQUIRE_TABLES=1)";                  \
+      GTEST_SKIP() << eoskit_missing_;                                              \
+    }                                                                               \
+  } while (0)
+
+namespace eoskit::test {
 
 /* A temporary file holding `text`, removed when the object goes. */
 class TempFile {
