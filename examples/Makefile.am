@@ -1,4 +1,5 @@
-EXTRA_DIST = EoSTables/get_eos_tables.sh EoSTables/README.md .gitignore \
+EXTRA_DIST = EoSTables/get_eos_tables.sh EoSTables/README.md EoSTables/materials.list \
+  .gitignore \
   README.md \
   tools/swift_ic.py \
   tools/riemann.py \
@@ -46,3 +47,21 @@ EXTRA_DIST = EoSTables/get_eos_tables.sh EoSTables/README.md .gitignore \
   LayeredShockTube/check.py \
   LayeredShockTube/run.sh \
   LayeredShockTube/layered.yml
+
+# The planetary build installs the table fetcher as eoskit-get-tables, with the
+# registry's table list (materials.list) in $(pkgdatadir): the installed copy
+# reads that list and fetches into the current directory by default.
+if EOS_IS_PLANETARY
+pkgdata_DATA = EoSTables/materials.list
+
+install-exec-local:
+	$(MKDIR_P) '$(DESTDIR)$(bindir)'
+	sed -e "s|^MATERIALS_LIST=.*|MATERIALS_LIST='$(pkgdatadir)/materials.list'|" \
+	    -e 's|^DEFAULT_DEST=.*|DEFAULT_DEST=.|' \
+	    '$(srcdir)/EoSTables/get_eos_tables.sh' > '$(DESTDIR)$(bindir)/eoskit-get-tables.tmp'
+	chmod 755 '$(DESTDIR)$(bindir)/eoskit-get-tables.tmp'
+	mv -f '$(DESTDIR)$(bindir)/eoskit-get-tables.tmp' '$(DESTDIR)$(bindir)/eoskit-get-tables'
+
+uninstall-local:
+	rm -f '$(DESTDIR)$(bindir)/eoskit-get-tables'
+endif

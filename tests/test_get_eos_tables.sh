@@ -1,17 +1,20 @@
 #!/usr/bin/env bash
 #
-# Test of examples/EoSTables/get_eos_tables.sh against the local table mirror.
+# Test of examples/EoSTables/get_eos_tables.sh against the local table folder.
 #
 # Environment:
-#   EOSKIT_TABLE_MIRROR    the mirror directory (default: ../shared/eos_tables
-#                          relative to the repository top, then
-#                          /work/shared/eos_tables)
+#   EOSKIT_TABLE_MIRROR    the table folder; without it tests/tables.sh looks
+#                          at ../shared/eos_tables beside the source tree, then
+#                          at examples/EoSTables (tables a user fetched)
+#   EOSKIT_REQUIRE_TABLES  1: no table folder is a failure, not a skip (CI)
 #   EOSKIT_GET_EOS_TABLES  the script under test (default: found from $srcdir
 #                          or from this file's directory)
 #   srcdir                 set by Automake's test harness: this file's directory
+#   top_builddir           set by Automake: a planetary build there is also
+#                          installed (eoskit-get-tables) and tried
 #
 # Exit status (Automake's conventions): 0 all sub-tests passed, 1 a sub-test
-# failed, 77 skipped (no mirror), 99 hard error (script under test not found).
+# failed, 77 skipped (no tables), 99 hard error (script under test not found).
 # Prints one "PASS: ...", "FAIL: ..." or "SKIP: ..." line per sub-test and a
 # closing count of passed, failed and skipped sub-tests.
 
@@ -41,26 +44,33 @@ fi
 script="$(cd -- "$(dirname -- "$script")" && pwd -P)/$(basename -- "$script")"
 top=$(cd -- "$(dirname -- "$script")/../.." && pwd -P)
 
-mirror=""
-if [ -n "${EOSKIT_TABLE_MIRROR:-}" ]; then
-  mirror=$EOSKIT_TABLE_MIRROR
-else
-  for cand in "$top/../shared/eos_tables" /work/shared/eos_tables; do
-    if [ -d "$cand" ]; then
-      mirror=$cand
-      break
-    fi
-  done
-fi
-if [ -z "$mirror" ] || [ ! -f "$mirror/SHA256SUMS" ]; then
-  echo "SKIP: no EoS table mirror (looked at ${mirror:-$top/../shared/eos_tables and /work/shared/eos_tables}); set EOSKIT_TABLE_MIRROR"
+# shellcheck disable=SC1091  # tests/tables.sh, checked on its own
+. "$here/tables.sh"
+# The ten tables of the project's mirror (the four others are ~40 MB each).
+MIRRORED=(CD21_HHe.txt CMS19_H.txt CMS19_He.txt HM80_HHe.txt HM80_ice.txt HM80_rock.txt
+  SESAME_basalt_7530.txt SESAME_iron_2140.txt SESAME_water_7154.txt SS08_water.txt)
+UNMIRRORED=(AQUA_H20.txt ANEOS_forsterite_S19.txt ANEOS_iron_S20.txt ANEOS_Fe85Si15_S20.txt)
+N_TABLES=$(awk '$3 == "table"' "$(dirname -- "$script")/materials.list" | wc -l)
+source_dir=$(eoskit_table_dir "$top")
+missing=$(eoskit_missing_tables "$source_dir" "${MIRRORED[@]}")
+if [ -n "$missing" ]; then
+  if eoskit_tables_required; then
+    echo "FAIL: the table folder: $missing (EOSKIT_REQUIRE_TABLES=1)"
+    exit 1
+  fi
+  echo "SKIP: every sub-test: $missing"
   exit 77
 fi
-mirror=$(cd -- "$mirror" && pwd -P)
-
-# The files the mirror holds, from its SHA256SUMS; the four it does not.
-read -r -a MIRRORED <<<"$(awk '{print $2}' "$mirror/SHA256SUMS" | sort | paste -s -d ' ' -)"
-UNMIRRORED=(AQUA_H20.txt ANEOS_forsterite_S19.txt ANEOS_iron_S20.txt ANEOS_Fe85Si15_S20.txt)
+source_dir=$(cd -- "$source_dir" && pwd -P)
+# Known-good checksums of the mirrored tables: the folder's SHA256SUMS when it
+# has one (the project's mirror), else those of the files themselves.
+source_sum() { # source_sum FILE
+  if [ -f "$source_dir/SHA256SUMS" ]; then
+    awk -v f="$1" '$2 == f {print $1}' "$source_dir/SHA256SUMS"
+  else
+    sha256sum <"$source_dir/$1" | awk '{print $1}'
+  fi
+}
 # Known-good checksums that are not in the mirror's SHA256SUMS (from its README).
 OTHER_SUMS=(
   607522b71582ad70aad37c56d9f321c4f01d475999f833414ab37c7405cf25d2
@@ -72,6 +82,14 @@ OTHER_SUMS=(
 )
 
 T=$(mktemp -d "${TMPDIR:-/tmp}/test_get_eos_tables.XXXXXX") || exit 99
+# The sub-tests copy from a folder of links to exactly the ten tables, so that
+# they do not depend on what else the table folder holds.
+mirror="$T/mirror"
+mkdir -p "$mirror"
+for f in "${MIRRORED[@]}"; do
+  ln -s "$source_dir/$f" "$mirror/$f"
+  printf '%s  %s\n' "$(source_sum "$f")" "$f"
+done >"$mirror/SHA256SUMS"
 SERVER_PID=""
 cleanup() {
   if [ -n "$SERVER_PID" ]; then
@@ -90,15 +108,17 @@ RC=0
 WHY=""
 NPASS=0 NFAIL=0 NSKIP=0
 
+# The script runs without EOSKIT_TABLE_MIRROR (its default for --from), except
+# where a sub-test sets it.
 run() { # run ARGS...: the script's output goes to $OUT, its status to RC
-  "$BASH" "$script" "$@" >"$OUT" 2>&1
+  env -u EOSKIT_TABLE_MIRROR "$BASH" "$script" "$@" >"$OUT" 2>&1
   RC=$?
 }
 
 run_path() { # run_path PATH ARGS...: run with a restricted PATH
   local p=$1
   shift
-  env PATH="$p" "$BASH" "$script" "$@" >"$OUT" 2>&1
+  env -u EOSKIT_TABLE_MIRROR PATH="$p" "$BASH" "$script" "$@" >"$OUT" 2>&1
   RC=$?
 }
 
@@ -227,8 +247,21 @@ t_bad_usage() {
   expect_files "$T/d_bad"
 }
 
+# The registry's checksums (materials.list) against the mirror's own
+# SHA256SUMS and README, when the table folder is the project's mirror.
 t_mirror_sane() {
-  [ "${#MIRRORED[@]}" = 10 ] || why "mirror lists ${#MIRRORED[@]} files, expected 10"
+  local f s list
+  list="$(dirname -- "$script")/materials.list"
+  [ -f "$source_dir/SHA256SUMS" ] || { skip "registry checksums against the mirror's SHA256SUMS: $source_dir has none"; return 1; }
+  for f in "${MIRRORED[@]}"; do
+    s=$(source_sum "$f")
+    [ -n "$s" ] || why "$source_dir/SHA256SUMS has no $f" || return 1
+    awk -v f="$f" -v s="$s" '$5 == f { for (i = 7; i <= NF; ++i) if ($i == s) ok = 1 } END { exit !ok }' \
+      "$list" || why "materials.list lacks $f's sha256 $s" || return 1
+  done
+  for s in "${OTHER_SUMS[@]}"; do
+    grep -q " $s" "$list" || why "materials.list lacks the known-good sha256 $s" || return 1
+  done
 }
 
 DFULL="$T/d_full"
@@ -300,11 +333,12 @@ t_only_name() {
 t_default_dest() {
   local dir="$T/script_copy"
   mkdir -p "$dir"
-  cp -- "$script" "$dir/get_eos_tables.sh"
-  (cd "$T" && "$BASH" "$dir/get_eos_tables.sh" --from "$mirror" --only 300) >"$OUT" 2>&1
+  cp -- "$script" "$(dirname -- "$script")/materials.list" "$dir/"
+  (cd "$T" && env -u EOSKIT_TABLE_MIRROR "$BASH" "$dir/get_eos_tables.sh" --from "$mirror" \
+    --only 300) >"$OUT" 2>&1
   RC=$?
   expect_rc 0 || return 1
-  expect_files "$dir" get_eos_tables.sh SESAME_iron_2140.txt
+  expect_files "$dir" get_eos_tables.sh materials.list SESAME_iron_2140.txt
 }
 
 t_only_id() {
@@ -621,12 +655,121 @@ t_download() {
   done
 }
 
+# No network: the first download that cannot reach the server stops the
+# script at once, with the way to do without (--from, EOSKIT_TABLE_MIRROR).
+t_offline() {
+  local tool port start took
+  port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1]); s.close()') ||
+    why "cannot pick a free port" || return 1
+  for tool in curl wget; do
+    if ! command -v "$tool" >/dev/null 2>&1; then
+      echo "SKIP: offline with $tool: not installed"
+      continue
+    fi
+    start=$(date +%s)
+    run --downloader "$tool" --url "http://127.0.0.1:$port/" --dest "$T/d_offline"
+    took=$(($(date +%s) - start))
+    expect_rc 1 || return 1
+    expect_count 1 '^FAILED ' || return 1
+    expect_out "cannot reach the table server \(http://127.0.0.1:$port/\)" || return 1
+    expect_out "stopped here; $((N_TABLES - 1)) other table\(s\) not tried" || return 1
+    expect_out '--from DIR' || return 1
+    expect_out 'EOSKIT_TABLE_MIRROR=DIR' || return 1
+    [ "$took" -le 10 ] || why "$tool: took $took s to give up" || return 1
+    expect_files "$T/d_offline" || return 1
+  done
+}
+
+# EOSKIT_TABLE_MIRROR is the default for --from (but not when --url is given).
+t_env_mirror() {
+  local d="$T/d_env"
+  EOSKIT_TABLE_MIRROR=$mirror "$BASH" "$script" --dest "$d" --only 300 >"$OUT" 2>&1
+  RC=$?
+  expect_rc 0 || return 1
+  expect_out "^copied +SESAME_iron_2140.txt \(300\) +sha256 ok, 144337 bytes from $mirror" || return 1
+  expect_files "$d" SESAME_iron_2140.txt || return 1
+  EOSKIT_TABLE_MIRROR="$T/no_such_dir" "$BASH" "$script" --dest "$d" --only 300 >"$OUT" 2>&1
+  RC=$?
+  expect_rc 2 || return 1
+  expect_out "EOSKIT_TABLE_MIRROR=$T/no_such_dir: no such directory" || return 1
+  EOSKIT_TABLE_MIRROR="$T/no_such_dir" "$BASH" "$script" --dest "$T/d_env2" --only 300 \
+    --url "http://127.0.0.1:1/" >"$OUT" 2>&1
+  RC=$?
+  expect_rc 1 || return 1
+  expect_out "download of http://127.0.0.1:1/SESAME_iron_2140.txt failed"
+}
+
+# The table list is the registry's (materials.list): a newly registered
+# table is fetched by ID, file name or symbol, and listed, with no other change.
+t_registry_list() {
+  local dir="$T/registry_copy" d="$T/d_registry" m sum
+  mkdir -p "$dir"
+  cp -- "$script" "$dir/get_eos_tables.sh"
+  m=$(new_mirror m_registry)
+  cp -- "$mirror/SESAME_water_7154.txt" "$m/NEW_water.txt"
+  sum=$(sha "$m/NEW_water.txt")
+  { cat "$(dirname -- "$script")/materials.list"
+    echo "308 NEW_water table SESAME NEW_water.txt $(wc -c <"$m/NEW_water.txt") $sum"
+  } >"$dir/materials.list"
+  for name in 308 NEW_water.txt NEW_water; do
+    rm -rf "$d"
+    env -u EOSKIT_TABLE_MIRROR "$BASH" "$dir/get_eos_tables.sh" --from "$m" --dest "$d" \
+      --only "$name" >"$OUT" 2>&1
+    RC=$?
+    expect_rc 0 || return 1
+    expect_out "^copied +NEW_water.txt \(308\) +sha256 ok" || return 1
+    expect_files "$d" NEW_water.txt || return 1
+  done
+  env -u EOSKIT_TABLE_MIRROR "$BASH" "$dir/get_eos_tables.sh" --list --dest "$d" >"$OUT" 2>&1
+  RC=$?
+  expect_rc 0 || return 1
+  expect_out "^308 +NEW_water.txt +[0-9]+ +$sum +present, verified" || return 1
+  # A broken list is a clear error naming the file and line.
+  echo "309 broken" >>"$dir/materials.list"
+  env -u EOSKIT_TABLE_MIRROR "$BASH" "$dir/get_eos_tables.sh" --list >"$OUT" 2>&1
+  RC=$?
+  expect_rc 3 || return 1
+  expect_out "materials.list:[0-9]+: not \"ID symbol kind family file bytes sha256...\": 309 broken" || return 1
+  rm -f "$dir/materials.list"
+  env -u EOSKIT_TABLE_MIRROR "$BASH" "$dir/get_eos_tables.sh" --list >"$OUT" 2>&1
+  RC=$?
+  expect_rc 3 || return 1
+  expect_out "cannot read the material list $dir/materials.list"
+}
+
+# make install puts the script in bindir as eoskit-get-tables, with the
+# registry's list in pkgdatadir; installed, it needs nothing from the source
+# tree and fetches into the current directory.
+t_installed() {
+  local prefix="$T/prefix" cwd="$T/cwd" installed
+  mkdir -p "$cwd"
+  ${MAKE:-make} -s -C "${top_builddir:?}/examples" install prefix="$prefix" >"$OUT" 2>&1 ||
+    why "make install failed" || return 1
+  installed="$prefix/bin/eoskit-get-tables"
+  [ -x "$installed" ] || why "no executable $installed" || return 1
+  [ -f "$prefix/share/eoskit/materials.list" ] || why "no $prefix/share/eoskit/materials.list" || return 1
+  if grep -qF "$top" "$installed"; then why "the installed script names the source tree $top"; return 1; fi
+  (cd "$cwd" && env -u EOSKIT_TABLE_MIRROR "$installed" --help) >"$OUT" 2>&1
+  expect_out '^Usage: eoskit-get-tables ' || return 1
+  expect_out "registry \($prefix/share/eoskit/materials.list\)" || return 1
+  (cd "$cwd" && env -u EOSKIT_TABLE_MIRROR "$installed" --from "$mirror" --only 300) >"$OUT" 2>&1
+  RC=$?
+  expect_rc 0 || return 1
+  expect_files "$cwd" SESAME_iron_2140.txt || return 1
+  ${MAKE:-make} -s -C "$top_builddir/examples" uninstall prefix="$prefix" >"$OUT" 2>&1 ||
+    why "make uninstall failed" || return 1
+  if [ -e "$installed" ] || [ -e "$prefix/share/eoskit/materials.list" ]; then
+    why "make uninstall left the script or its list"
+  fi
+}
+
 t_shellcheck() {
   if ! command -v shellcheck >/dev/null 2>&1; then
     skip "shellcheck: not installed (apt-get install -y shellcheck)"
     return 1
   fi
-  shellcheck "$script" "$here/$(basename -- "$0")" >"$OUT" 2>&1 ||
+  shellcheck "$script" "$here/$(basename -- "$0")" "$here/tables.sh" "$here/case_driver.sh" \
+    >"$OUT" 2>&1 ||
     why "shellcheck reports problems"
 }
 
@@ -634,7 +777,7 @@ t_shellcheck() {
 
 echo "# script: $script"
 echo "# mirror: $mirror"
-subtest "mirror lists the 10 mirrored tables" t_mirror_sane
+subtest "the registry's checksums are the mirror's (SHA256SUMS, README)" t_mirror_sane
 subtest "--help names every option" t_help
 subtest "bad usage exits 2 and fetches nothing" t_bad_usage
 subtest "--from copies the 10 mirrored tables, skips the 4 others (--skip-missing)" t_full_copy
@@ -653,6 +796,14 @@ subtest "--for IC.hdf5 with MaterialIDs [101 300 300 200] fetches exactly 2 tabl
 subtest "--for without h5dump prints the apt-get line" t_no_h5dump
 subtest "no curl and no wget: clear error" t_no_downloader
 subtest "download (curl and wget) from a loopback web server" t_download
+subtest "no network: stops at the first failure, says how to use --from" t_offline
+subtest "EOSKIT_TABLE_MIRROR is the default --from" t_env_mirror
+subtest "the table list is the registry's: a new table 308 by ID, file and symbol" t_registry_list
+if [ "${EOSKIT_EOS:-}" = planetary ] && [ -f "${top_builddir:-}/examples/Makefile" ]; then
+  subtest "make install: eoskit-get-tables with the installed registry list" t_installed
+else
+  echo "N/A: make install of eoskit-get-tables: planetary builds only"
+fi
 subtest "shellcheck is clean" t_shellcheck
 
 # Not the "N passed, N failed" form: only check.sh prints that line.

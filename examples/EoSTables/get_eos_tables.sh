@@ -4,15 +4,18 @@
 # state (SWIFT's HM80, SESAME-style, ANEOS, AQUA, CMS19 and CD21 tables) that
 # eoskit reads.
 #
-# Every file is fetched to a temporary file in the destination directory, its
-# SHA-256 is compared with the known-good checksums below and only then is it
-# moved into place, so a table under its real name is always complete.
-# Run with --help for the options.
+# The tables and their known-good checksums come from eoskit's material
+# registry, through materials.list beside this script (installed as
+# eoskit-get-tables: in the installed data folder).  Every file is fetched to
+# a temporary file in the destination directory, its SHA-256 is compared with
+# the known-good checksums and only then is it moved into place, so a table
+# under its real name is always complete.  Run with --help for the options.
 #
 # Exit status: 0 success; 1 one or more tables failed (download or copy error,
-# checksum mismatch, bad format, missing); 2 usage error (bad option, unknown
-# table name or material ID, unreadable IC file); 3 a required tool is missing
-# (curl/wget, sha256sum/shasum, h5dump).
+# checksum mismatch, bad format, missing, server unreachable); 2 usage error
+# (bad option, unknown table name or material ID, unreadable IC file); 3 a
+# required tool or the material list is missing (curl/wget, sha256sum/shasum,
+# h5dump).
 
 set -euo pipefail
 
@@ -23,47 +26,90 @@ readonly PROG SCRIPT_DIR
 readonly DEFAULT_URL="https://virgodb.cosma.dur.ac.uk/swift-webstorage/EoS/"
 readonly IC_DATASET="/PartType0/MaterialIDs"
 
-# The tables, in SWIFT's material-ID order: "ID|file|bytes|sha256 [sha256...]".
-# Where more than one revision of a file is known to be good (CMS19_H.txt,
-# CMS19_He.txt), every accepted checksum is listed, the first one being the
-# revision in the project's mirror.
-readonly TABLES=(
-  "200|HM80_HHe.txt|260832|c1ded254602de027acf56707d3cd2277f5c9012b17f8fe150ef229bad66dcd75"
-  "201|HM80_ice.txt|260831|0fdb308fa95221a052c5375a42a7e8f02949505414be8f1fa0567ffd5e7ac52b"
-  "202|HM80_rock.txt|260832|e85b9c87374615dd26e4f622699f23fe911691c2bd6fe8f79df7f64f1da7109c"
-  "300|SESAME_iron_2140.txt|144337|e9d3b1abd8bd09f72c846cbcab786dfb99fd72930db4b60fe1dc8c4ca4dba3a1"
-  "301|SESAME_basalt_7530.txt|162749|6db0e72cfdfdaf217ddf71fdb85f285cf0c0069695ec4cb2f05dd67b4af7d483"
-  "302|SESAME_water_7154.txt|151260|279a7f6cf26b580fa768a61c4d5248249f924a3156c757cff4458cd9fc911af6"
-  "303|SS08_water.txt|3669072|50cc709ca9453f5383089f46b96ce35c92b062fa0aecd7154981aadaf4e70911"
-  "304|AQUA_H20.txt|27604242|607522b71582ad70aad37c56d9f321c4f01d475999f833414ab37c7405cf25d2"
-  "305|CMS19_H.txt|2080764|dea362f552208e9848c587c3befc032868de311a01dd1d628917efadd60a452e ffdec421849fd4218af5dc4f30ac2ce54d10f89b3cf9705a49d47f986c7ff454"
-  "306|CMS19_He.txt|2080787|875de0575a0be4366d2c4dc53391002598e1ac119327fe4061917aededabfd3b 3d759b563ba0c4d511370cf612d510c3c56120515f04d09427ed60e995cbc255"
-  "307|CD21_HHe.txt|1784977|8dccb8145c9b9fde943c79037b58711fa178284fd4b2cd8278a3be63bef6af1e"
-  "400|ANEOS_forsterite_S19.txt|39067522|81ca291e96262aea8f1006233a01764f96bac703d37533c65b27d7ed4013f1c7"
-  "401|ANEOS_iron_S20.txt|41435726|168d667ae8f74465e2ac393f7aad805c069ce39e11411bb8f9caecca83272768"
-  "402|ANEOS_Fe85Si15_S20.txt|41487447|db28af227d7f9f8be58dac5f55581122966a8a05ee7caee035a2a02c91cf44a4"
-)
+# The material registry (src/equation_of_state/planetary/materials.def) as
+# written by `eoskit materials --list`: one line per material, "ID symbol kind
+# family file bytes sha256 [sha256...]" ('-' for none).  Where more than one
+# revision of a file is known to be good (CMS19_H.txt, CMS19_He.txt), every
+# accepted checksum is listed.  `make install` (eoskit-get-tables) sets these
+# two lines to the installed list and to the current directory.
+MATERIALS_LIST="$SCRIPT_DIR/materials.list"
+DEFAULT_DEST="$SCRIPT_DIR"
+
+M_ID=() M_SYM=() M_KIND=() M_FAM=() M_FILE=() M_SIZE=() M_SUMS=()
+TABLES=() # indices into M_* of the materials with a published table
+load_registry() {
+  local line n=0 id sym kind fam file size sums
+  [ -r "$MATERIALS_LIST" ] ||
+    die 3 "cannot read the material list $MATERIALS_LIST (it comes with this script; reinstall eoskit or run the script from its source folder)"
+  while IFS= read -r line || [ -n "$line" ]; do
+    n=$((n + 1))
+    case $line in '#'* | '') continue ;; esac
+    read -r id sym kind fam file size sums <<<"$line"
+    if ! [[ $id =~ ^[0-9]+$ ]] || [ -z "$sums" ] ||
+      { [ "$kind" != preset ] && [ "$kind" != custom ] && [ "$kind" != table ]; }; then
+      die 3 "$MATERIALS_LIST:$n: not \"ID symbol kind family file bytes sha256...\": $line"
+    fi
+    M_ID+=("$id") M_SYM+=("$sym") M_KIND+=("$kind") M_FAM+=("$fam")
+    M_FILE+=("${file#-}") M_SIZE+=("${size#-}") M_SUMS+=("${sums#-}")
+    if [ "$kind" = table ] && [ "$file" != - ]; then TABLES+=($((${#M_ID[@]} - 1))); fi
+  done <"$MATERIALS_LIST"
+  [ "${#TABLES[@]}" -gt 0 ] || die 3 "$MATERIALS_LIST lists no table"
+}
+
+# "0, 100-104, 190-199": the registry's IDs of one kind (and of one family,
+# or of any family but one: !FAMILY).
+id_ranges() { # id_ranges KIND [FAMILY|!FAMILY]
+  local i id out="" first="" last=""
+  for i in "${!M_ID[@]}"; do
+    [ "${M_KIND[i]}" = "$1" ] || continue
+    case ${2:-} in
+      '') ;;
+      '!'*) [ "${M_FAM[i]}" != "${2#!}" ] || continue ;;
+      *) [ "${M_FAM[i]}" = "$2" ] || continue ;;
+    esac
+    id=${M_ID[i]}
+    if [ -n "$last" ] && [ "$id" -eq $((last + 1)) ]; then
+      last=$id
+      continue
+    fi
+    if [ -n "$first" ]; then out="$out${out:+, }$(range_text "$first" "$last")"; fi
+    first=$id last=$id
+  done
+  if [ -n "$first" ]; then out="$out${out:+, }$(range_text "$first" "$last")"; fi
+  printf '%s\n' "$out"
+}
+range_text() { if [ "$1" = "$2" ]; then printf '%s' "$1"; else printf '%s-%s' "$1" "$2"; fi; }
+
+# What an ID without a table is, for --help, --list and --only.
+tableless_text() {
+  printf 'Material IDs %s (analytic, parameters built in) and %s (custom Tillotson: your own parameter file) need no table; %s are your own custom tables, which cannot be downloaded.\n' \
+    "$(id_ranges preset)" "$(id_ranges custom Til)" "$(id_ranges custom '!Til')" | fold -s -w 78 | sed "s/ *$//"
+}
 
 usage() {
   cat <<EOF
 Usage: $PROG [options]
 
 Fetch SWIFT's public planetary equation-of-state tables into a directory and
-verify each against the known-good SHA-256 checksums built into this script.
-Without options, all ${#TABLES[@]} tables are downloaded into $SCRIPT_DIR .
+verify each against the known-good SHA-256 checksums of eoskit's material
+registry ($MATERIALS_LIST).
+Without options, all ${#TABLES[@]} tables are downloaded into $DEFAULT_DEST .
 
 What to fetch (default: every table):
-  --only NAME...    only these tables; each NAME is a file name (HM80_HHe.txt,
-                    the .txt may be left off) or a SWIFT material ID (300);
-                    names may also be separated by commas
+  --only NAME...    only these tables; each NAME is a SWIFT material ID (300),
+                    a file name (SESAME_iron_2140.txt, the .txt may be left
+                    off) or a registry symbol (SESAME_iron); names may also
+                    be separated by commas
   --for IC.hdf5     only the tables that the material IDs in the dataset
                     $IC_DATASET of this SWIFT initial-conditions
                     file need (read with h5dump, Debian package hdf5-tools);
                     may be repeated and combined with --only
 
 Where from and to:
-  --dest DIR        destination directory (default: the script's directory)
-  --from DIR        copy from a local mirror DIR instead of downloading
+  --dest DIR        destination directory (default: $DEFAULT_DEST)
+  --from DIR        copy from a local folder DIR that holds the tables (a
+                    mirror, or a copy fetched on another machine) instead of
+                    downloading; default: \$EOSKIT_TABLE_MIRROR when it is set
   --url URL         download from URL/<file> (default: $DEFAULT_URL)
   --downloader PROG use PROG (curl or wget) to download (default: curl if
                     installed, else wget)
@@ -83,14 +129,15 @@ Behaviour:
 A table already present with a known-good checksum is left alone ("up to
 date"). A fetched file is written to a temporary file first and moved into
 place only once verified; a file that fails is removed. A file whose checksum
-is unknown has its format checked: '#' header lines (11 for HM80_*, 12 for the
+is unknown has its format checked: '#' header lines (11 for HM80, 12 for the
 SESAME-style tables), an 8-digit version_date line, the grid sizes and as many
-values as they announce.
+values as they announce. Without a network the first failed connection stops
+the script, which then says how to copy the tables with --from.
 
-Material IDs 0, 100-104 and 190-199 use analytic equations of state and need
-no table; 900-909 are user custom tables, which cannot be downloaded.
+$(tableless_text)
 
-Exit status: 0 success, 1 a table failed, 2 usage error, 3 missing tool.
+Exit status: 0 success, 1 a table failed, 2 usage error, 3 missing tool or
+material list.
 EOF
 }
 
@@ -154,28 +201,28 @@ size_of() { # size_of FILE -> bytes
   printf '%s\n' "${n//[[:space:]]/}"
 }
 
-# Look a table up by file name; sets E_ID, E_FILE, E_SIZE, E_SUMS.
-E_ID="" E_FILE="" E_SIZE="" E_SUMS=""
+# Look a table up by file name; sets E_ID, E_FILE, E_FAM, E_SIZE, E_SUMS.
+E_ID="" E_FILE="" E_FAM="" E_SIZE="" E_SUMS=""
+set_entry() { # set_entry INDEX
+  E_ID=${M_ID[$1]} E_FILE=${M_FILE[$1]} E_FAM=${M_FAM[$1]} E_SIZE=${M_SIZE[$1]}
+  E_SUMS=${M_SUMS[$1]}
+}
 lookup_file() {
-  local entry rest
-  for entry in "${TABLES[@]}"; do
-    E_ID=${entry%%|*}
-    rest=${entry#*|}
-    E_FILE=${rest%%|*}
-    rest=${rest#*|}
-    E_SIZE=${rest%%|*}
-    E_SUMS=${rest#*|}
-    if [ "$E_FILE" = "$1" ]; then return 0; fi
+  local i
+  for i in "${TABLES[@]}"; do
+    if [ "${M_FILE[i]}" = "$1" ]; then
+      set_entry "$i"
+      return 0
+    fi
   done
   return 1
 }
 
-lookup_id() { # lookup_id ID -> prints the file name
-  local entry
-  for entry in "${TABLES[@]}"; do
-    if [ "${entry%%|*}" = "$1" ]; then
-      entry=${entry#*|}
-      printf '%s\n' "${entry%%|*}"
+lookup_id() { # lookup_id ID-OR-SYMBOL -> prints the file name of its table
+  local i
+  for i in "${TABLES[@]}"; do
+    if [ "${M_ID[i]}" = "$1" ] || [ "${M_SYM[i]}" = "$1" ]; then
+      printf '%s\n' "${M_FILE[i]}"
       return 0
     fi
   done
@@ -190,38 +237,39 @@ is_known_sum() { # is_known_sum FILE SUM (after lookup_file FILE)
   return 1
 }
 
-expected_sums_text() { # "X" or "X or Y"
+expected_sums_text() { # "X", "X or Y", or a note that none is known
   local s text=""
   for s in $E_SUMS; do
     if [ -z "$text" ]; then text=$s; else text="$text or $s"; fi
   done
-  printf '%s\n' "$text"
+  printf '%s\n' "${text:-(no checksum in the registry)}"
 }
 
 # Classify a material ID with no table of its own; prints a note and returns 0,
-# or returns 1 if the ID is not a SWIFT planetary material ID at all.
+# or returns 1 if the ID is not in the registry at all.
 note_tableless_id() {
-  local id=$1
-  if [ "$id" -eq 0 ] || { [ "$id" -ge 100 ] && [ "$id" -le 104 ]; } ||
-    { [ "$id" -ge 190 ] && [ "$id" -le 199 ]; }; then
-    say "no table" "material $id" "analytic equation of state: nothing to fetch"
+  local i
+  for i in "${!M_ID[@]}"; do
+    [ "${M_ID[i]}" = "$1" ] || continue
+    case ${M_KIND[i]}:${M_FAM[i]} in
+      preset:*) say "no table" "material $1" "analytic equation of state: nothing to fetch" ;;
+      custom:Til) say "no table" "material $1" "custom Tillotson: your own parameter file, nothing to fetch" ;;
+      custom:*) say "no table" "material $1" "user custom table: cannot be downloaded, supply your own file" ;;
+      *) say "no table" "material $1" "no published file in the registry" ;;
+    esac
     return 0
-  fi
-  if [ "$id" -ge 900 ] && [ "$id" -le 909 ]; then
-    say "no table" "material $id" "user custom table: cannot be downloaded, supply your own file"
-    return 0
-  fi
+  done
   return 1
 }
 
 # ----------------------------------------------------------- format check
 
-# validate_format PATH NAME: prints a description of the table and returns 0,
+# validate_format PATH: prints a description of the table and returns 0,
 # or prints the reason it is malformed and returns 1.
-validate_format() {
-  local path=$1 name=$2 kind headers
-  case $name in
-    HM80_*) kind=HM80 headers=11 ;;
+validate_format() { # (after lookup_file NAME: its family decides the format)
+  local path=$1 kind headers
+  case $E_FAM in
+    HM80) kind=HM80 headers=11 ;;
     *) kind=SESAME headers=12 ;;
   esac
   awk -v H="$headers" -v kind="$kind" '
@@ -299,7 +347,9 @@ last_line() { # last non-empty line of a file, without a trailing CR
 }
 
 # download URL OUT: sets FETCH_ERR to a message on failure; returns 0 on
-# success, 4 if the server has no such file, 1 otherwise.
+# success, 4 if the server has no such file, 5 if the server cannot be
+# reached at all (no network, name not resolved, connection refused or timed
+# out, TLS failure), 1 otherwise.
 FETCH_ERR=""
 download() {
   local url=$1 out=$2 errf code rc
@@ -309,7 +359,7 @@ download() {
   if [ "$DOWNLOADER" = curl ]; then
     local progress=(-sS)
     if [ -t 2 ]; then progress=(--progress-bar); fi
-    if code=$(curl -fL --retry 2 --connect-timeout 30 "${progress[@]}" \
+    if code=$(curl -fL --retry 2 --connect-timeout 20 "${progress[@]}" \
       -w '%{http_code}' -o "$out" -- "$url" 2>"$errf"); then
       return 0
     else
@@ -318,6 +368,9 @@ download() {
     if [ "$code" = 000 ]; then code=""; fi
     FETCH_ERR="curl exit $rc${code:+, HTTP status $code}: $(last_line "$errf")"
     if [ "$code" = 404 ] || [ "$code" = 410 ] || [ "$rc" = 37 ]; then return 4; fi
+    # curl: 5/6 proxy or host not resolved, 7 no connection, 28 timeout,
+    # 35 TLS handshake, 60 certificate.
+    case $rc in 5 | 6 | 7 | 28 | 35 | 60) return 5 ;; esac
     return 1
   fi
   if wget -nv --tries=3 --timeout=60 -O "$out" -- "$url" 2>"$errf"; then
@@ -327,6 +380,8 @@ download() {
   fi
   FETCH_ERR="wget exit $rc: $(last_line "$errf")"
   if [ "$rc" = 8 ] && grep -Eq 'ERROR (404|410)' "$errf"; then return 4; fi
+  # wget: 4 network failure (also a name that does not resolve), 5 TLS.
+  case $rc in 4 | 5) return 5 ;; esac
   return 1
 }
 
@@ -347,7 +402,7 @@ fetch_one() {
       N_UPTODATE=$((N_UPTODATE + 1))
       return 0
     fi
-    if [ "$ALLOW_UNKNOWN" = 1 ] && fmt=$(validate_format "$target" "$file"); then
+    if [ "$ALLOW_UNKNOWN" = 1 ] && fmt=$(validate_format "$target"); then
       say "up to date" "$label" "unknown revision kept (--allow-unknown): sha256 $sum; format OK ($fmt)"
       N_UNKNOWN=$((N_UNKNOWN + 1))
       return 0
@@ -398,6 +453,7 @@ fetch_one() {
       fi
       say "FAILED" "$label" "download of $src failed ($FETCH_ERR)"
       N_FAILED=$((N_FAILED + 1))
+      if [ "$rc" = 5 ]; then offline_stop "$src"; fi
       return 0
     fi
     src="from $src"
@@ -415,7 +471,7 @@ fetch_one() {
     return 0
   fi
 
-  if fmt=$(validate_format "$tmp" "$file"); then
+  if fmt=$(validate_format "$tmp"); then
     if [ "$ALLOW_UNKNOWN" = 1 ]; then
       if ! install_tmp "$tmp" "$target"; then
         say "FAILED" "$label" "cannot move it into place as $target"
@@ -436,6 +492,24 @@ fetch_one() {
   fi
   N_FAILED=$((N_FAILED + 1))
   return 0
+}
+
+# offline_stop URL: the server cannot be reached, so every other download
+# would fail the same way: stop now and say how to do without a network.
+offline_stop() {
+  local left=$((N_SELECTED - N_FETCHED - N_UPTODATE - N_UNKNOWN - N_SKIPPED - N_FAILED))
+  cat >&2 <<EOF
+$PROG: error: cannot reach the table server (${1%/*}/): $FETCH_ERR
+$PROG: stopped here; $left other table(s) not tried. Without a network, copy the
+tables from a folder that holds them (a mirror, or a copy fetched on a machine
+with a network), checking each against the registry's checksums:
+  $PROG --from DIR                    # DIR holds the .txt tables
+  $PROG --from DIR --skip-missing     # DIR holds only some of them
+  EOSKIT_TABLE_MIRROR=DIR $PROG       # the same: --from defaults to it
+or give another server with --url URL.
+EOF
+  echo "Summary: $N_FETCHED fetched, $N_UPTODATE up to date, $N_UNKNOWN unknown revision accepted, $N_SKIPPED skipped, $N_FAILED failed, $left not tried in $DEST"
+  exit 1
 }
 
 install_tmp() { # install_tmp TMP TARGET: readable per the umask, then rename
@@ -471,7 +545,7 @@ check_one() {
     N_OK=$((N_OK + 1))
     return 0
   fi
-  if fmt=$(validate_format "$target" "$file"); then
+  if fmt=$(validate_format "$target"); then
     if [ "$ALLOW_UNKNOWN" = 1 ]; then
       say "unknown" "$label" "unknown revision accepted (--allow-unknown): sha256 $sum; format OK ($fmt)"
       N_UNKNOWN=$((N_UNKNOWN + 1))
@@ -496,23 +570,23 @@ list_tables() {
       sum=$(sha256_of "$DEST/$file")
       if is_known_sum "$file" "$sum"; then
         status="present, verified"
-      elif fmt=$(validate_format "$DEST/$file" "$file"); then
+      elif fmt=$(validate_format "$DEST/$file"); then
         status="present, unknown revision $sum (format OK)"
       else
         status="present, BAD: sha256 $sum, $fmt"
       fi
     fi
     first=1
-    for s in $E_SUMS; do
+    for s in ${E_SUMS:--}; do
       if [ "$first" = 1 ]; then
-        printf '%-4s %-26s %10s  %-64s  %s\n' "$E_ID" "$E_FILE" "$E_SIZE" "$s" "$status"
+        printf '%-4s %-26s %10s  %-64s  %s\n' "$E_ID" "$E_FILE" "${E_SIZE:--}" "$s" "$status"
         first=0
       else
         printf '%-4s %-26s %10s  %-64s  %s\n' "" "" "" "$s" "(also a known-good revision)"
       fi
     done
   done
-  echo "Material IDs 0, 100-104, 190-199: analytic, no table; 900-909: user custom tables (not downloadable)."
+  tableless_text
 }
 
 # --------------------------------------------------------------- selection
@@ -537,7 +611,7 @@ select_token() { # select_token NAME-OR-ID (from --only)
       return 0
     fi
     note_tableless_id "$tok" ||
-      die 2 "--only: $tok is not a SWIFT planetary material ID with a table (see --list)"
+      die 2 "--only: $tok is not a material ID of the registry (see --list)"
     return 0
   fi
   file=${tok##*/}
@@ -545,6 +619,8 @@ select_token() { # select_token NAME-OR-ID (from --only)
     want "$file"
   elif lookup_file "$file.txt"; then
     want "$file.txt"
+  elif file=$(lookup_id "$file"); then
+    want "$file"
   else
     die 2 "--only: unknown table '$tok' (see --list for the names and material IDs)"
   fi
@@ -587,15 +663,14 @@ select_for_ic() { # select_for_ic IC.hdf5
       bad="$bad $id"
     fi
   done
-  [ -z "$bad" ] || die 2 "--for: $ic uses material IDs that are not SWIFT planetary IDs:$bad"
+  [ -z "$bad" ] || die 2 "--for: $ic uses material IDs that are not in the registry:$bad"
 }
 
 finalise_selection() {
-  local entry rest file
+  local i file
   SELECTED=""
-  for entry in "${TABLES[@]}"; do
-    rest=${entry#*|}
-    file=${rest%%|*}
+  for i in "${TABLES[@]}"; do
+    file=${M_FILE[i]}
     if [ "$EXPLICIT" = 0 ]; then
       SELECTED="$SELECTED $file"
     else
@@ -607,9 +682,11 @@ finalise_selection() {
 
 # ----------------------------------------------------------------- options
 
-DEST=$SCRIPT_DIR
+load_registry
+DEST=$DEFAULT_DEST
 FROM=""
 BASE_URL=$DEFAULT_URL
+URL_GIVEN=0
 MODE=fetch
 SKIP_MISSING=0
 ALLOW_UNKNOWN=0
@@ -627,7 +704,7 @@ while [ $# -gt 0 ]; do
       case $1 in
         --dest) DEST=$2 ;;
         --from) FROM=$2 ;;
-        --url) BASE_URL=$2 ;;
+        --url) BASE_URL=$2 URL_GIVEN=1 ;;
         --for) IC_FILES+=("$2") ;;
         --downloader) DOWNLOADER=$2 ;;
       esac
@@ -635,7 +712,7 @@ while [ $# -gt 0 ]; do
       ;;
     --dest=*) DEST=${1#*=}; shift ;;
     --from=*) FROM=${1#*=}; shift ;;
-    --url=*) BASE_URL=${1#*=}; shift ;;
+    --url=*) BASE_URL=${1#*=} URL_GIVEN=1; shift ;;
     --for=*) IC_FILES+=("${1#*=}"); shift ;;
     --downloader=*) DOWNLOADER=${1#*=}; shift ;;
     --only | --only=*)
@@ -671,6 +748,11 @@ case $DOWNLOADER in
   *) die 2 "--downloader must be curl or wget, not '$DOWNLOADER'" ;;
 esac
 [ -n "$DEST" ] || die 2 "--dest needs a directory"
+# --from defaults to $EOSKIT_TABLE_MIRROR, unless a server was chosen.
+if [ -z "$FROM" ] && [ "$URL_GIVEN" = 0 ] && [ -n "${EOSKIT_TABLE_MIRROR:-}" ]; then
+  FROM=$EOSKIT_TABLE_MIRROR
+  [ -d "$FROM" ] || die 2 "EOSKIT_TABLE_MIRROR=$FROM: no such directory (unset it to download)"
+fi
 if [ -n "$FROM" ]; then
   [ -d "$FROM" ] || die 2 "--from: mirror directory $FROM does not exist"
   FROM=$(cd -- "$FROM" && pwd -P)
@@ -719,6 +801,7 @@ mkdir -p -- "$DEST" 2>/dev/null || die 1 "cannot create the destination director
 [ -w "$DEST" ] || die 1 "destination directory $DEST is not writable (choose another with --dest DIR)"
 DEST=$(cd -- "$DEST" && pwd -P)
 
+N_SELECTED=$(wc -w <<<"$SELECTED")
 for file in $SELECTED; do
   fetch_one "$file"
 done
