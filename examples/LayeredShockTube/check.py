@@ -62,12 +62,18 @@ if args.plot:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
-    for ax, q, name in ((axes[0], end["Densities"], r"$\rho$ (kg m$^{-3}$)"),
-                        (axes[1], P / 1e9, "P (GPa)"),
-                        (axes[2], end["Velocities"][:, 0], r"$v_x$ (m/s)")):
+    # No exact solution is drawn: the hot iron unloads into its table's
+    # tension region and the contact opens (README); the t = 0 state is shown.
+    x0 = start["Coordinates"][:, 0]
+    for ax, q, q0, name in ((axes[0], end["Densities"], start["Densities"], r"$\rho$ (kg m$^{-3}$)"),
+                            (axes[1], P / 1e9, start["Pressures"] / 1e9, "P (GPa)"),
+                            (axes[2], end["Velocities"][:, 0], start["Velocities"][:, 0],
+                             r"$v_x$ (m/s)")):
+        o = np.argsort(x0)
+        ax.plot(x0[o], q0[o], "-", color="0.6", lw=0.8, label="t = 0")
         for k, col in zip(mats, ("C1", "C0")):
             s = mat == k
-            ax.plot(x[s], q[s], ".", ms=2, color=col, label="material %d" % k)
+            ax.plot(x[s], q[s], ".", ms=2, color=col, label="material %d, t = %.3g s" % (k, end["time"]))
         ax.set_ylabel(name)
     axes[1].axvline(0.5 * (xc_lo + xc_hi), color="0.5", lw=0.8)
     axes[0].legend(fontsize=8)

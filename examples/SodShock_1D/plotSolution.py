@@ -11,5 +11,5 @@ import swift_ic  # noqa: E402
 snap_path = sys.argv[1] if len(sys.argv) > 1 else "sodShock_0001.hdf5"
 png = sys.argv[2] if len(sys.argv) > 2 else "SodShock.png"
 snap = swift_ic.read_snapshot(snap_path)
-sod.plot(snap, png, "Sod shock 1D, N = %d, t = %.3g" % (len(snap["Masses"]), snap["time"]))
+sod.plot(snap, png, "Sod shock 1D, N = %d, t = %.3g s" % (len(snap["Masses"]), snap["time"]))
 print("plotSolution.py: wrote %s" % png)

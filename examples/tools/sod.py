@@ -124,17 +124,19 @@ def plot(snap, png, title):
         arr[near0] = mir0[near0]
     A_e = P_e / rho_e ** GAMMA
     fig, axes = plt.subplots(2, 2, figsize=(10, 7), sharex=True)
-    for ax, q, qe, name in ((axes[0, 0], rho, rho_e, r"density $\rho$"),
-                            (axes[0, 1], v, v_e, r"velocity $v_x$"),
-                            (axes[1, 0], P, P_e, r"pressure $P$"),
-                            (axes[1, 1], A, A_e, r"entropic function $P/\rho^\gamma$")):
+    # The examples' parameter files use SI internal units.
+    for ax, q, qe, name in ((axes[0, 0], rho, rho_e, r"density $\rho$ (kg m$^{-3}$)"),
+                            (axes[0, 1], v, v_e, r"velocity $v_x$ (m s$^{-1}$)"),
+                            (axes[1, 0], P, P_e, r"pressure $P$ (Pa)"),
+                            (axes[1, 1], A, A_e,
+                             r"entropic function $P/\rho^\gamma$ (Pa m$^{3\gamma}$ kg$^{-\gamma}$)")):
         ax.plot(x, q, ".", ms=1.5, color="C0", alpha=0.4, label="eoskit sph")
         ax.plot(xe, qe, "-", color="C3", lw=1.2, label="exact")
         ax.axvspan(*L1_REGION, color="0.92", zorder=-1)
         ax.set_ylabel(name)
         ax.set_xlim(0, 2)
     for ax in axes[1]:
-        ax.set_xlabel("x")
+        ax.set_xlabel("x (m)")
     axes[0, 0].legend(loc="upper right", fontsize=8)
     fig.suptitle(title + "  (shaded: L1 region)")
     fig.tight_layout()

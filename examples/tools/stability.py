@@ -227,7 +227,7 @@ def plot(rows, info, png, title, names=None):
         ax[0, 1].plot(t, col("iface_%d" % c), "o-", ms=3, label=lab + " interface")
         ax[0, 1].plot(t, col("bulk_%d" % c), "s--", ms=3, color="C%d" % i, alpha=0.6,
                       label=lab + " bulk")
-    ax[0, 0].set_ylabel("std(P) / mean(P)")
+    ax[0, 0].set_ylabel("pressure noise std(P) / mean(P)")
     ax[0, 1].set_ylabel("max |P - P0| / P0")
     ax[0, 1].set_yscale("log")
     ax[1, 0].plot(t, col("E_drift"), "o-", ms=3)
@@ -235,14 +235,14 @@ def plot(rows, info, png, title, names=None):
     ax[1, 0].set_yscale("log")
     ax[1, 1].plot(t, [r["edge_a"] for r in rows], "o-", ms=3, label="edge shift (a)")
     ax[1, 1].plot(t, [r["mach"] for r in rows], "s-", ms=3, label="max|v| / c_min")
-    ax[1, 1].set_ylabel("a  /  Mach")
+    ax[1, 1].set_ylabel("edge shift (lattice spacings a)  /  Mach number")
     for a_ in ax.ravel():
         a_.grid(alpha=0.3)
     for a_ in (ax[0, 0], ax[0, 1], ax[1, 1]):
         a_.legend(fontsize=7)
     for a_ in ax[1]:
-        a_.set_xlabel("t / t_cross" if use_cross else "t")
-    fig.suptitle("%s: N = %d, P0 = %.4g" % (title, info["N"], info["P0"]), fontsize=10)
+        a_.set_xlabel("t / t_cross (t_cross = %.3g s)" % info["t_cross"] if use_cross else "t (s)")
+    fig.suptitle("%s: N = %d, P0 = %.4g Pa" % (title, info["N"], info["P0"]), fontsize=10)
     fig.tight_layout()
     fig.savefig(png, dpi=100)
     plt.close(fig)
