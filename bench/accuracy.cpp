@@ -816,7 +816,7 @@ int main(int argc, char **argv) {
       return 2;
     }
   }
-  if (dir.empty()) dir = "/work/shared/eos_tables";
+  if (dir.empty()) dir = "../shared/eos_tables"; /* the mirror beside the source tree */
   if (!is_dir(dir)) {
     std::fprintf(stderr, "eoskit_bench_accuracy: table directory '%s' not found (--tables DIR "
                          "or EOSKIT_TABLE_MIRROR)\n", dir.c_str());
