@@ -4,13 +4,15 @@
 # Builds each configuration out of tree under build/check/<name> (ideal gas
 # with each adiabatic index and in 1D, isothermal gas, planetary), runs
 # `make check` in each, runs a short fuzz run (if clang is there) and
-# `make distcheck` once, and ends with one line
+# `make distcheck` in the default and planetary configurations, and ends
+# with one line
 #   N passed, N failed, N skipped
 # over all configurations.  Exits non-zero if anything failed.
 # Options: -j N (parallel make jobs, default: number of cores),
 #          --no-distcheck, --no-fuzz, --fuzz-seconds N (per fuzz target,
 #          default 20), --only NAME (one configuration, e.g. planetary, or
-#          fuzz).
+#          fuzz), --werror (developers: compiler warnings are errors).
+# Each part prints its wall time.
 set -uo pipefail
 top=$(cd "$(dirname "$0")" && pwd)
 jobs=$(nproc 2>/dev/null || echo 2)
@@ -18,6 +20,7 @@ distcheck=1
 fuzz=1
 fuzz_seconds=20
 only=""
+werror=""
 while [ $# -gt 0 ]; do
   case "$1" in
     -j) jobs=$2; shift 2 ;;
@@ -25,7 +28,8 @@ while [ $# -gt 0 ]; do
     --no-fuzz) fuzz=0; shift ;;
     --fuzz-seconds) fuzz_seconds=$2; shift 2 ;;
     --only) only=$2; shift 2 ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    --werror) werror=--enable-werror; shift ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) echo "check.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -49,6 +53,12 @@ configs=(
 
 passed=0 failed=0 skipped=0
 summary=()
+t_start=$SECONDS
+part_start=$SECONDS
+elapsed() { # the wall time of the part that just ended, e.g. "(3m12s)"
+  local t=$((SECONDS - part_start)); part_start=$SECONDS
+  printf '(%dm%02ds)' $((t / 60)) $((t % 60))
+}
 count() { # sums one Automake count (PASS, FAIL, ...) from a test-suite.log
   awk -v k="$2" '$1 == "#" && $2 == k":" { s += $3 } END { print s + 0 }' "$1"
 }
@@ -59,9 +69,10 @@ for entry in "${configs[@]}"; do
   dir="$top/build/check/$name"
   mkdir -p "$dir"
   log="$dir/check.log"
-  echo "=== $name: configure $args"
+  echo "=== $name: configure $args $werror"
+  part_start=$SECONDS
   # shellcheck disable=SC2086
-  if ! (cd "$dir" && "$top/configure" $args >"$log" 2>&1 && make -j"$jobs" >>"$log" 2>&1); then
+  if ! (cd "$dir" && "$top/configure" $args $werror >"$log" 2>&1 && make -j"$jobs" >>"$log" 2>&1); then
     tail -n 30 "$log"
     echo "=== $name: BUILD FAILED (see $log)"
     failed=$((failed + 1)); summary+=("$name: build failed"); continue
@@ -76,7 +87,7 @@ for entry in "${configs[@]}"; do
   grep -E '^(PASS|FAIL|SKIP|ERROR|XFAIL|XPASS):' "$log" | sed "s/^/  /"
   [ "$f" -gt 0 ] && { echo "--- failures in $name:"; cat "$suite"; }
   passed=$((passed + p)); failed=$((failed + f)); skipped=$((skipped + s))
-  summary+=("$name: $p passed, $f failed, $s skipped")
+  summary+=("$name: $p passed, $f failed, $s skipped $(elapsed)")
 done
 
 # A short libFuzzer run of the table readers and the YAML reader (clang,
@@ -87,31 +98,40 @@ if [ "$fuzz" = 1 ] && { [ -z "$only" ] || [ "$only" = fuzz ]; }; then
   dir="$top/build/check/fuzz"
   mkdir -p "$dir"
   echo "=== fuzz: table readers and parameters, ${fuzz_seconds}s per target"
+  part_start=$SECONDS
   if ! command -v clang++ >/dev/null 2>&1; then
     echo "  SKIP: clang++ not found (apt-get install -y clang libclang-rt-14-dev)"
     skipped=$((skipped + 1)); summary+=("fuzz: skipped (no clang)")
   elif "$top/tools/fuzz.sh" --builddir "$dir" -j "$jobs" --seconds "$fuzz_seconds" \
       --targets "hm80_table sesame_table parameters" >"$dir/fuzz.log" 2>&1; then
     grep -E '^=== .*: clean' "$dir/fuzz.log" | sed 's/^/  /'
-    passed=$((passed + 1)); summary+=("fuzz: passed")
+    passed=$((passed + 1)); summary+=("fuzz: passed $(elapsed)")
   else
     tail -n 40 "$dir/fuzz.log"; failed=$((failed + 1)); summary+=("fuzz: FAILED (see $dir/fuzz.log)")
   fi
 fi
 
+# make distcheck in the default and the planetary configuration: the
+# tarball builds, passes make check and installs cleanly in both.
 if [ "$distcheck" = 1 ] && [ -z "$only" ]; then
-  dir="$top/build/check/distcheck"
-  mkdir -p "$dir"
-  echo "=== make distcheck (default configuration)"
-  if (cd "$dir" && "$top/configure" >"$dir/distcheck.log" 2>&1 &&
-      make -j"$jobs" distcheck >>"$dir/distcheck.log" 2>&1); then
-    passed=$((passed + 1)); summary+=("distcheck: passed")
-  else
-    tail -n 40 "$dir/distcheck.log"; failed=$((failed + 1)); summary+=("distcheck: FAILED")
-  fi
+  for dc in "default|" "planetary|--with-equation-of-state=planetary"; do
+    dcname=${dc%%|*} dcargs=${dc#*|}
+    dir="$top/build/check/distcheck-$dcname"
+    mkdir -p "$dir"
+    echo "=== make distcheck ($dcname configuration)"
+    part_start=$SECONDS
+    # shellcheck disable=SC2086
+    if (cd "$dir" && "$top/configure" $dcargs >"$dir/distcheck.log" 2>&1 &&
+        make -j"$jobs" distcheck DISTCHECK_CONFIGURE_FLAGS="$dcargs" >>"$dir/distcheck.log" 2>&1); then
+      passed=$((passed + 1)); summary+=("distcheck ($dcname): passed $(elapsed)")
+    else
+      tail -n 40 "$dir/distcheck.log"; failed=$((failed + 1))
+      summary+=("distcheck ($dcname): FAILED (see $dir/distcheck.log) $(elapsed)")
+    fi
+  done
 fi
 
-echo "=== summary"
+echo "=== summary (total $(( (SECONDS - t_start) / 60 ))m$(printf '%02d' $(( (SECONDS - t_start) % 60 )))s)"
 for line in "${summary[@]}"; do echo "  $line"; done
 echo "$passed passed, $failed failed, $skipped skipped"
 [ "$failed" -eq 0 ]

@@ -69,9 +69,30 @@ EOSKIT_FIND_LIBRARY([gsl], [GSL], [gsl], [gsl/gsl_errno.h], [gsl], [gsl_strerror
                     [libgsl-dev], [gsl-config])
 PKG_CHECK_MODULES([YAML_CPP], [yaml-cpp >= 0.6], [],
   [AC_MSG_ERROR([yaml-cpp (the YAML parameter-file parser) was not found: install it with 'apt-get install libyaml-cpp-dev'])])
-EOSKIT_CHECK_HEADER_ONLY([CLI/CLI.hpp], [CLI11 (the command-line parser)], [libcli11-dev])
-PKG_CHECK_MODULES([GTEST], [gtest_main >= 1.10], [],
-  [AC_MSG_ERROR([GoogleTest (the test framework) was not found: install it with 'apt-get install libgtest-dev'])])
+# The eoskit program (and only it) needs CLI11; the libraries a host links
+# need neither CLI11 nor GoogleTest.
+AC_ARG_ENABLE([program],
+  [AS_HELP_STRING([--disable-program],
+    [build only the libraries, not the eoskit program (then CLI11 is not needed)])],
+  [], [enable_program=yes])
+AS_IF([test "x$enable_program" != xno],
+  [EOSKIT_CHECK_HEADER_ONLY([CLI/CLI.hpp],
+    [CLI11 (the command-line parser of the eoskit program; --disable-program builds the libraries without it)],
+    [libcli11-dev])])
+AM_CONDITIONAL([EOSKIT_BUILD_PROGRAM], [test "x$enable_program" != xno])
+# GoogleTest: without it the library still builds; make check then skips
+# the unit tests, saying why.
+PKG_CHECK_MODULES([GTEST], [gtest_main >= 1.10], [have_gtest=yes],
+  [have_gtest=no
+   AC_MSG_WARN([GoogleTest was not found: make check will skip the unit tests (install it with 'apt-get install libgtest-dev')])])
+AM_CONDITIONAL([EOSKIT_HAVE_GTEST], [test "x$have_gtest" = xyes])
+
+# Developer mode: warnings are errors (check.sh --werror).
+AC_ARG_ENABLE([werror],
+  [AS_HELP_STRING([--enable-werror], [treat compiler warnings as errors (developers)])],
+  [], [enable_werror=no])
+AS_IF([test "x$enable_werror" = xyes], [EOSKIT_WERROR=-Werror], [EOSKIT_WERROR=])
+AC_SUBST([EOSKIT_WERROR])
 
 # The C compiler used by the C-compatibility test (strict C99).
 AC_SUBST([C99_STRICT_FLAGS], ["-std=c99 -Wall -Wextra -pedantic -Werror"])
@@ -97,4 +118,7 @@ AC_MSG_NOTICE([
     HDF5              : $HDF5_CFLAGS $HDF5_LIBS
     GSL               : $GSL_CFLAGS $GSL_LIBS
     yaml-cpp          : $YAML_CPP_LIBS
+    eoskit program    : $enable_program
+    GoogleTest        : $have_gtest
+    warnings as errors: $enable_werror
 ])

@@ -1,21 +1,22 @@
 # eoskit benchmarks: built and run only by `make bench` (never by `make all`
 # or `make check`).  The accuracy benchmark needs the planetary build and the
 # table mirror (EOSKIT_TABLE_MIRROR, default ../shared/eos_tables).
-AM_CPPFLAGS = -I$(top_builddir)/src -I$(top_srcdir)/src -I$(srcdir)
-AM_CXXFLAGS = -Wall -Wextra
+AM_CPPFLAGS = -I$(top_builddir)/src -I$(top_srcdir)/src -I$(top_srcdir)/reference
+AM_CXXFLAGS = -Wall -Wextra $(EOSKIT_WERROR)
 
 EXTRA_PROGRAMS = eoskit_bench_accuracy eoskit_speed_bench eoskit_error_bench
-eoskit_bench_accuracy_SOURCES = accuracy.cpp eval_counts.cpp eval_counts.hpp swift_reference.hpp
+eoskit_bench_accuracy_SOURCES = accuracy/accuracy.cpp accuracy/eval_counts.cpp \
+  accuracy/eval_counts.hpp
 eoskit_bench_accuracy_LDADD = $(top_builddir)/src/libeoskit.la
 eoskit_bench_accuracy_LDFLAGS = -pthread
 eoskit_speed_bench_SOURCES = speed/speed_bench.cpp
 eoskit_speed_bench_LDADD = $(top_builddir)/src/libeoskit.la
-eoskit_error_bench_SOURCES = error/error_bench.cpp swift_reference.hpp
+eoskit_error_bench_SOURCES = error/error_bench.cpp
 eoskit_error_bench_LDADD = $(top_builddir)/src/libeoskit.la
 
 CLEANFILES = $(EXTRA_PROGRAMS) benchmarks-accuracy.tsv benchmarks-error.tsv \
   benchmarks-error-*.png
-EXTRA_DIST = plot_error.py
+EXTRA_DIST = error/plot_error.py
 
 EOSKIT_TABLE_MIRROR ?= $(abs_top_srcdir)/../shared/eos_tables
 
@@ -23,7 +24,7 @@ if EOS_IS_PLANETARY
 bench: eoskit_bench_accuracy$(EXEEXT) eoskit_speed_bench$(EXEEXT) eoskit_error_bench$(EXEEXT)
 	./eoskit_speed_bench$(EXEEXT) --tables '$(EOSKIT_TABLE_MIRROR)'
 	./eoskit_error_bench$(EXEEXT) --tables '$(EOSKIT_TABLE_MIRROR)' --tsv benchmarks-error.tsv
-	-/usr/bin/python3 $(srcdir)/plot_error.py benchmarks-error.tsv .
+	-/usr/bin/python3 $(srcdir)/error/plot_error.py benchmarks-error.tsv .
 	./eoskit_bench_accuracy$(EXEEXT) --tables '$(EOSKIT_TABLE_MIRROR)' --tsv benchmarks-accuracy.tsv
 else
 bench:

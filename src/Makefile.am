@@ -1,14 +1,28 @@
-# eoskit library, headers and the eoskit program.
+# eoskit: one library per layer.
+#   libeoskit      the equation of state a host code links (installed): the
+#                  kernels' cold path, parameters, units, tables, cache.
+#   libeoskit_sph  the SPH driver and the HDF5 IC/snapshot code (the eoskit
+#                  program and the tests use it).
+#   libeoskit_cli  the eoskit subcommands and the stress engine.
 AM_CPPFLAGS = -I$(top_builddir)/src -I$(top_srcdir)/src \
   $(HDF5_CFLAGS) $(GSL_CFLAGS) $(YAML_CPP_CFLAGS)
-AM_CXXFLAGS = -Wall -Wextra $(OPENMP_CXXFLAGS)
+AM_CXXFLAGS = -Wall -Wextra $(OPENMP_CXXFLAGS) $(EOSKIT_WERROR)
+
+# The planetary families (families.def): kernel headers and builder files.
+planetary_family_headers = \
+  equation_of_state/planetary/ideal_gas.h equation_of_state/planetary/tillotson.h \
+  equation_of_state/planetary/hm80.h equation_of_state/planetary/sesame.h
+planetary_family_sources = \
+  equation_of_state/planetary/ideal_gas_build.cpp \
+  equation_of_state/planetary/tillotson_build.cpp \
+  equation_of_state/planetary/table_build.cpp
+planetary_sources = equation_of_state/planetary/init.cpp \
+  equation_of_state/planetary/locate_table.cpp $(planetary_family_sources)
 
 lib_LTLIBRARIES = libeoskit.la
 libeoskit_la_SOURCES = \
   eos/errors.cpp eos/units.cpp eos/parameters.cpp eos/eos_init.cpp \
-  eos/ideal_gas_thermal.cpp tables/table_reader.cpp tables/table_cache.cpp \
-  io/ic_reader.cpp io/snapshot_writer.cpp \
-  sph/neighbours.cpp sph/hydro.cpp sph/driver.cpp sph/scenes.cpp
+  eos/ideal_gas_thermal.cpp tables/table_reader.cpp tables/table_cache.cpp
 # Exactly one module's C++ side is built: the configured one.
 if EOS_IS_IDEAL_GAS
 libeoskit_la_SOURCES += equation_of_state/ideal_gas/init.cpp
@@ -17,15 +31,11 @@ if EOS_IS_ISOTHERMAL_GAS
 libeoskit_la_SOURCES += equation_of_state/isothermal/init.cpp
 endif
 if EOS_IS_PLANETARY
-libeoskit_la_SOURCES += equation_of_state/planetary/init.cpp \
-  equation_of_state/planetary/locate_table.cpp \
-  equation_of_state/planetary/tillotson_build.cpp \
-  equation_of_state/planetary/table_build.cpp
+libeoskit_la_SOURCES += $(planetary_sources)
 endif
 EXTRA_libeoskit_la_SOURCES = \
   equation_of_state/ideal_gas/init.cpp equation_of_state/isothermal/init.cpp \
-  equation_of_state/planetary/init.cpp equation_of_state/planetary/locate_table.cpp \
-  equation_of_state/planetary/tillotson_build.cpp equation_of_state/planetary/table_build.cpp
+  $(planetary_sources)
 libeoskit_la_LIBADD = $(YAML_CPP_LIBS) $(GSL_LIBS) $(HDF5_LIBS)
 libeoskit_la_LDFLAGS = -version-info 0:0:0 $(OPENMP_CXXFLAGS)
 
@@ -36,11 +46,10 @@ nobase_pkginclude_HEADERS = \
   equation_of_state/ideal_gas/ideal_gas_kernels.h \
   equation_of_state/isothermal/equation_of_state.h \
   equation_of_state/planetary/equation_of_state.h \
-  equation_of_state/planetary/ideal_gas.h \
-  equation_of_state/planetary/tillotson.h \
-  equation_of_state/planetary/hm80.h equation_of_state/planetary/sesame.h \
   equation_of_state/planetary/batch.h \
-  equation_of_state/planetary/materials.def
+  equation_of_state/planetary/families.def \
+  equation_of_state/planetary/materials.def \
+  $(planetary_family_headers)
 nodist_pkginclude_HEADERS = eoskit_config.h
 
 noinst_HEADERS = \
@@ -52,14 +61,22 @@ noinst_HEADERS = \
   sph/kernel.hpp sph/neighbours.hpp sph/hydro.hpp sph/driver.hpp sph/scenes.hpp \
   cli/commands.hpp cli/probe.hpp cli/sph_command.hpp cli/stress_command.hpp stress/stress.hpp
 
-# The subcommands, shared by the program and the tests.
-noinst_LTLIBRARIES = libeoskit_cli.la
+# The driver layer and the subcommands, shared by the program and the tests.
+noinst_LTLIBRARIES = libeoskit_sph.la libeoskit_cli.la
+libeoskit_sph_la_SOURCES = io/ic_reader.cpp io/snapshot_writer.cpp \
+  sph/neighbours.cpp sph/hydro.cpp sph/driver.cpp sph/scenes.cpp
+libeoskit_sph_la_LIBADD = libeoskit.la $(HDF5_LIBS)
 libeoskit_cli_la_SOURCES = cli/probe.cpp cli/eval.cpp cli/info.cpp cli/sph_command.cpp \
   cli/stress_command.cpp stress/stress.cpp
+libeoskit_cli_la_LIBADD = libeoskit_sph.la
 
+# The program needs CLI11; configure --disable-program builds the libraries
+# alone.
+if EOSKIT_BUILD_PROGRAM
 bin_PROGRAMS = eoskit
+endif
 eoskit_SOURCES = cli/eoskit.cpp
-eoskit_LDADD = libeoskit_cli.la libeoskit.la
+eoskit_LDADD = libeoskit_cli.la
 eoskit_LDFLAGS = $(OPENMP_CXXFLAGS)
 
 EXTRA_DIST = eoskit_config.h.in

@@ -20,6 +20,15 @@ $CC $C99_STRICT_FLAGS -I"$top_builddir/src" -I"$top_srcdir/src" -c "$srcdir/c_hy
 $CXX -std=c++17 -Wall -Wextra -pedantic -Werror -x c++ -I"$top_builddir/src" \
   -I"$top_srcdir/src" -c "$srcdir/c_hydro.c" -o "$work/c_hydro_cxx17.o"
 echo "ok: equation_of_state.h ($EOSKIT_EOS) compiles as C99 and C++17 with -pedantic -Werror"
+# A host's own warning flags: SWIFT builds with -Wall -Wextra -Wshadow
+# -Wstrict-prototypes -Werror (C99); C++ hosts add -Wshadow.
+swift_flags="-std=c99 -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Werror"
+# shellcheck disable=SC2086
+$CC $swift_flags -I"$top_builddir/src" -I"$top_srcdir/src" -c "$srcdir/c_hydro.c" \
+  -o "$work/c_hydro_swift.o"
+$CXX -std=c++17 -Wall -Wextra -Wshadow -Werror -x c++ -I"$top_builddir/src" \
+  -I"$top_srcdir/src" -c "$srcdir/c_hydro.c" -o "$work/c_hydro_cxx_shadow.o"
+echo "ok: it also compiles with SWIFT's flags ($swift_flags) and C++ -Wshadow"
 
 echo "# 2. install into $stage and build a C program against it"
 $MAKE -s -C "$top_builddir/src" install DESTDIR="$stage" >"$work/install.log" 2>&1 ||

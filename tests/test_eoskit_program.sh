@@ -3,6 +3,7 @@
 set -uo pipefail
 : "${top_builddir:?}" "${EOSKIT_EOS:?}" "${EOSKIT_GAMMA:?}"
 eoskit="$top_builddir/src/eoskit"
+[ -x "$eoskit" ] || { echo "SKIP: the eoskit program is not built (configure --disable-program)"; exit 77; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fails=0

@@ -10,6 +10,7 @@ top_builddir=${top_builddir:-..}
 top_srcdir=${top_srcdir:-$(cd "$(dirname "$0")/.." && pwd)}
 ex="$top_srcdir/examples"
 EOSKIT="$top_builddir/src/eoskit"
+[ -x "$EOSKIT" ] || { echo "SKIP: the eoskit program is not built (configure --disable-program)"; exit 77; }
 PY=${PYTHON:-/usr/bin/python3}
 export EOSKIT
 eos=${EOSKIT_EOS:-}

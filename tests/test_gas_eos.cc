@@ -206,10 +206,11 @@ TEST(AdiabaticIndex, PowersAreExact) {
     EXPECT_LE(rel_err(pow_gamma_minus_one(x), std::pow(xd, g - 1)), 4 * flt_eps) << x;
     EXPECT_LE(rel_err(pow_minus_gamma_minus_one(x), std::pow(xd, 1 - g)), 4 * flt_eps) << x;
     EXPECT_LE(rel_err(pow_one_over_gamma(x), std::pow(xd, 1 / g)), 4 * flt_eps) << x;
-    if (std::pow(xd, 1 / (g - 1)) < 1e38 && std::pow(xd, 1 / (g - 1)) > 1e-37)
+    if (std::pow(xd, 1 / (g - 1)) < 1e38 && std::pow(xd, 1 / (g - 1)) > 1e-37) {
       EXPECT_LE(rel_err(pow_one_over_gamma_minus_one(x), std::pow(xd, 1 / (g - 1))),
                 4 * flt_eps)
           << x;
+    }
   }
 }
 

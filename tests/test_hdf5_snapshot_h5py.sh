@@ -12,6 +12,7 @@ for py in ${PYTHON:-} python3 /usr/bin/python3; do
   fi
 done
 test -n "$found" || { echo "no python3 with h5py and numpy: skipped"; exit 77; }
+test -x ./test_hdf5_io || { echo "SKIP: needs ./test_hdf5_io (GoogleTest was not found)"; exit 77; }
 PYTHON=$found
 work=$(mktemp -d "${TMPDIR:-/tmp}/eoskit-h5py-XXXXXX") || exit 99
 trap 'rm -rf "$work"' EXIT

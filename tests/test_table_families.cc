@@ -31,7 +31,7 @@
 #include "equation_of_state.h"
 #include "tables/table_reader.hpp"
 #include "test_util.hpp"
-#include "../bench/swift_reference.hpp" /* SwiftSesame, SwiftHm80 */
+#include "swift_reference.hpp" /* SwiftSesame, SwiftHm80 */
 
 using eoskit::test::rel_err;
 using eoskit::test::TempFile;

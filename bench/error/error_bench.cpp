@@ -4,7 +4,7 @@
  *
  * For each family, function (P, c_s, T from (rho, u)) and method: ns per call
  * and the relative error against a reference, printed and written as a TSV
- * (bench/plot_error.py makes one PNG per family from it).
+ * (bench/error/plot_error.py makes one PNG per family from it).
  *
  * Analytic families (reference: the double formula / the library's double
  * helpers):
@@ -13,7 +13,7 @@
  *   - Tillotson (100-104): the library's float P (SWIFT's formula) against
  *     til_P_d(); c_s (double inside, rounded) against til_soundspeed_d();
  *     T against til_temperature_d(); SWIFT's float formulas from
- *     bench/swift_reference.hpp (P, the blended c_s, T from SWIFT's Euler
+ *     reference/swift_reference.hpp (P, the blended c_s, T from SWIFT's Euler
  *     cold curve) on the same states for comparison.
  * Tables (reference: the half-resolution test):
  *   - the library's prepared table (eos_init) is subsampled at every other

@@ -35,4 +35,14 @@ void print_ideal_gas_thermal(std::ostream &out, const ideal_gas_thermal_params &
       << " K per J/kg\n";
 }
 
+MaterialDescription describe_ideal_gas(double rho_ref_si, double u_ref_si,
+                                       const UnitSystem &units) {
+  MaterialDescription d;
+  d.policy.finite_for_every_non_nan_input = true;
+  d.policy.nan_propagates = true;
+  d.domain = domain_around(rho_ref_si / units.to_si(eos_quantity_density),
+                           u_ref_si / units.to_si(eos_quantity_specific_energy));
+  return d;
+}
+
 }  // namespace eoskit

@@ -6,6 +6,7 @@
 
 #include <ostream>
 
+#include "eos/module.hpp"
 #include "equation_of_state/ideal_gas/ideal_gas_kernels.h"
 
 namespace eoskit {
@@ -23,6 +24,13 @@ ideal_gas_thermal_params make_ideal_gas_thermal(const Parameters &params,
 
 void print_ideal_gas_thermal(std::ostream &out, const ideal_gas_thermal_params &p,
                              const UnitSystem &units);
+
+/* An ideal gas with the reference state (rho_ref_si, u_ref_si): the
+ * kernels' domain policy (ideal_gas_kernels.h: every non-NaN input, +-inf
+ * included, gives a finite output; NaN propagates), four decades either side
+ * of the reference state, no seams. */
+MaterialDescription describe_ideal_gas(double rho_ref_si, double u_ref_si,
+                                       const UnitSystem &units);
 
 }  // namespace eoskit
 

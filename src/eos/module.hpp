@@ -8,6 +8,7 @@
 
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "eos.h"
@@ -29,6 +30,69 @@ struct MaterialInfo {
   bool loaded;
 };
 
+/* What a family documents about its outputs (doc/stress.md checks it). */
+struct OutputPolicy {
+  /* A finite output (and c_s > 0) for every float input, NaN and +-inf
+   * included. */
+  bool finite_for_every_input = false;
+  /* A finite output for every non-NaN input (+-inf clamped into the domain). */
+  bool finite_for_every_non_nan_input = false;
+  /* A NaN input gives a NaN output. */
+  bool nan_propagates = false;
+};
+
+/* The domain of a loaded material, internal units. */
+struct MaterialDomain {
+  /* A typical state where every function is well defined and its inverses
+   * unique (the probe state of eoskit info). */
+  double rho_ref = 1, u_ref = 1e5;
+  /* Physical domain used for random states and round trips. */
+  double rho_lo = 1e-3, rho_hi = 1e3, u_lo = 1e-1, u_hi = 1e11;
+  /* The table's own range, when there is one. */
+  bool has_rho_table = false, has_u_table = false;
+  double trho_lo = 0, trho_hi = 0, tu_lo = 0, tu_hi = 0;
+  /* Documented clamp ranges of the inverses. */
+  bool has_rho_clamp = false, has_u_clamp = false;
+  double crho_lo = 0, crho_hi = 0, cu_lo = 0, cu_hi = 0;
+  /* rho(P, u) searches within a factor 10 of rho_ref. */
+  bool rho_Pu_factor10 = false;
+  /* Scale of the entropy (for absolute tolerances). */
+  double s_scale = 1;
+};
+
+/* The domain of a material without a table of its own: four decades either
+ * side of the reference state. */
+inline MaterialDomain domain_around(double rho_ref, double u_ref) {
+  MaterialDomain d;
+  d.rho_ref = rho_ref;
+  d.u_ref = u_ref;
+  d.rho_lo = rho_ref * 1e-4;
+  d.rho_hi = rho_ref * 1e4;
+  d.u_lo = u_ref * 1e-4;
+  d.u_hi = u_ref * 1e4;
+  return d;
+}
+
+/* A line across which a formula changes branch or a table has an edge or a
+ * node: the functions are continuous there (or documented not to be), and
+ * the stress engine probes them across it. */
+struct Seam {
+  std::string where;         /* e.g. "u = u_iv (cold -> hybrid)" */
+  int crossing;              /* 0: crossed in rho, 1: in the second argument */
+  bool in_temperature;       /* the second argument is T (else u) */
+  /* (value crossed, the other argument) per probe. */
+  std::vector<std::pair<double, float>> points;
+};
+
+/* Everything a tool needs to know about a loaded material's family. */
+struct MaterialDescription {
+  OutputPolicy policy;
+  MaterialDomain domain;
+  std::vector<Seam> seams;
+  /* Parameters printed under the material by eos_print, one per line. */
+  std::string details;
+};
+
 namespace module {
 
 /* Fills the global `eos` from the parameters, in internal units. */
@@ -38,6 +102,9 @@ void print(std::ostream &out);
 void clean();
 /* Every material the build supports, and whether it is loaded now. */
 std::vector<MaterialInfo> materials();
+/* The policy, domain and seams of a loaded material (throws eoskit::Error
+ * EOS_EMATERIAL for one that is not loaded). */
+MaterialDescription describe(int mat_id);
 
 }  // namespace module
 }  // namespace eoskit

@@ -33,44 +33,10 @@ constexpr long kLongPerFamily = 10000000; /* random points per family, long mode
 constexpr long kShortRoundTrips = 500;
 constexpr long kLongRoundTrips = 100000;
 
-/* ---- what each family documents ------------------------------------- */
-
-struct Policy {
-  /* The family's doc promises a finite output (and c_s > 0) for every float
-   * input, NaN and +-inf included (HM80, SESAME-style: doc/table_families.md
-   * "Never NaN").  Otherwise only finite inputs are covered by the policy
-   * (Tillotson: doc/tillotson.md "Finite output").  The ideal gas
-   * (ideal_gas_kernels.h, "Domain policy") clamps +-inf inputs into its
-   * domain, so it promises a finite output for every non-NaN input, and
-   * propagates NaN. */
-  bool finite_for_every_input;
-  bool finite_for_every_non_nan_input;
-  bool nan_propagates;
-};
-
-Policy policy_of(const std::string &family) {
-  const bool tables = family == "HM80" || family == "SESAME";
-  const bool idg = family == "idg" || family == "ideal gas" || family == "isothermal";
-  return Policy{tables, idg, idg};
-}
-
-/* ---- the material's domain ------------------------------------------ */
-
-struct Domain {
-  double rho_ref = 1, u_ref = 1e5;
-  /* Physical domain used for random states and round trips. */
-  double rho_lo = 1e-3, rho_hi = 1e3, u_lo = 1e-1, u_hi = 1e11;
-  /* The table's own range (out-of-table counts), when there is one. */
-  bool has_rho_table = false, has_u_table = false;
-  double trho_lo = 0, trho_hi = 0, tu_lo = 0, tu_hi = 0;
-  /* Documented clamp ranges of the inverses. */
-  bool has_rho_clamp = false, has_u_clamp = false;
-  double crho_lo = 0, crho_hi = 0, cu_lo = 0, cu_hi = 0;
-  /* rho(P, u) searches within a factor 10 of rho_ref (HM80, SESAME). */
-  bool rho_Pu_factor10 = false;
-  /* Scale of the entropy (for absolute tolerances). */
-  double s_scale = 1;
-};
+/* What each family documents (its OutputPolicy) and its domain come from
+ * the module's description of the material (module::describe). */
+using Policy = OutputPolicy;
+using Domain = MaterialDomain;
 
 /* ---- the functions --------------------------------------------------- */
 
@@ -272,82 +238,6 @@ void parallel_for(long n, unsigned threads, const std::function<void(long, long,
       }
     });
   for (auto &th : pool) th.join();
-}
-
-/* ---- domains of the loaded material ---------------------------------- */
-
-Domain make_domain(const MaterialInfo &m) {
-  Domain d;
-  const double f_rho = eos_internal_to_si(eos_quantity_density);
-  const double f_u = eos_internal_to_si(eos_quantity_specific_energy);
-  d.rho_ref = m.rho_ref_si / f_rho;
-  d.u_ref = m.u_ref_si / f_u;
-  d.rho_lo = d.rho_ref * 1e-4;
-  d.rho_hi = d.rho_ref * 1e4;
-  d.u_lo = d.u_ref * 1e-4;
-  d.u_hi = d.u_ref * 1e4;
-#if defined(EOS_PLANETARY)
-  const eos_material *mat = eos_planetary_material(m.id);
-  if (mat->family == eos_family_Til) {
-    const Til_params &t = mat->p.Til;
-    d.rho_lo = t.rho_min;
-    d.rho_hi = t.rho_max;
-    d.u_lo = 1e-4 * t.u_iv;
-    d.u_hi = 1e2 * t.u_cv;
-    d.has_rho_table = true;
-    d.trho_lo = t.rho_min;
-    d.trho_hi = t.rho_max;
-    d.has_rho_clamp = true;
-    d.crho_lo = t.rho_min;
-    d.crho_hi = t.rho_max;
-    d.s_scale = t.C_V;
-  } else if (mat->family == eos_family_HM80) {
-    const HM80_params &t = mat->p.HM80;
-    d.rho_lo = std::exp(double(t.log_rho_min));
-    d.rho_hi = std::exp(double(t.log_rho_min) + double(t.log_rho_step) * (t.num_rho - 1));
-    d.u_lo = std::exp(double(t.log_u_min));
-    d.u_hi = std::exp(double(t.log_u_min) + double(t.log_u_step) * (t.num_u - 1));
-    d.has_rho_table = d.has_u_table = true;
-    d.trho_lo = d.rho_lo;
-    d.trho_hi = d.rho_hi;
-    d.tu_lo = d.u_lo;
-    d.tu_hi = d.u_hi;
-    d.has_rho_clamp = d.has_u_clamp = true;
-    d.rho_Pu_factor10 = true;
-    d.crho_lo = std::exp(double(t.log_rho_lo));
-    d.crho_hi = std::exp(double(t.log_rho_hi));
-    d.cu_lo = std::exp(double(t.log_u_lo));
-    d.cu_hi = std::exp(double(t.log_u_hi));
-    d.s_scale = std::max(std::fabs(double(t.isen_s[0])), std::fabs(double(t.isen_s[t.num_s - 1])));
-  } else if (mat->family == eos_family_SESAME) {
-    const SESAME_params &t = mat->p.SESAME;
-    d.rho_lo = std::exp(double(t.log_rho[0]));
-    d.rho_hi = std::exp(double(t.log_rho[t.num_rho - 1]));
-    double lu_lo = HUGE_VAL, lu_hi = -HUGE_VAL;
-    for (int i = 0; i < t.num_rho; ++i) {
-      lu_lo = std::min(lu_lo, double(t.log_u[i * t.num_T]));
-      lu_hi = std::max(lu_hi, double(t.log_u[i * t.num_T + t.num_T - 1]));
-    }
-    d.u_lo = std::exp(lu_lo);
-    d.u_hi = std::exp(lu_hi);
-    d.has_rho_table = d.has_u_table = true;
-    d.trho_lo = d.rho_lo;
-    d.trho_hi = d.rho_hi;
-    d.tu_lo = d.u_lo;
-    d.tu_hi = d.u_hi;
-    d.has_rho_clamp = d.has_u_clamp = true;
-    d.rho_Pu_factor10 = true;
-    d.crho_lo = std::exp(double(t.log_rho_lo));
-    d.crho_hi = std::exp(double(t.log_rho_hi));
-    d.cu_lo = std::exp(double(t.log_u_lo));
-    d.cu_hi = std::exp(double(t.log_u_hi));
-    double smax = 0;
-    for (int i = 0; i < t.num_rho * t.num_T; ++i)
-      if (std::isfinite(t.s[i])) smax = std::max(smax, std::fabs(double(t.s[i])));
-    d.s_scale = smax > 0 ? smax : 1;
-  }
-#endif
-  return d;
 }
 
 /* ---- the sweeps -------------------------------------------------------- */
@@ -577,89 +467,16 @@ void add_jumps(const Ctx &ctx, const std::vector<JumpSpec> &specs, MaterialRepor
     }
 }
 
-void continuity(const Ctx &ctx, MaterialReport &rep, std::vector<Counter> &cnt) {
-#if defined(EOS_PLANETARY)
-  const eos_material *mat = eos_planetary_material(ctx.id);
+/* Probes every seam of the material's description: the functions of
+ * (rho, u) across each, or P(rho, T) across a seam in temperature. */
+void continuity(const Ctx &ctx, const std::vector<Seam> &seams, MaterialReport &rep,
+                std::vector<Counter> &cnt) {
   const std::vector<int> ru = {ctx.P_u, ctx.c_u, ctx.T_u, ctx.s_u};
   std::vector<JumpSpec> specs;
-  if (mat->family == eos_family_Til) {
-    const Til_params &t = mat->p.Til;
-    const double r0 = t.rho_0;
-    auto at_etas = [&](double u) {
-      std::vector<std::pair<double, float>> v;
-      for (double eta : {0.3, 0.5, 0.8, 0.95, 0.99}) v.push_back({u, float(eta * r0)});
-      return v;
-    };
-    specs.push_back({"u = u_iv (cold -> hybrid)", 1, at_etas(t.u_iv), ru});
-    specs.push_back({"u = u_cv (hybrid -> hot)", 1, at_etas(t.u_cv), ru});
-    std::vector<std::pair<double, float>> eta1;
-    for (double u : {0.1 * t.u_iv, 0.5 * t.u_iv, 0.5 * (t.u_iv + t.u_cv), 2. * t.u_cv, 10. * t.u_cv})
-      eta1.push_back({r0, float(u)});
-    specs.push_back({"rho = rho_0 (expanded -> compressed)", 0, eta1, ru});
-    auto at_us = [&](double rho) {
-      std::vector<std::pair<double, float>> v;
-      for (double u : {0., 0.1 * t.u_iv, 0.5 * t.u_iv, 2. * t.u_cv}) v.push_back({rho, float(u)});
-      return v;
-    };
-    if (t.eta_zero < t.eta_min) {
-      specs.push_back({"eta = eta_min (taper)", 0, at_us(t.eta_min * r0), ru});
-      if (t.eta_zero > 0) specs.push_back({"eta = eta_zero (taper)", 0, at_us(t.eta_zero * r0), ru});
-    }
-    specs.push_back({"rho = rho_min (table edge)", 0, at_us(t.rho_min), ru});
-    specs.push_back({"rho = rho_max (table edge)", 0, at_us(t.rho_max), ru});
-    if (t.rho_cold_min != t.rho_min)
-      specs.push_back({"rho = rho_cold_min (cold curve edge)", 0, at_us(t.rho_cold_min), ru});
-    if (t.rho_cold_max != t.rho_max)
-      specs.push_back({"rho = rho_cold_max (cold curve edge)", 0, at_us(t.rho_cold_max), ru});
-  } else if (mat->family == eos_family_HM80) {
-    const HM80_params &t = mat->p.HM80;
-    auto lr = [&](int i) { return std::exp(double(t.log_rho_min) + i * double(t.log_rho_step)); };
-    auto lu = [&](int j) { return std::exp(double(t.log_u_min) + j * double(t.log_u_step)); };
-    std::vector<std::pair<double, float>> re, ue, rn, un;
-    for (double fr : {0.1, 0.5, 0.9}) {
-      const int j = int(fr * (t.num_u - 1));
-      const float u_mid = float(std::sqrt(lu(j) * lu(j + 1)));
-      re.push_back({lr(0), u_mid});
-      re.push_back({lr(t.num_rho - 1), u_mid});
-      const int i = int(fr * (t.num_rho - 1));
-      const float r_mid = float(std::sqrt(lr(i) * lr(i + 1)));
-      ue.push_back({lu(0), r_mid});
-      ue.push_back({lu(t.num_u - 1), r_mid});
-      for (int ii = 1; ii < t.num_rho - 1; ++ii) rn.push_back({lr(ii), u_mid});
-      for (int jj = 1; jj < t.num_u - 1; ++jj) un.push_back({lu(jj), r_mid});
-    }
-    specs.push_back({"rho table edges", 0, re, ru});
-    specs.push_back({"u table edges", 1, ue, ru});
-    specs.push_back({"rho nodes (interior)", 0, rn, ru});
-    specs.push_back({"u nodes (interior)", 1, un, ru});
-  } else if (mat->family == eos_family_SESAME) {
-    const SESAME_params &t = mat->p.SESAME;
-    const int nr = t.num_rho, nT = t.num_T;
-    auto row_u = [&](int i, int j) { return float(std::exp(double(t.log_u[i * nT + j]))); };
-    std::vector<std::pair<double, float>> re, ue, rn, Te;
-    for (double fr : {0.25, 0.5, 0.75}) {
-      const int j = int(fr * (nT - 1));
-      re.push_back({std::exp(double(t.log_rho[0])), row_u(0, j)});
-      re.push_back({std::exp(double(t.log_rho[nr - 1])), row_u(nr - 1, j)});
-      for (int i = 1; i < nr - 1; ++i) rn.push_back({std::exp(double(t.log_rho[i])), row_u(i, j)});
-      const int i = int(fr * (nr - 1));
-      const float r_i = float(std::exp(double(t.log_rho[i])));
-      ue.push_back({row_u(i, 0), r_i});
-      ue.push_back({row_u(i, nT - 1), r_i});
-      Te.push_back({std::exp(double(t.log_T[0])), r_i});
-      Te.push_back({std::exp(double(t.log_T[nT - 1])), r_i});
-    }
-    specs.push_back({"rho table edges", 0, re, ru});
-    specs.push_back({"u range ends of a row", 1, ue, ru});
-    specs.push_back({"rho nodes (interior)", 0, rn, ru});
-    specs.push_back({"T table edges", 1, Te, {ctx.P_T}});
-  }
+  for (const Seam &seam : seams)
+    specs.push_back({seam.where, seam.crossing, seam.points,
+                     seam.in_temperature ? std::vector<int>{ctx.P_T} : ru});
   add_jumps(ctx, specs, rep, cnt);
-#else
-  (void)ctx;
-  (void)rep;
-  (void)cnt;
-#endif
 }
 
 /* ---- round trips ------------------------------------------------------- */
@@ -775,8 +592,9 @@ void stress_material(const Options &opt, const MaterialInfo &m, long n_random, u
   const auto t0 = clock_type::now();
   Ctx ctx;
   ctx.id = m.id;
-  ctx.policy = policy_of(m.family);
-  ctx.d = make_domain(m);
+  const MaterialDescription desc = module::describe(m.id);
+  ctx.policy = desc.policy;
+  ctx.d = desc.domain;
   ctx.P_u = find_function("gas_pressure_from_internal_energy");
   ctx.c_u = find_function("gas_soundspeed_from_internal_energy");
   ctx.T_u = find_function("gas_temperature_from_internal_energy");
@@ -815,7 +633,7 @@ void stress_material(const Options &opt, const MaterialInfo &m, long n_random, u
   monotonicity(ctx, opt.long_mode, threads, cnt);
   rep.sec_mono = seconds_since(t1);
   t1 = clock_type::now();
-  continuity(ctx, rep, cnt);
+  continuity(ctx, desc.seams, rep, cnt);
   rep.sec_jumps = seconds_since(t1);
   t1 = clock_type::now();
   round_trips(ctx, opt.long_mode ? kLongRoundTrips : kShortRoundTrips, opt.seed, threads, rep, cnt);

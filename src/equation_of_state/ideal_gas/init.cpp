@@ -27,4 +27,9 @@ std::vector<MaterialInfo> materials() {
   return {{0, "ideal gas", "ideal gas", "P = (gamma-1) u rho", 1., 1e5, true}};
 }
 
+MaterialDescription describe(int) {
+  const MaterialInfo m = materials()[0];
+  return describe_ideal_gas(m.rho_ref_si, m.u_ref_si, init_units);
+}
+
 }  // namespace eoskit::module

@@ -49,4 +49,9 @@ std::vector<MaterialInfo> materials() {
            true}};
 }
 
+MaterialDescription describe(int) {
+  const MaterialInfo m = materials()[0];
+  return describe_ideal_gas(m.rho_ref_si, m.u_ref_si, init_units);
+}
+
 }  // namespace eoskit::module

@@ -2,11 +2,12 @@
  *
  * Evaluates one function for arrays of (rho, u): out[i] = f(rho[i], u[i],
  * mat_id[i]) for i < n, with exactly the result of the scalar function
- * gas_<f>() (the loops call the same inlined family kernels).  Two forms per
- * function:
+ * gas_<f>() (the loops call the same inlined family kernels).  Three forms
+ * per function:
  *
- *   eos_batch_<f>_block(n, rho, u, mat_id, out)    one MaterialID for all
- *   eos_batch_<f>(n, rho, u, mat_ids, out)         per-particle MaterialIDs
+ *   eos_batch_<f>(n, rho, u, mat_ids, out)          per-particle MaterialIDs
+ *   eos_batch_<f>_block(n, rho, u, mat_id, out)     one MaterialID for all
+ *   eos_batch_<f>_material(n, rho, u, &m, out)      one loaded material
  *
  * The per-particle form groups the particles by material in chunks of
  * EOS_BATCH_CHUNK: a chunk whose particles all have the same material runs
@@ -15,12 +16,12 @@
  * family loop per material (no per-particle dispatch) and scattered back.
  * The family loops are plain counted loops over contiguous arrays with the
  * parameter struct hoisted, which the compiler vectorises where the kernel
- * allows it (ideal gas; the branch-free parts of Tillotson) and which
- * stream through the tables otherwise.
+ * allows it.
  *
- * Every function is stamped out by the one macro EOS_BATCH_DEFINE below
- * from the family kernels <family>_<f>(a, b, params): nothing is written
- * per function.  Inputs and outputs may not overlap.  n = 0 is allowed. */
+ * The generic parts are ordinary inline functions taking the function as
+ * an enum constant (folded away when inlined); the only stamped-out code is
+ * one loop per (family, function) and one line per public function.
+ * Inputs and outputs may not overlap.  n = 0 is allowed. */
 #ifndef EOSKIT_PLANETARY_BATCH_H
 #define EOSKIT_PLANETARY_BATCH_H
 
@@ -29,7 +30,7 @@
 #include "equation_of_state.h"
 
 /* Particles grouped at a time by the per-particle form (stack buffers of
- * 4 * EOS_BATCH_CHUNK * 4 bytes). */
+ * about 15 * EOS_BATCH_CHUNK bytes). */
 #define EOS_BATCH_CHUNK 512
 
 #if defined(__GNUC__) && !defined(__clang__)
@@ -40,98 +41,129 @@
 #define EOS_BATCH_IVDEP
 #endif
 
-/* One family loop: out[i] = <family>_<kernel>(a[i], b[i], p). */
-#define EOS_BATCH_FAMILY_LOOP(family, kernel, params, n, a, b, out) \
-  do {                                                              \
-    const struct family##_params *p_ = (params);                    \
-    size_t i_;                                                      \
-    EOS_BATCH_IVDEP                                                 \
-    for (i_ = 0; i_ < (n); ++i_) (out)[i_] = family##_##kernel((a)[i_], (b)[i_], p_); \
-  } while (0)
+/* The functions with a batch form, X(function, arg) each. */
+#define EOS_BATCH_FUNCTIONS(X, arg)         \
+  X(pressure_from_internal_energy, arg)     \
+  X(soundspeed_from_internal_energy, arg)   \
+  X(temperature_from_internal_energy, arg)  \
+  X(entropy_from_internal_energy, arg)
 
-/* Stamps out eos_batch_<kernel>_block, eos_batch_<kernel>_material (one
- * loaded material) and eos_batch_<kernel> from the family kernels. */
-#define EOS_BATCH_DEFINE(kernel)                                                          \
-  EOS_INLINE void eos_batch_##kernel##_material(size_t n, const float *a, const float *b, \
-                                                const struct eos_material *m, float *out) { \
-    size_t i_;                                                                            \
-    switch (m->family) {                                                                  \
-      case eos_family_idg:                                                                \
-        EOS_BATCH_FAMILY_LOOP(idg, kernel, &m->p.idg, n, a, b, out);                      \
-        return;                                                                           \
-      case eos_family_Til:                                                                \
-        EOS_BATCH_FAMILY_LOOP(Til, kernel, &m->p.Til, n, a, b, out);                      \
-        return;                                                                           \
-      case eos_family_HM80:                                                               \
-        EOS_BATCH_FAMILY_LOOP(HM80, kernel, &m->p.HM80, n, a, b, out);                    \
-        return;                                                                           \
-      case eos_family_SESAME:                                                             \
-        EOS_BATCH_FAMILY_LOOP(SESAME, kernel, &m->p.SESAME, n, a, b, out);                \
-        return;                                                                           \
-      default:                                                                            \
-        for (i_ = 0; i_ < n; ++i_) out[i_] = (float)NAN;                                  \
-        return;                                                                           \
-    }                                                                                     \
-  }                                                                                       \
-                                                                                          \
-  EOS_INLINE void eos_batch_##kernel##_block(size_t n, const float *a, const float *b,    \
-                                             enum eos_planetary_material_id mat_id,       \
-                                             float *out) {                                \
-    eos_batch_##kernel##_material(n, a, b, eos_planetary_material(mat_id), out);          \
-  }                                                                                       \
-                                                                                          \
-  EOS_INLINE void eos_batch_##kernel(size_t n, const float *a, const float *b,            \
-                                     const int *mat_id, float *out) {                     \
-    size_t c0_;                                                                           \
-    for (c0_ = 0; c0_ < n; c0_ += EOS_BATCH_CHUNK) {                                      \
-      const size_t len_ = (n - c0_ < EOS_BATCH_CHUNK) ? n - c0_ : EOS_BATCH_CHUNK;        \
-      const int *ids_ = mat_id + c0_;                                                     \
-      size_t i_;                                                                          \
-      int same_ = 1;                                                                      \
-      for (i_ = 1; i_ < len_; ++i_) same_ &= (ids_[i_] == ids_[0]);                       \
-      if (same_) {                                                                        \
-        eos_batch_##kernel##_material(len_, a + c0_, b + c0_,                             \
-                                      eos_planetary_material(ids_[0]), out + c0_);        \
-        continue;                                                                         \
-      }                                                                                   \
-      {                                                                                   \
-        /* Counting sort of the chunk by loaded slot, gather, evaluate, scatter. */       \
-        unsigned short start_[eos_planetary_max_loaded + 2];                              \
-        unsigned short order_[EOS_BATCH_CHUNK];                                           \
-        unsigned char slot_[EOS_BATCH_CHUNK];                                             \
-        float ga_[EOS_BATCH_CHUNK], gb_[EOS_BATCH_CHUNK], go_[EOS_BATCH_CHUNK];           \
-        int s_;                                                                           \
-        for (s_ = 0; s_ < eos_planetary_max_loaded + 2; ++s_) start_[s_] = 0;            \
-        for (i_ = 0; i_ < len_; ++i_) {                                                   \
-          const unsigned int id_ = (unsigned int)ids_[i_];                                \
-          slot_[i_] = id_ < (unsigned int)eos_planetary_max_id ? eos.slot[id_] : 0;       \
-          ++start_[slot_[i_] + 1];                                                        \
-        }                                                                                 \
-        for (s_ = 1; s_ < eos_planetary_max_loaded + 2; ++s_) start_[s_] += start_[s_ - 1]; \
-        {                                                                                 \
-          unsigned short fill_[eos_planetary_max_loaded + 1];                             \
-          for (s_ = 0; s_ <= eos_planetary_max_loaded; ++s_) fill_[s_] = start_[s_];      \
-          for (i_ = 0; i_ < len_; ++i_) {                                                 \
-            const unsigned short k_ = fill_[slot_[i_]]++;                                 \
-            order_[k_] = (unsigned short)i_;                                              \
-            ga_[k_] = a[c0_ + i_];                                                        \
-            gb_[k_] = b[c0_ + i_];                                                        \
-          }                                                                               \
-        }                                                                                 \
-        for (s_ = 0; s_ <= eos_planetary_max_loaded; ++s_) {                              \
-          const size_t lo_ = start_[s_], hi_ = start_[s_ + 1];                            \
-          if (hi_ > lo_)                                                                  \
-            eos_batch_##kernel##_material(hi_ - lo_, ga_ + lo_, gb_ + lo_,                \
-                                          &eos.material[s_], go_ + lo_);                  \
-        }                                                                                 \
-        for (i_ = 0; i_ < len_; ++i_) out[c0_ + order_[i_]] = go_[i_];                    \
-      }                                                                                   \
-    }                                                                                     \
+enum eos_batch_function {
+#define EOS_BATCH_ENUM_(function, unused) eos_batch_fn_##function,
+  EOS_BATCH_FUNCTIONS(EOS_BATCH_ENUM_, ~)
+#undef EOS_BATCH_ENUM_
+  eos_batch_function_count
+};
+
+/* eos_batch_family_<token>(f, n, a, b, p, out): out[i] = <token>_<f>(a[i],
+ * b[i], p), one plain loop per function. */
+#define EOS_BATCH_LOOP_(function, token)                                 \
+  case eos_batch_fn_##function:                                          \
+    EOS_BATCH_IVDEP                                                      \
+    for (i = 0; i < n; ++i) out[i] = token##_##function(a[i], b[i], p);  \
+    return;
+#define EOS_BATCH_FAMILY_(token, unused)                                               \
+  EOS_INLINE void eos_batch_family_##token(enum eos_batch_function f, size_t n,        \
+                                           const float *a, const float *b,             \
+                                           const struct token##_params *p, float *out) { \
+    size_t i;                                                                          \
+    switch (f) {                                                                       \
+      EOS_BATCH_FUNCTIONS(EOS_BATCH_LOOP_, token)                                      \
+      default:                                                                         \
+        return;                                                                        \
+    }                                                                                  \
   }
+EOS_PLANETARY_FAMILIES(EOS_BATCH_FAMILY_, ~)
+#undef EOS_BATCH_FAMILY_
+#undef EOS_BATCH_LOOP_
 
-EOS_BATCH_DEFINE(pressure_from_internal_energy)
-EOS_BATCH_DEFINE(soundspeed_from_internal_energy)
-EOS_BATCH_DEFINE(temperature_from_internal_energy)
-EOS_BATCH_DEFINE(entropy_from_internal_energy)
+/* out[i] = f(a[i], b[i]) for one loaded material m (NaN if m is the
+ * unloaded sentinel). */
+EOS_INLINE void eos_batch_material(enum eos_batch_function f, size_t n, const float *a,
+                                   const float *b, const struct eos_material *m, float *out) {
+  size_t i;
+  switch (m->family) {
+#define EOS_BATCH_CASE_(token, unused)                                    \
+  case eos_family_##token:                                                \
+    eos_batch_family_##token(f, n, a, b, &m->p.token, out);               \
+    return;
+    EOS_PLANETARY_FAMILIES(EOS_BATCH_CASE_, ~)
+#undef EOS_BATCH_CASE_
+    default:
+      for (i = 0; i < n; ++i) out[i] = (float)NAN;
+      return;
+  }
+}
+
+/* The loaded slot of a MaterialID (0, the unloaded sentinel, for any
+ * other). */
+EOS_INLINE unsigned int eos_batch_slot(int mat_id) {
+  const unsigned int id = (unsigned int)mat_id;
+  return id < (unsigned int)eos_planetary_max_id ? eos.slot[id] : 0u;
+}
+
+/* One chunk of at most EOS_BATCH_CHUNK particles with mixed materials:
+ * counting sort by slot, gather, one family loop per material, scatter. */
+EOS_INLINE void eos_batch_mixed_chunk(enum eos_batch_function f, size_t len, const float *a,
+                                      const float *b, const int *mat_id, float *out) {
+  unsigned short start[eos_planetary_max_loaded + 2];
+  unsigned short fill[eos_planetary_max_loaded + 1];
+  unsigned short order[EOS_BATCH_CHUNK];
+  unsigned char slot[EOS_BATCH_CHUNK];
+  float ga[EOS_BATCH_CHUNK], gb[EOS_BATCH_CHUNK], go[EOS_BATCH_CHUNK];
+  size_t i;
+  int s;
+  for (s = 0; s < eos_planetary_max_loaded + 2; ++s) start[s] = 0;
+  for (i = 0; i < len; ++i) {
+    slot[i] = (unsigned char)eos_batch_slot(mat_id[i]);
+    ++start[slot[i] + 1];
+  }
+  for (s = 1; s < eos_planetary_max_loaded + 2; ++s) start[s] += start[s - 1];
+  for (s = 0; s <= eos_planetary_max_loaded; ++s) fill[s] = start[s];
+  for (i = 0; i < len; ++i) {
+    const unsigned short k = fill[slot[i]]++;
+    order[k] = (unsigned short)i;
+    ga[k] = a[i];
+    gb[k] = b[i];
+  }
+  for (s = 0; s <= eos_planetary_max_loaded; ++s)
+    if (start[s + 1] > start[s])
+      eos_batch_material(f, (size_t)(start[s + 1] - start[s]), ga + start[s], gb + start[s],
+                         &eos.material[s], go + start[s]);
+  for (i = 0; i < len; ++i) out[order[i]] = go[i];
+}
+
+/* out[i] = f(a[i], b[i], mat_id[i]) for i < n. */
+EOS_INLINE void eos_batch_mixed(enum eos_batch_function f, size_t n, const float *a,
+                                const float *b, const int *mat_id, float *out) {
+  size_t c0, i;
+  for (c0 = 0; c0 < n; c0 += EOS_BATCH_CHUNK) {
+    const size_t len = (n - c0 < EOS_BATCH_CHUNK) ? n - c0 : EOS_BATCH_CHUNK;
+    int same = 1;
+    for (i = 1; i < len; ++i) same &= (mat_id[c0 + i] == mat_id[c0]);
+    if (same)
+      eos_batch_material(f, len, a + c0, b + c0, eos_planetary_material(mat_id[c0]), out + c0);
+    else
+      eos_batch_mixed_chunk(f, len, a + c0, b + c0, mat_id + c0, out + c0);
+  }
+}
+
+/* The public forms, one line per function. */
+#define EOS_BATCH_API_(function, unused)                                                    \
+  EOS_INLINE void eos_batch_##function##_material(size_t n, const float *a, const float *b, \
+                                                  const struct eos_material *m, float *out) { \
+    eos_batch_material(eos_batch_fn_##function, n, a, b, m, out);                              \
+  }                                                                                         \
+  EOS_INLINE void eos_batch_##function##_block(size_t n, const float *a, const float *b,    \
+                                               enum eos_planetary_material_id mat_id,       \
+                                               float *out) {                                \
+    eos_batch_material(eos_batch_fn_##function, n, a, b, eos_planetary_material(mat_id), out); \
+  }                                                                                         \
+  EOS_INLINE void eos_batch_##function(size_t n, const float *a, const float *b,            \
+                                       const int *mat_id, float *out) {                     \
+    eos_batch_mixed(eos_batch_fn_##function, n, a, b, mat_id, out);                            \
+  }
+EOS_BATCH_FUNCTIONS(EOS_BATCH_API_, ~)
+#undef EOS_BATCH_API_
 
 #endif /* EOSKIT_PLANETARY_BATCH_H */

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "eos/module.hpp"
 #include "equation_of_state.h"
 #include "registry.hpp"
 
@@ -43,12 +44,16 @@ struct BuildContext {
  * get_eos_tables.sh line that fetches it. */
 std::string locate_table(const BuildContext &ctx);
 
-#if defined(EOSKIT_PLANETARY_HAVE_TILLOTSON)
-std::unique_ptr<MaterialStorage> build_tillotson(const BuildContext &ctx, Til_params &out);
-#endif
-#if defined(EOSKIT_PLANETARY_HAVE_TABLES)
-std::unique_ptr<MaterialStorage> build_hm80(const BuildContext &ctx, HM80_params &out);
-std::unique_ptr<MaterialStorage> build_sesame(const BuildContext &ctx, SESAME_params &out);
+/* Per family (families.def), in its builder file:
+ *   build_<token>:    validates the parameters or table named by ctx, prepares
+ *                     everything the kernels read and fills `out`;
+ *   describe_<token>: the output policy, domain (with the reference state)
+ *                     and seams of a built material, internal units. */
+#define EOSKIT_FAMILY_BUILDER_(token, unused)                                              \
+  std::unique_ptr<MaterialStorage> build_##token(const BuildContext &ctx, token##_params &out); \
+  MaterialDescription describe_##token(const token##_params &p, const UnitSystem &units);
+EOS_PLANETARY_FAMILIES(EOSKIT_FAMILY_BUILDER_, ~)
+#undef EOSKIT_FAMILY_BUILDER_
 
 /* The optional resampled grid of a prepared SESAME-style table
  * (EoS:table_resample_cells_per_octave, sesame_rs_cell): cpo cells per
@@ -61,7 +66,6 @@ struct SesameResampled {
 };
 constexpr size_t kResampleMaxNodes = size_t(1) << 22;
 bool resample_sesame(SESAME_params &p, int cpo, SesameResampled &out);
-#endif
 
 }  // namespace eoskit::planetary
 

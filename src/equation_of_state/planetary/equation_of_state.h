@@ -12,12 +12,7 @@
 #include <math.h>
 
 #include "../../eos.h"
-#include "ideal_gas.h"
-#include "tillotson.h"
-#define EOSKIT_PLANETARY_HAVE_TILLOTSON 1
-#include "hm80.h"
-#include "sesame.h"
-#define EOSKIT_PLANETARY_HAVE_TABLES 1
+#include "families.def"
 
 /* MaterialIDs, SWIFT's numbering, from the registry. */
 enum eos_planetary_material_id {
@@ -30,13 +25,14 @@ enum eos_planetary_material_id {
 /* Every MaterialID is below this (type * 100 + index, type <= 9). */
 #define eos_planetary_max_id 1000
 
-/* Material families: each has its own kernels and parameter struct. */
+/* Material families (families.def): each has its own kernels and parameter
+ * struct. */
 enum eos_planetary_family {
   eos_family_none = 0, /* slot 0: the material is not loaded */
-  eos_family_idg,
-  eos_family_Til,
-  eos_family_HM80,
-  eos_family_SESAME /* also ANEOS, AQUA, CMS19, CD21 and custom tables */
+#define EOS_FAMILY_ENUM_(token, unused) eos_family_##token,
+  EOS_PLANETARY_FAMILIES(EOS_FAMILY_ENUM_, ~)
+#undef EOS_FAMILY_ENUM_
+  eos_family_count
 };
 
 /* One loaded material: its family and the data its kernels read. */
@@ -44,10 +40,9 @@ struct eos_material {
   int family;
   int mat_id;
   union {
-    struct idg_params idg;
-    struct Til_params Til;
-    struct HM80_params HM80;
-    struct SESAME_params SESAME;
+#define EOS_FAMILY_MEMBER_(token, unused) struct token##_params token;
+    EOS_PLANETARY_FAMILIES(EOS_FAMILY_MEMBER_, ~)
+#undef EOS_FAMILY_MEMBER_
   } p;
 };
 
@@ -78,40 +73,35 @@ EOS_INLINE const struct eos_material *eos_planetary_material(int mat_id) {
   return &eos.material[id < (unsigned int)eos_planetary_max_id ? eos.slot[id] : 0];
 }
 
-/* The single dispatch: family kernel <family>_<kernel>(args..., params). */
-#define EOS_PLANETARY_DISPATCH(kernel, mat_id, a, b)            \
-  do {                                                         \
-    const struct eos_material *m_ = eos_planetary_material(mat_id); \
-    switch (m_->family) {                                      \
-      case eos_family_idg:                                     \
-        return idg_##kernel(a, b, &m_->p.idg);                 \
-      case eos_family_Til:                                     \
-        return Til_##kernel(a, b, &m_->p.Til);                 \
-      case eos_family_HM80:                                    \
-        return HM80_##kernel(a, b, &m_->p.HM80);               \
-      case eos_family_SESAME:                                  \
-        return SESAME_##kernel(a, b, &m_->p.SESAME);           \
-      default:                                                 \
-        return (float)NAN;                                     \
-    }                                                          \
+/* The single dispatch: the loaded material's family kernel
+ * <family>_<kernel>(a, b, params), one case per entry of families.def. */
+#define EOS_PLANETARY_CASE_(token, kernel) \
+  case eos_family_##token:                  \
+    return token##_##kernel(a_, b_, &m_->p.token);
+#define EOS_PLANETARY_DISPATCH(kernel, mat_id, a, b)                  \
+  do {                                                               \
+    const float a_ = (a), b_ = (b);                                  \
+    const struct eos_material *m_ = eos_planetary_material(mat_id);  \
+    switch (m_->family) {                                            \
+      EOS_PLANETARY_FAMILIES(EOS_PLANETARY_CASE_, kernel)            \
+      default:                                                       \
+        return (float)NAN;                                           \
+    }                                                                \
   } while (0)
 
 /* The same for the four-argument kernels. */
-#define EOS_PLANETARY_DISPATCH4(kernel, mat_id, a, b, c, d)       \
-  do {                                                         \
-    const struct eos_material *m_ = eos_planetary_material(mat_id); \
-    switch (m_->family) {                                      \
-      case eos_family_idg:                                     \
-        return idg_##kernel(a, b, c, d, &m_->p.idg);           \
-      case eos_family_Til:                                     \
-        return Til_##kernel(a, b, c, d, &m_->p.Til);           \
-      case eos_family_HM80:                                    \
-        return HM80_##kernel(a, b, c, d, &m_->p.HM80);         \
-      case eos_family_SESAME:                                  \
-        return SESAME_##kernel(a, b, c, d, &m_->p.SESAME);     \
-      default:                                                 \
-        return (float)NAN;                                     \
-    }                                                          \
+#define EOS_PLANETARY_CASE4_(token, kernel) \
+  case eos_family_##token:                   \
+    return token##_##kernel(a_, b_, c_, d_, &m_->p.token);
+#define EOS_PLANETARY_DISPATCH4(kernel, mat_id, a, b, c, d)           \
+  do {                                                               \
+    const float a_ = (a), b_ = (b), c_ = (c), d_ = (d);              \
+    const struct eos_material *m_ = eos_planetary_material(mat_id);  \
+    switch (m_->family) {                                            \
+      EOS_PLANETARY_FAMILIES(EOS_PLANETARY_CASE4_, kernel)           \
+      default:                                                       \
+        return (float)NAN;                                           \
+    }                                                                \
   } while (0)
 
 /* u(rho, s). */

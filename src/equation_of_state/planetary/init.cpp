@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "eos/error.hpp"
-#include "eos/ideal_gas_thermal.hpp"
 #include "eos/module.hpp"
 #include "eos/parameters.hpp"
 #include "eos/units.hpp"
@@ -57,33 +56,18 @@ std::set<int> requested_materials(const Parameters &params, const eos_init_optio
 
 eos_material build_material(const planetary::BuildContext &ctx,
                             std::unique_ptr<planetary::MaterialStorage> &storage) {
-  const planetary::RegistryEntry &entry = ctx.entry;
   eos_material m{};
-  m.mat_id = entry.id;
-  const std::string family = entry.family;
-  if (family == "idg") {
-    m.family = eos_family_idg;
-    m.p.idg.thermal = make_ideal_gas_thermal(ctx.params, ctx.units);
-    return m;
+  m.mat_id = ctx.entry.id;
+  m.family = ctx.entry.family_id;
+  switch (m.family) {
+#define EOSKIT_BUILD_CASE_(token, unused)                 \
+  case eos_family_##token:                                \
+    storage = planetary::build_##token(ctx, m.p.token);   \
+    break;
+    EOS_PLANETARY_FAMILIES(EOSKIT_BUILD_CASE_, ~)
+#undef EOSKIT_BUILD_CASE_
   }
-  if (family == "Til") {
-    m.family = eos_family_Til;
-    storage = planetary::build_tillotson(ctx, m.p.Til);
-    return m;
-  }
-  if (family == "HM80") {
-    m.family = eos_family_HM80;
-    storage = planetary::build_hm80(ctx, m.p.HM80);
-    return m;
-  }
-  if (family == "SESAME") {
-    m.family = eos_family_SESAME;
-    storage = planetary::build_sesame(ctx, m.p.SESAME);
-    return m;
-  }
-  throw Error(EOS_EMATERIAL, std::string("material ") + std::to_string(entry.id) + " (" +
-                                 entry.name + ") has family '" + entry.family +
-                                 "', which this build does not know");
+  return m;
 }
 
 }  // namespace
@@ -136,19 +120,26 @@ void init(const Parameters &params, const UnitSystem &units, const eos_init_opti
   init_units = units;
 }
 
+/* The description of a loaded material: its family's describe_<token>. */
+MaterialDescription describe_material(const eos_material &m) {
+  switch (m.family) {
+#define EOSKIT_DESCRIBE_CASE_(token, unused) \
+  case eos_family_##token:                   \
+    return planetary::describe_##token(m.p.token, init_units);
+    EOS_PLANETARY_FAMILIES(EOSKIT_DESCRIBE_CASE_, ~)
+#undef EOSKIT_DESCRIBE_CASE_
+  }
+  throw Error(EOS_EMATERIAL, "material " + std::to_string(m.mat_id) + " is not loaded");
+}
+
 void print(std::ostream &out) {
   out << "Planetary materials loaded: " << eos.num_loaded << "\n";
   for (int s = 1; s <= eos.num_loaded; ++s) {
     const eos_material &m = eos.material[s];
     const auto *e = planetary::find_material(m.mat_id);
     out << "  " << m.mat_id << " " << e->name << " [" << e->family << "]\n";
-    if (m.family == eos_family_idg) {
-      std::ostringstream sub;
-      print_ideal_gas_thermal(sub, m.p.idg.thermal, init_units);
-      std::string line;
-      std::istringstream lines(sub.str());
-      while (std::getline(lines, line)) out << "    " << line << "\n";
-    }
+    std::istringstream lines(describe_material(m).details);
+    for (std::string line; std::getline(lines, line);) out << "    " << line << "\n";
   }
 }
 
@@ -157,38 +148,22 @@ void clean() {
   storages.clear();
 }
 
-/* A typical state of a loaded material (SI), where every function is
- * well defined and its inverses unique: the probe state of eoskit info. */
-void reference_state(const eos_material &m, double &rho_si, double &u_si) {
-  rho_si = 1.;
-  u_si = 1e5;
-  const double f_rho = init_units.to_si(eos_quantity_density);
-  const double f_u = init_units.to_si(eos_quantity_specific_energy);
-  if (m.family == eos_family_Til) {
-    rho_si = 1.2 * m.p.Til.rho_0 * f_rho;
-    u_si = 0.5 * m.p.Til.u_iv * f_u;
-  } else if (m.family == eos_family_HM80) {
-    /* Inside a cell 60 % of the way along each axis of the table. */
-    const HM80_params &t = m.p.HM80;
-    rho_si = std::exp(t.log_rho_min + (int(0.6 * t.num_rho) + 0.5) * t.log_rho_step) * f_rho;
-    u_si = std::exp(t.log_u_min + (int(0.6 * t.num_u) + 0.5) * t.log_u_step) * f_u;
-  } else if (m.family == eos_family_SESAME) {
-    const SESAME_params &t = m.p.SESAME;
-    const int i = int(0.6 * t.num_rho), j = int(0.6 * t.num_T);
-    rho_si = std::exp(0.5 * (t.log_rho[i] + t.log_rho[i + 1])) * f_rho;
-    u_si = std::exp(0.25 * (t.log_u[i * t.num_T + j] + t.log_u[i * t.num_T + j + 1] +
-                            t.log_u[(i + 1) * t.num_T + j] +
-                            t.log_u[(i + 1) * t.num_T + j + 1])) *
-           f_u;
-  }
+MaterialDescription describe(int mat_id) {
+  return describe_material(*eos_planetary_material(mat_id));
 }
 
 std::vector<MaterialInfo> materials() {
+  const double f_rho = init_units.to_si(eos_quantity_density);
+  const double f_u = init_units.to_si(eos_quantity_specific_energy);
   std::vector<MaterialInfo> out;
   for (const auto &e : planetary::registry) {
     const int slot = eos.slot[e.id];
     MaterialInfo info{e.id, e.name, e.family, e.source, 1., 1e5, slot != 0};
-    if (slot) reference_state(eos.material[slot], info.rho_ref_si, info.u_ref_si);
+    if (slot) {
+      const MaterialDomain d = describe_material(eos.material[slot]).domain;
+      info.rho_ref_si = d.rho_ref * f_rho;
+      info.u_ref_si = d.u_ref * f_u;
+    }
     out.push_back(info);
   }
   return out;

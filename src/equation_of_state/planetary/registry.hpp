@@ -4,12 +4,15 @@
 
 #include <cstddef>
 
+#include "equation_of_state.h"
+
 namespace eoskit::planetary {
 
 struct RegistryEntry {
   int id;
   const char *symbol;      /* eos_planetary_id_<symbol>, EoS:planetary_use_<symbol> */
-  const char *family;      /* idg, Til, HM80, SESAME */
+  const char *family;      /* the family's token in families.def: idg, Til, ... */
+  int family_id;           /* eos_family_<family> */
   const char *name;
   const char *key;         /* stem of the parameter keys */
   const char *table_file;  /* standard file name ("" for analytic materials) */
@@ -19,7 +22,7 @@ struct RegistryEntry {
 
 inline constexpr RegistryEntry registry[] = {
 #define EOS_MATERIAL(id, symbol, family, name, key, file, version, source) \
-  {id, #symbol, #family, name, key, file, version, source},
+  {id, #symbol, #family, eos_family_##family, name, key, file, version, source},
 #include "materials.def"
 #undef EOS_MATERIAL
 };

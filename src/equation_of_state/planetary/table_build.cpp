@@ -857,7 +857,7 @@ bool resample_sesame(SESAME_params &m, int cpo, SesameResampled &out) {
   return true;
 }
 
-std::unique_ptr<MaterialStorage> build_sesame(const BuildContext &ctx, SESAME_params &out) {
+std::unique_ptr<MaterialStorage> build_SESAME(const BuildContext &ctx, SESAME_params &out) {
   auto st = cached_build<SesameStorage>(ctx, "SESAME", out, sesame_from_text);
   const char *expected = "0 (off) or a power of 2 from 1 to 256";
   const long cpo = ctx.params.get_int("EoS:table_resample_cells_per_octave", 0, expected);
@@ -883,8 +883,119 @@ std::unique_ptr<MaterialStorage> build_sesame(const BuildContext &ctx, SESAME_pa
   return st;
 }
 
-std::unique_ptr<MaterialStorage> build_hm80(const BuildContext &ctx, HM80_params &out) {
+std::unique_ptr<MaterialStorage> build_HM80(const BuildContext &ctx, HM80_params &out) {
   return cached_build<Hm80Storage>(ctx, "HM80", out, hm80_from_text);
+}
+
+/* Reference state inside the cell 60 % of the way along each axis; domain
+ * and clamps the table's; seams at the table edges and interior nodes.
+ * Every input, NaN and +-inf included, gives a finite output
+ * (doc/table_families.md "Never NaN"). */
+MaterialDescription describe_HM80(const HM80_params &t, const UnitSystem &) {
+  MaterialDescription desc;
+  desc.policy.finite_for_every_input = true;
+  MaterialDomain &d = desc.domain;
+  d.rho_ref = std::exp(t.log_rho_min + (int(0.6 * t.num_rho) + 0.5) * t.log_rho_step);
+  d.u_ref = std::exp(t.log_u_min + (int(0.6 * t.num_u) + 0.5) * t.log_u_step);
+  d.rho_lo = std::exp(double(t.log_rho_min));
+  d.rho_hi = std::exp(double(t.log_rho_min) + double(t.log_rho_step) * (t.num_rho - 1));
+  d.u_lo = std::exp(double(t.log_u_min));
+  d.u_hi = std::exp(double(t.log_u_min) + double(t.log_u_step) * (t.num_u - 1));
+  d.has_rho_table = d.has_u_table = true;
+  d.trho_lo = d.rho_lo;
+  d.trho_hi = d.rho_hi;
+  d.tu_lo = d.u_lo;
+  d.tu_hi = d.u_hi;
+  d.has_rho_clamp = d.has_u_clamp = true;
+  d.rho_Pu_factor10 = true;
+  d.crho_lo = std::exp(double(t.log_rho_lo));
+  d.crho_hi = std::exp(double(t.log_rho_hi));
+  d.cu_lo = std::exp(double(t.log_u_lo));
+  d.cu_hi = std::exp(double(t.log_u_hi));
+  d.s_scale = std::max(std::fabs(double(t.isen_s[0])), std::fabs(double(t.isen_s[t.num_s - 1])));
+
+  auto lr = [&](int i) { return std::exp(double(t.log_rho_min) + i * double(t.log_rho_step)); };
+  auto lu = [&](int j) { return std::exp(double(t.log_u_min) + j * double(t.log_u_step)); };
+  std::vector<std::pair<double, float>> re, ue, rn, un;
+  for (double fr : {0.1, 0.5, 0.9}) {
+    const int j = int(fr * (t.num_u - 1));
+    const float u_mid = float(std::sqrt(lu(j) * lu(j + 1)));
+    re.push_back({lr(0), u_mid});
+    re.push_back({lr(t.num_rho - 1), u_mid});
+    const int i = int(fr * (t.num_rho - 1));
+    const float r_mid = float(std::sqrt(lr(i) * lr(i + 1)));
+    ue.push_back({lu(0), r_mid});
+    ue.push_back({lu(t.num_u - 1), r_mid});
+    for (int ii = 1; ii < t.num_rho - 1; ++ii) rn.push_back({lr(ii), u_mid});
+    for (int jj = 1; jj < t.num_u - 1; ++jj) un.push_back({lu(jj), r_mid});
+  }
+  desc.seams = {{"rho table edges", 0, false, re},
+                {"u table edges", 1, false, ue},
+                {"rho nodes (interior)", 0, false, rn},
+                {"u nodes (interior)", 1, false, un}};
+  return desc;
+}
+
+/* Reference state at the centre (in log) of the cell 60 % of the way along
+ * each axis; domain and clamps the table's; seams at the table edges, the
+ * interior density nodes and the temperature edges (of P(rho, T)).  Every
+ * input, NaN and +-inf included, gives a finite output
+ * (doc/table_families.md "Never NaN"). */
+MaterialDescription describe_SESAME(const SESAME_params &t, const UnitSystem &) {
+  MaterialDescription desc;
+  desc.policy.finite_for_every_input = true;
+  MaterialDomain &d = desc.domain;
+  const int nr = t.num_rho, nT = t.num_T;
+  {
+    const int i = int(0.6 * nr), j = int(0.6 * nT);
+    d.rho_ref = std::exp(0.5 * (t.log_rho[i] + t.log_rho[i + 1]));
+    d.u_ref = std::exp(0.25 * (t.log_u[i * nT + j] + t.log_u[i * nT + j + 1] +
+                               t.log_u[(i + 1) * nT + j] + t.log_u[(i + 1) * nT + j + 1]));
+  }
+  d.rho_lo = std::exp(double(t.log_rho[0]));
+  d.rho_hi = std::exp(double(t.log_rho[nr - 1]));
+  double lu_lo = HUGE_VAL, lu_hi = -HUGE_VAL;
+  for (int i = 0; i < nr; ++i) {
+    lu_lo = std::min(lu_lo, double(t.log_u[i * nT]));
+    lu_hi = std::max(lu_hi, double(t.log_u[i * nT + nT - 1]));
+  }
+  d.u_lo = std::exp(lu_lo);
+  d.u_hi = std::exp(lu_hi);
+  d.has_rho_table = d.has_u_table = true;
+  d.trho_lo = d.rho_lo;
+  d.trho_hi = d.rho_hi;
+  d.tu_lo = d.u_lo;
+  d.tu_hi = d.u_hi;
+  d.has_rho_clamp = d.has_u_clamp = true;
+  d.rho_Pu_factor10 = true;
+  d.crho_lo = std::exp(double(t.log_rho_lo));
+  d.crho_hi = std::exp(double(t.log_rho_hi));
+  d.cu_lo = std::exp(double(t.log_u_lo));
+  d.cu_hi = std::exp(double(t.log_u_hi));
+  double smax = 0;
+  for (int i = 0; i < nr * nT; ++i)
+    if (std::isfinite(t.s[i])) smax = std::max(smax, std::fabs(double(t.s[i])));
+  d.s_scale = smax > 0 ? smax : 1;
+
+  auto row_u = [&](int i, int j) { return float(std::exp(double(t.log_u[i * nT + j]))); };
+  std::vector<std::pair<double, float>> re, ue, rn, Te;
+  for (double fr : {0.25, 0.5, 0.75}) {
+    const int j = int(fr * (nT - 1));
+    re.push_back({std::exp(double(t.log_rho[0])), row_u(0, j)});
+    re.push_back({std::exp(double(t.log_rho[nr - 1])), row_u(nr - 1, j)});
+    for (int i = 1; i < nr - 1; ++i) rn.push_back({std::exp(double(t.log_rho[i])), row_u(i, j)});
+    const int i = int(fr * (nr - 1));
+    const float r_i = float(std::exp(double(t.log_rho[i])));
+    ue.push_back({row_u(i, 0), r_i});
+    ue.push_back({row_u(i, nT - 1), r_i});
+    Te.push_back({std::exp(double(t.log_T[0])), r_i});
+    Te.push_back({std::exp(double(t.log_T[nT - 1])), r_i});
+  }
+  desc.seams = {{"rho table edges", 0, false, re},
+                {"u range ends of a row", 1, false, ue},
+                {"rho nodes (interior)", 0, false, rn},
+                {"T table edges", 1, true, Te}};
+  return desc;
 }
 
 }  // namespace eoskit::planetary

@@ -787,7 +787,7 @@ std::string resolve(const std::string &file, const std::string &dir) {
 
 }  // namespace
 
-std::unique_ptr<MaterialStorage> build_tillotson(const BuildContext &ctx, Til_params &out) {
+std::unique_ptr<MaterialStorage> build_Til(const BuildContext &ctx, Til_params &out) {
   const RegistryEntry &e = ctx.entry;
   TilSI p{};
   Origin origin;
@@ -902,6 +902,58 @@ std::unique_ptr<MaterialStorage> build_tillotson(const BuildContext &ctx, Til_pa
                    stored ? cache_file.c_str() : why.c_str());
   }
   return st;
+}
+
+/* Reference state 1.2 rho_0, u_iv / 2 (compressed, cold: every inverse
+ * unique); domain rho_min..rho_max, 1e-4 u_iv..1e2 u_cv; seams at every
+ * branch boundary of P(rho, u) and at the table edges.  Finite inputs give
+ * finite outputs (doc/tillotson.md "Finite output"). */
+MaterialDescription describe_Til(const Til_params &t, const UnitSystem &) {
+  MaterialDescription desc;
+  MaterialDomain &d = desc.domain;
+  d.rho_ref = 1.2 * t.rho_0;
+  d.u_ref = 0.5 * t.u_iv;
+  d.rho_lo = t.rho_min;
+  d.rho_hi = t.rho_max;
+  d.u_lo = 1e-4 * t.u_iv;
+  d.u_hi = 1e2 * t.u_cv;
+  d.has_rho_table = true;
+  d.trho_lo = t.rho_min;
+  d.trho_hi = t.rho_max;
+  d.has_rho_clamp = true;
+  d.crho_lo = t.rho_min;
+  d.crho_hi = t.rho_max;
+  d.s_scale = t.C_V;
+
+  const double r0 = t.rho_0;
+  auto at_etas = [&](double u) {
+    std::vector<std::pair<double, float>> v;
+    for (double eta : {0.3, 0.5, 0.8, 0.95, 0.99}) v.push_back({u, float(eta * r0)});
+    return v;
+  };
+  auto at_us = [&](double rho) {
+    std::vector<std::pair<double, float>> v;
+    for (double u : {0., 0.1 * t.u_iv, 0.5 * t.u_iv, 2. * t.u_cv}) v.push_back({rho, float(u)});
+    return v;
+  };
+  std::vector<Seam> &seams = desc.seams;
+  seams.push_back({"u = u_iv (cold -> hybrid)", 1, false, at_etas(t.u_iv)});
+  seams.push_back({"u = u_cv (hybrid -> hot)", 1, false, at_etas(t.u_cv)});
+  std::vector<std::pair<double, float>> eta1;
+  for (double u : {0.1 * t.u_iv, 0.5 * t.u_iv, 0.5 * (t.u_iv + t.u_cv), 2. * t.u_cv, 10. * t.u_cv})
+    eta1.push_back({r0, float(u)});
+  seams.push_back({"rho = rho_0 (expanded -> compressed)", 0, false, eta1});
+  if (t.eta_zero < t.eta_min) {
+    seams.push_back({"eta = eta_min (taper)", 0, false, at_us(t.eta_min * r0)});
+    if (t.eta_zero > 0) seams.push_back({"eta = eta_zero (taper)", 0, false, at_us(t.eta_zero * r0)});
+  }
+  seams.push_back({"rho = rho_min (table edge)", 0, false, at_us(t.rho_min)});
+  seams.push_back({"rho = rho_max (table edge)", 0, false, at_us(t.rho_max)});
+  if (t.rho_cold_min != t.rho_min)
+    seams.push_back({"rho = rho_cold_min (cold curve edge)", 0, false, at_us(t.rho_cold_min)});
+  if (t.rho_cold_max != t.rho_max)
+    seams.push_back({"rho = rho_cold_max (cold curve edge)", 0, false, at_us(t.rho_cold_max)});
+  return desc;
 }
 
 }  // namespace eoskit::planetary

@@ -5,7 +5,7 @@ marker per method, one colour per function (P, c_s, T), one point per
 material.  Reference methods (no error of their own) are drawn at the
 bottom edge.
 
-    /usr/bin/python3 bench/plot_error.py benchmarks-error.tsv OUTDIR [--stat err_p95]
+    /usr/bin/python3 bench/error/plot_error.py benchmarks-error.tsv OUTDIR [--stat err_p95]
 """
 import csv
 import math

@@ -1,5 +1,6 @@
-/* eoskit accuracy benchmark: reference formulas and transcriptions of SWIFT's
- * planetary methods, written independently of eoskit's kernels.
+/* eoskit reference formulas and transcriptions of SWIFT's planetary methods,
+ * written independently of eoskit's kernels; shared by the tests and the
+ * benchmarks (never part of the library).
  *
  *  - ref_P<T>():            SWIFT's Tillotson P(rho, u) in precision T (double or
  *                           long double), with the term magnitudes for error
@@ -17,8 +18,8 @@
  *                           P(rho, u), in double on SWIFT's float log tables.
  * SWIFT's Tillotson cold curve is built in SI (before SWIFT converts units), so
  * the benchmark runs eoskit with SI internal units too. */
-#ifndef EOSKIT_BENCH_SWIFT_REFERENCE_HPP
-#define EOSKIT_BENCH_SWIFT_REFERENCE_HPP
+#ifndef EOSKIT_REFERENCE_SWIFT_REFERENCE_HPP
+#define EOSKIT_REFERENCE_SWIFT_REFERENCE_HPP
 
 #include <algorithm>
 #include <cfloat>
@@ -507,4 +508,4 @@ struct SwiftHm80 {
 
 }  // namespace bench
 
-#endif /* EOSKIT_BENCH_SWIFT_REFERENCE_HPP */
+#endif /* EOSKIT_REFERENCE_SWIFT_REFERENCE_HPP */
