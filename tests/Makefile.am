@@ -8,7 +8,8 @@ LDADD = $(top_builddir)/src/libeoskit_cli.la $(top_builddir)/src/libeoskit_sph.l
   $(top_builddir)/src/libeoskit.la $(GTEST_LIBS)
 
 # The unit tests (GoogleTest); without GoogleTest one skipped test says why.
-unit_tests = test_gas_eos test_parameters test_cli test_table_reader test_hdf5_io test_sph
+unit_tests = test_gas_eos test_parameters test_cli test_table_reader test_hdf5_io test_sph \
+  test_gravity
 planetary_unit_tests = test_tillotson test_table_families test_speed_paths test_table_cache
 if EOSKIT_HAVE_GTEST
 check_PROGRAMS = $(unit_tests)
@@ -25,6 +26,7 @@ test_cli_SOURCES = test_cli.cc test_util.hpp
 test_table_reader_SOURCES = test_table_reader.cc test_util.hpp
 test_hdf5_io_SOURCES = test_hdf5_io.cc test_util.hpp
 test_sph_SOURCES = test_sph.cc test_util.hpp
+test_gravity_SOURCES = test_gravity.cc
 test_hdf5_io_CPPFLAGS = $(AM_CPPFLAGS) $(HDF5_CFLAGS)
 test_hdf5_io_LDADD = $(LDADD) $(HDF5_LIBS)
 test_table_cache_SOURCES = test_table_cache.cc test_util.hpp
