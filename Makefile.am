@@ -9,7 +9,7 @@ bench: all
 pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = eoskit.pc
 
-EXTRA_DIST = README.md check.sh run.sh tools/ensure-deps.sh tools/sanitize.sh tools/fuzz.sh \
+EXTRA_DIST = README.md LICENSE COPYING check.sh run.sh tools/ensure-deps.sh tools/sanitize.sh tools/fuzz.sh \
   .ci/run eoskit.pc.in m4/eoskit.m4 reference/swift_reference.hpp \
   fuzz/README.md \
   fuzz/corpus/hm80_table/crlf_2x2.txt \
