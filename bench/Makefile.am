@@ -4,7 +4,7 @@
 AM_CPPFLAGS = -I$(top_builddir)/src -I$(top_srcdir)/src -I$(top_srcdir)/reference
 AM_CXXFLAGS = -Wall -Wextra $(EOSKIT_WERROR)
 
-EXTRA_PROGRAMS = eoskit_bench_accuracy eoskit_speed_bench eoskit_error_bench
+EXTRA_PROGRAMS = eoskit_bench_accuracy eoskit_speed_bench eoskit_error_bench eoskit_gravity_bench
 eoskit_bench_accuracy_SOURCES = accuracy/accuracy.cpp accuracy/eval_counts.cpp \
   accuracy/eval_counts.hpp
 eoskit_bench_accuracy_LDADD = $(top_builddir)/src/libeoskit.la
@@ -13,6 +13,10 @@ eoskit_speed_bench_SOURCES = speed/speed_bench.cpp
 eoskit_speed_bench_LDADD = $(top_builddir)/src/libeoskit.la
 eoskit_error_bench_SOURCES = error/error_bench.cpp
 eoskit_error_bench_LDADD = $(top_builddir)/src/libeoskit.la
+eoskit_gravity_bench_SOURCES = gravity/gravity_bench.cpp
+eoskit_gravity_bench_CXXFLAGS = $(AM_CXXFLAGS) $(OPENMP_CXXFLAGS)
+eoskit_gravity_bench_LDADD = $(top_builddir)/src/libeoskit_sph.la $(top_builddir)/src/libeoskit.la
+eoskit_gravity_bench_LDFLAGS = $(OPENMP_CXXFLAGS)
 
 CLEANFILES = $(EXTRA_PROGRAMS) benchmarks-accuracy.tsv benchmarks-error.tsv \
   benchmarks-error-*.png
@@ -42,3 +46,14 @@ bench-driver:
 	  --eoskit '$(abs_top_builddir)/src/eoskit' \
 	  $${EOSKIT_1D:+--eoskit "$$EOSKIT_1D"} $${EOSKIT_3D:+--eoskit "$$EOSKIT_3D"}
 .PHONY: bench-driver
+
+# Self-gravity cost and accuracy against N (doc/gravity.md): `make -C bench
+# bench-gravity`, on 1 thread and on all threads, never part of check.
+EXTRA_DIST += gravity/plot_gravity.py
+CLEANFILES += benchmarks-gravity-1.tsv benchmarks-gravity-all.tsv benchmarks-gravity.png
+bench-gravity: eoskit_gravity_bench$(EXEEXT)
+	OMP_NUM_THREADS=1 ./eoskit_gravity_bench$(EXEEXT) --tsv benchmarks-gravity-1.tsv
+	./eoskit_gravity_bench$(EXEEXT) --tsv benchmarks-gravity-all.tsv
+	-/usr/bin/python3 $(srcdir)/gravity/plot_gravity.py benchmarks-gravity-1.tsv \
+	  benchmarks-gravity-all.tsv benchmarks-gravity.png
+.PHONY: bench-gravity

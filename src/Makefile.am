@@ -59,13 +59,14 @@ noinst_HEADERS = \
   equation_of_state/planetary/registry.hpp equation_of_state/planetary/builders.hpp \
   io/hdf5_schema.hpp io/hdf5_util.hpp io/particles.hpp io/ic_reader.hpp io/snapshot_writer.hpp \
   sph/kernel.hpp sph/neighbours.hpp sph/hydro.hpp sph/driver.hpp sph/scenes.hpp \
-  gravity/gravity.hpp \
+  gravity/gravity.hpp gravity/plummer.hpp \
   cli/commands.hpp cli/probe.hpp cli/sph_command.hpp cli/stress_command.hpp stress/stress.hpp
 
 # The driver layer and the subcommands, shared by the program and the tests.
 noinst_LTLIBRARIES = libeoskit_sph.la libeoskit_cli.la
 libeoskit_sph_la_SOURCES = io/ic_reader.cpp io/snapshot_writer.cpp \
-  sph/neighbours.cpp sph/hydro.cpp sph/driver.cpp sph/scenes.cpp gravity/octree.cpp
+  sph/neighbours.cpp sph/hydro.cpp sph/driver.cpp sph/scenes.cpp gravity/octree.cpp \
+  gravity/plummer.cpp
 libeoskit_sph_la_LIBADD = libeoskit.la $(HDF5_LIBS)
 libeoskit_cli_la_SOURCES = cli/probe.cpp cli/eval.cpp cli/info.cpp cli/sph_command.cpp \
   cli/stress_command.cpp stress/stress.cpp

@@ -9,25 +9,12 @@
 
 #include "eos/error.hpp"
 #include "gravity/gravity.hpp"
+#include "gravity/plummer.hpp"
 
 namespace {
 
 using eoskit::gravity::Vec3;
 namespace grav = eoskit::gravity;
-
-/* A Plummer sphere of scale radius a and total mass 1 (truncated at 20 a). */
-void plummer(int n, double a, unsigned seed, std::vector<Vec3> &x, std::vector<double> &m) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> U(0., 1.);
-  x.clear();
-  m.assign(n, 1. / n);
-  while ((int)x.size() < n) {
-    const double r = a / std::sqrt(std::pow(U(rng), -2. / 3.) - 1.);
-    if (!(r < 20 * a)) continue;
-    const double ct = 2 * U(rng) - 1, st = std::sqrt(1 - ct * ct), ph = 2 * M_PI * U(rng);
-    x.push_back({r * st * std::cos(ph), r * st * std::sin(ph), r * ct});
-  }
-}
 
 double norm(const Vec3 &v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
@@ -39,9 +26,9 @@ double percentile(std::vector<double> v, double p) {
 }  // namespace
 
 TEST(Gravity, TreeMatchesDirectSummation) {
-  std::vector<Vec3> x;
-  std::vector<double> m;
-  plummer(4000, 1., 7, x, m);
+  const grav::PlummerSphere ps = grav::plummer_sphere(4000, 1., 1., 1., 7);
+  const std::vector<Vec3> &x = ps.x;
+  const std::vector<double> &m = ps.m;
   grav::Settings s;
   s.G = 1;
   s.epsilon = 0.01;
@@ -60,7 +47,8 @@ TEST(Gravity, TreeMatchesDirectSummation) {
               "%ld multipole + %ld pair interactions (direct: %ld)\n",
               p50, p99, percentile(err, 1.), percentile(perr, 0.99), tree.multipole_interactions,
               tree.pair_interactions, direct.pair_interactions);
-  /* Measured: median 2.7e-4, p99 1.4e-3 (the target is p99 < 1e-2). */
+  /* Bounds with a margin over the measured figures (doc/gravity.md); the
+   * target of issue 14 is p99 < 1e-2. */
   EXPECT_LT(p99, 5e-3);
   EXPECT_LT(p50, 1e-3);
   EXPECT_LT(percentile(perr, 0.99), 5e-4);
@@ -176,6 +164,24 @@ TEST(Gravity, BadSettingsAndParticlesAreErrors) {
   EXPECT_EQ(status_of(x, m, bad), EOS_EINVAL);
   EXPECT_EQ(status_of({{0, 0, 0}, {NAN, 0, 0}}, m, s), EOS_EDOM);
   EXPECT_EQ(status_of(x, {1}, s), EOS_EINVAL);
+}
+
+TEST(Gravity, PlummerSphereIsInVirialEquilibrium) {
+  /* 2 T + W = 0 and W = -3 pi G M^2 / (32 a) for the untruncated sphere
+   * (the truncation at 20 a changes W by < 0.1 %). */
+  const double G = 2., M = 3., a = 0.5;
+  const grav::PlummerSphere ps = grav::plummer_sphere(20000, M, a, G, 11);
+  grav::Settings s;
+  s.G = G;
+  s.epsilon = 1e-3 * a;
+  const double W = grav::potential_energy(ps.m, grav::accelerations(ps.x, ps.m, s));
+  double T = 0;
+  for (size_t i = 0; i < ps.m.size(); ++i)
+    T += 0.5 * ps.m[i] * (ps.v[i][0] * ps.v[i][0] + ps.v[i][1] * ps.v[i][1] + ps.v[i][2] * ps.v[i][2]);
+  const double W_exact = -3 * M_PI * G * M * M / (32 * a);
+  std::printf("Plummer: W = %.5f (exact %.5f), 2T/|W| = %.4f\n", W, W_exact, 2 * T / -W);
+  EXPECT_NEAR(W / W_exact, 1., 0.02);
+  EXPECT_NEAR(2 * T / -W, 1., 0.03);
 }
 
 TEST(Gravity, SwiftTimestepCriterion) {

@@ -51,9 +51,10 @@ Result accelerations(const std::vector<Vec3> &x, const std::vector<double> &m,
                      const Settings &settings);
 
 /* The same by direct summation over all pairs, O(N^2): the reference of the
- * tests and benchmarks. */
+ * tests and benchmarks.  With `targets`, only those particles' entries are
+ * computed (O(N) each; the others stay 0). */
 Result accelerations_direct(const std::vector<Vec3> &x, const std::vector<double> &m,
-                            const Settings &settings);
+                            const Settings &settings, const std::vector<int> &targets = {});
 
 /* The softened potential energy (1/2) sum_i m_i phi_i of a Result. */
 double potential_energy(const std::vector<double> &m, const Result &r);

@@ -278,7 +278,7 @@ Result accelerations(const std::vector<Vec3> &x, const std::vector<double> &m,
 }
 
 Result accelerations_direct(const std::vector<Vec3> &x, const std::vector<double> &m,
-                            const Settings &settings) {
+                            const Settings &settings, const std::vector<int> &targets) {
   check_inputs(x, m, settings);
   const long n = (long)x.size();
   Result res;
@@ -286,14 +286,18 @@ Result accelerations_direct(const std::vector<Vec3> &x, const std::vector<double
   res.phi.assign(n, 0.);
   const double H = kernel_support_per_plummer_epsilon * settings.epsilon;
   const double inv_H = 1. / H, inv_H3 = inv_H * inv_H * inv_H;
-#pragma omp parallel for schedule(static) if (n > 500)
-  for (long i = 0; i < n; ++i) {
+  const long n_t = targets.empty() ? n : (long)targets.size();
+#pragma omp parallel for schedule(static) if (n_t * n > 250000)
+  for (long t = 0; t < n_t; ++t) {
+    const long i = targets.empty() ? t : targets[t];
+    Vec3 a{0, 0, 0};
+    double phi = 0;
     for (long k = 0; k < n; ++k)
-      if (k != i) add_pair(x[i], x[k], m[k], H, inv_H, inv_H3, res.a[i], res.phi[i]);
-    for (int d = 0; d < 3; ++d) res.a[i][d] *= settings.G;
-    res.phi[i] *= settings.G;
+      if (k != i) add_pair(x[i], x[k], m[k], H, inv_H, inv_H3, a, phi);
+    for (int d = 0; d < 3; ++d) res.a[i][d] = settings.G * a[d];
+    res.phi[i] = settings.G * phi;
   }
-  res.pair_interactions = n * (n - 1);
+  res.pair_interactions = n_t * (n - 1);
   return res;
 }
 
