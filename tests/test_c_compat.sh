@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # eoskit: the C-compatibility test and the README's examples.
 #  1. The selected header (and all it includes) compiles as strict C99
-#     (-std=c99 -Wall -Wextra -pedantic -Werror) and as strict C++17.
+#     (-std=c99 -Wall -Wextra -pedantic -Werror) and as strict C++17, and
+#     with SWIFT's warning flags (-Wshadow -Wstrict-prototypes ...).
 #  2. The library and headers are installed into a staging folder, and a C
 #     "hydro" program is built against them with the flags of the installed
 #     eoskit.pc alone (no -lm or anything else added), then run; the same
@@ -35,6 +36,16 @@ if $CC $C99_STRICT_FLAGS -I"$top_builddir/src" -I"$top_srcdir/src" -c "$srcdir/c
     -I"$top_srcdir/src" -c "$srcdir/c_hydro.c" -o "$work/c_hydro_cxx17.o" >>"$work/log" 2>&1; then
   pass "equation_of_state.h ($EOSKIT_EOS) compiles as C99 and C++17 with -pedantic -Werror"
 else fail "equation_of_state.h as strict C99 and C++17"; fi
+# A host's own warning flags: SWIFT builds with -Wall -Wextra -Wshadow
+# -Wstrict-prototypes -Werror (C99); C++ hosts add -Wshadow.
+swift_flags="-std=c99 -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Werror"
+# shellcheck disable=SC2086
+if $CC $swift_flags -I"$top_builddir/src" -I"$top_srcdir/src" -c "$srcdir/c_hydro.c" \
+    -o "$work/c_hydro_swift.o" >"$work/log" 2>&1 &&
+  $CXX -std=c++17 -Wall -Wextra -Wshadow -Werror -x c++ -I"$top_builddir/src" \
+    -I"$top_srcdir/src" -c "$srcdir/c_hydro.c" -o "$work/c_hydro_cxx_shadow.o" >>"$work/log" 2>&1; then
+  pass "it also compiles with SWIFT's flags ($swift_flags) and C++ -Wshadow"
+else fail "equation_of_state.h with SWIFT's flags ($swift_flags) and C++ -Wshadow"; fi
 
 # 2. Install into the stage; pkg-config must then be all a C program needs.
 if ! { $MAKE -s -C "$top_builddir/src" install DESTDIR="$stage" &&

@@ -3,8 +3,9 @@
 #define EOSKIT_PLANETARY_REGISTRY_HPP
 
 #include <cstddef>
-#include <cstring>
 #include <string>
+
+#include "equation_of_state.h"
 
 namespace eoskit::planetary {
 
@@ -15,7 +16,8 @@ enum class MaterialKind { preset, custom, table };
 struct RegistryEntry {
   int id;
   const char *symbol;      /* eos_planetary_id_<symbol>, EoS:planetary_use_<symbol> */
-  const char *family;      /* idg, Til, HM80, SESAME */
+  const char *family;      /* the family's token in families.def: idg, Til, ... */
+  int family_id;           /* eos_family_<family> */
   const char *name;
   const char *key;         /* stem of the parameter keys */
   const char *table_file;  /* standard file name ("" for analytic materials) */
@@ -28,7 +30,8 @@ struct RegistryEntry {
 
 inline constexpr RegistryEntry registry[] = {
 #define EOS_MATERIAL(id, symbol, family, kind, name, key, file, version, bytes, sha256, source) \
-  {id, #symbol, #family, name, key, file, version, bytes, sha256, source, MaterialKind::kind},
+  {id, #symbol, #family, eos_family_##family, name, key, file, version, bytes, sha256, source, \
+   MaterialKind::kind},
 #include "materials.def"
 #undef EOS_MATERIAL
 };
@@ -50,7 +53,7 @@ inline const char *kind_name(MaterialKind k) {
  * material's parameter file, or any table ("" for a preset). */
 inline std::string file_key(const RegistryEntry &e) {
   if (e.kind == MaterialKind::preset) return "";
-  const bool parameter_file = e.kind == MaterialKind::custom && std::strcmp(e.family, "Til") == 0;
+  const bool parameter_file = e.kind == MaterialKind::custom && e.family_id == eos_family_Til;
   return std::string("EoS:planetary_") + e.key + (parameter_file ? "_param_file" : "_table_file");
 }
 
