@@ -92,12 +92,13 @@ std::string hard_sesame_text() {
       });
 }
 
+/* The parameter file is a temporary file: never written into the table
+ * folder (the mirror, or a user's examples/EoSTables). */
 int init_with(const std::vector<int> &ids, const std::string &dir, const std::string &yaml) {
-  std::string path = dir + "/params.yml";
-  std::ofstream(path) << yaml;
+  const eoskit::test::TempFile params(yaml);
   eos_init_options o{};
-  o.parameter_file = path.c_str();
-  o.table_directory = dir.c_str();
+  o.parameter_file = params.c_str();
+  o.table_directory = dir.empty() ? nullptr : dir.c_str();
   o.material_ids = ids.data();
   o.num_material_ids = ids.size();
   return eos_init_with_options(&o);
@@ -206,7 +207,7 @@ void check_sesame_material(int id, long *n_checked) {
  * EoS keys in extra (e.g. "  table_resample_cells_per_octave: 8\n"). */
 int init_hard_table(const TempDir &d, const std::string &extra = "") {
   std::ofstream(d.file("hard.txt")) << hard_sesame_text();
-  return init_with({900}, "/",
+  return init_with({900}, "",
                    "EoS:\n  planetary_custom_0_table_file: " + d.file("hard.txt") + "\n" + extra);
 }
 
@@ -309,7 +310,7 @@ void check_batch_equals_scalar(const std::vector<int> &ids, const std::string &t
   }
 }
 
-TEST_F(SpeedPaths, BatchEqualsScalar) { check_batch_equals_scalar({0, 100, 101, 102, 103, 104}, "/"); }
+TEST_F(SpeedPaths, BatchEqualsScalar) { check_batch_equals_scalar({0, 100, 101, 102, 103, 104}, ""); }
 
 TEST_F(SpeedPaths, BatchEqualsScalarWithTables) {
   EOSKIT_NEED_TABLES("HM80_ice.txt", "SESAME_iron_2140.txt", "SS08_water.txt", "CD21_HHe.txt");
