@@ -26,10 +26,13 @@ namespace sc = schema;
 
 class Writer {
  public:
-  Writer(const std::string &path, const std::string &tmp) : path_(path), tmp_(tmp) {}
+  Writer(const std::string &path, const std::string &tmp, bool ic_names)
+      : path_(path), tmp_(tmp), ic_names_(ic_names) {}
 
   [[noreturn]] void fail(const std::string &what) const {
-    throw Error(EOS_EFILE, path_ + ": cannot write the snapshot: " + what + hdf5_reason());
+    throw Error(EOS_EFILE, path_ + ": cannot write the " +
+                               (ic_names_ ? "initial conditions: " : "snapshot: ") + what +
+                               hdf5_reason());
   }
   void check(herr_t status, const std::string &what) const {
     if (status < 0) fail(what);
@@ -80,19 +83,21 @@ class Writer {
           std::string("cannot write attribute ") + name);
   }
 
-  /* A particle dataset and its SWIFT unit attributes. */
+  /* A particle dataset and its SWIFT unit attributes, under the snapshot
+   * name or (ic_names_) SWIFT's initial-conditions spelling. */
   void field(hid_t gas, const sc::Field &f, hid_t file_type, hid_t mem_type, const void *data,
              size_t n, const UnitSystem &internal) const {
+    const char *name = ic_names_ && f.alt_name ? f.alt_name : f.name;
     const hsize_t dims[2] = {hsize_t(n), hsize_t(f.columns)};
     Handle space(H5Screate_simple(f.columns == 1 ? 1 : 2, dims, nullptr), H5Sclose);
-    if (!space.ok()) fail(std::string("cannot create the dataspace of ") + f.name);
-    Handle ds(H5Dcreate2(gas, f.name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
+    if (!space.ok()) fail(std::string("cannot create the dataspace of ") + name);
+    Handle ds(H5Dcreate2(gas, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
                          H5P_DEFAULT),
               H5Dclose);
-    if (!ds.ok()) fail(std::string("cannot create dataset ") + f.name);
+    if (!ds.ok()) fail(std::string("cannot create dataset ") + name);
     if (n > 0)
       check(H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
-            std::string("cannot write dataset ") + f.name);
+            std::string("cannot write dataset ") + name);
     const eos_unit_system &b = internal.base();
     const double cgs[5] = {b.UnitMass_in_cgs, b.UnitLength_in_cgs,
                            b.UnitLength_in_cgs / b.UnitVelocity_in_cgs, b.UnitCurrent_in_cgs,
@@ -116,6 +121,7 @@ class Writer {
 
   const std::string &path_;
   const std::string &tmp_;
+  bool ic_names_;
 };
 
 /* Every parameter as ("Section:key", value), SWIFT's /Parameters layout;
@@ -240,8 +246,10 @@ void write_file(const Writer &w, const std::string &tmp, const ParticleSet &p,
 
 }  // namespace
 
-void write_snapshot(const std::string &path, const ParticleSet &p, const SimHeader &h,
-                    const UnitSystem &internal, const Parameters &params) {
+namespace {
+
+void write(const std::string &path, const ParticleSet &p, const SimHeader &h,
+           const UnitSystem &internal, const Parameters &params, bool ic_names) {
   const size_t n = p.size();
   check_size(path, sc::field::velocities.name, p.v.size(), n, false);
   check_size(path, sc::field::masses.name, p.m.size(), n, false);
@@ -262,7 +270,7 @@ void write_snapshot(const std::string &path, const ParticleSet &p, const SimHead
 
   QuietHdf5 quiet;
   const std::string tmp = path + ".tmp." + std::to_string(long(getpid()));
-  const Writer w(path, tmp);
+  const Writer w(path, tmp, ic_names);
   try {
     write_file(w, tmp, p, h, internal, params, mat);
   } catch (const std::bad_alloc &) {
@@ -278,6 +286,18 @@ void write_snapshot(const std::string &path, const ParticleSet &p, const SimHead
     throw Error(EOS_EFILE, path + ": cannot write the snapshot: cannot rename " + tmp +
                                " to it (" + std::strerror(e) + ")");
   }
+}
+
+}  // namespace
+
+void write_snapshot(const std::string &path, const ParticleSet &p, const SimHeader &h,
+                    const UnitSystem &internal, const Parameters &params) {
+  write(path, p, h, internal, params, false);
+}
+
+void write_initial_conditions(const std::string &path, const ParticleSet &p, const SimHeader &h,
+                              const UnitSystem &internal, const Parameters &params) {
+  write(path, p, h, internal, params, true);
 }
 
 }  // namespace eoskit::io

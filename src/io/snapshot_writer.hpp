@@ -27,6 +27,12 @@ namespace eoskit::io {
 void write_snapshot(const std::string &path, const ParticleSet &p, const SimHeader &h,
                     const UnitSystem &internal, const Parameters &params);
 
+/* The same layout with SWIFT's initial-conditions names where they differ
+ * from the snapshot ones (SmoothingLength, InternalEnergy, Density: the
+ * names SWIFT's IC reader asks for), so that SWIFT reads the file as ICs. */
+void write_initial_conditions(const std::string &path, const ParticleSet &p, const SimHeader &h,
+                              const UnitSystem &internal, const Parameters &params);
+
 }  // namespace eoskit::io
 
 #endif /* EOSKIT_IO_SNAPSHOT_WRITER_HPP */
