@@ -94,6 +94,13 @@ AC_ARG_ENABLE([werror],
 AS_IF([test "x$enable_werror" = xyes], [EOSKIT_WERROR=-Werror], [EOSKIT_WERROR=])
 AC_SUBST([EOSKIT_WERROR])
 
+# The Python that `eoskit planet` runs its plotting script with (matplotlib):
+# PYTHON if set, else Debian's /usr/bin/python3, else python3 on PATH.
+AC_ARG_VAR([PYTHON], [Python 3 with matplotlib, for the plots of eoskit planet])
+AS_IF([test -z "$PYTHON"],
+  [AS_IF([test -x /usr/bin/python3], [PYTHON=/usr/bin/python3], [PYTHON=python3])])
+AC_SUBST([PYTHON])
+
 # The C compiler used by the C-compatibility test (strict C99).
 AC_SUBST([C99_STRICT_FLAGS], ["-std=c99 -Wall -Wextra -pedantic -Werror"])
 

@@ -1,8 +1,9 @@
 # eoskit: one library per layer.
 #   libeoskit      the equation of state a host code links (installed): the
 #                  kernels' cold path, parameters, units, tables, cache.
-#   libeoskit_sph  the SPH driver, self-gravity and the HDF5 IC/snapshot code
-#                  (the eoskit program and the tests use it).
+#   libeoskit_sph  the SPH driver, self-gravity, the HDF5 IC/snapshot code and
+#                  (planetary build) the planets: profiles, particles, impact
+#                  ICs (the eoskit program and the tests use it).
 #   libeoskit_cli  the eoskit subcommands and the stress engine.
 AM_CPPFLAGS = -I$(top_builddir)/src -I$(top_srcdir)/src \
   $(HDF5_CFLAGS) $(GSL_CFLAGS) $(YAML_CPP_CFLAGS)
@@ -60,16 +61,31 @@ noinst_HEADERS = \
   io/hdf5_schema.hpp io/hdf5_util.hpp io/particles.hpp io/ic_reader.hpp io/snapshot_writer.hpp \
   sph/kernel.hpp sph/neighbours.hpp sph/hydro.hpp sph/driver.hpp sph/scenes.hpp \
   gravity/gravity.hpp \
+  planet/profile.hpp planet/roots.hpp planet/eos_relation.hpp planet/particles.hpp \
+  planet/impact.hpp planet/config.hpp planet/planet.h cli/planet_command.hpp \
   cli/commands.hpp cli/probe.hpp cli/sph_command.hpp cli/stress_command.hpp stress/stress.hpp
 
 # The driver layer and the subcommands, shared by the program and the tests.
 noinst_LTLIBRARIES = libeoskit_sph.la libeoskit_cli.la
 libeoskit_sph_la_SOURCES = io/ic_reader.cpp io/snapshot_writer.cpp \
   sph/neighbours.cpp sph/hydro.cpp sph/driver.cpp sph/scenes.cpp gravity/octree.cpp
-libeoskit_sph_la_LIBADD = libeoskit.la $(HDF5_LIBS)
+# Planets need MaterialIDs: planetary builds only.
+planet_sources = planet/profile.cpp planet/eos_relation.cpp planet/particles.cpp \
+  planet/impact.cpp planet/config.cpp planet/planet_c.cpp
+if EOS_IS_PLANETARY
+libeoskit_sph_la_SOURCES += $(planet_sources)
+endif
+EXTRA_libeoskit_sph_la_SOURCES = $(planet_sources)
+libeoskit_sph_la_LIBADD = libeoskit.la $(HDF5_LIBS) $(GSL_LIBS)
 libeoskit_cli_la_SOURCES = cli/probe.cpp cli/eval.cpp cli/info.cpp cli/sph_command.cpp \
-  cli/stress_command.cpp stress/stress.cpp
+  cli/stress_command.cpp stress/stress.cpp cli/planet_command.cpp
 libeoskit_cli_la_LIBADD = libeoskit_sph.la
+# eoskit planet runs the plotting script: the installed one, else the source tree's.
+libeoskit_cli_la_CPPFLAGS = $(AM_CPPFLAGS) -DEOSKIT_PKGDATADIR='"$(pkgdatadir)"' \
+  -DEOSKIT_SRCDIR='"$(abs_top_srcdir)"' -DEOSKIT_PYTHON_DEFAULT='"$(PYTHON)"'
+if EOS_IS_PLANETARY
+pkgdata_SCRIPTS = planet/plot_planet.py
+endif
 
 # The program needs CLI11; configure --disable-program builds the libraries
 # alone.
@@ -80,5 +96,5 @@ eoskit_SOURCES = cli/eoskit.cpp
 eoskit_LDADD = libeoskit_cli.la
 eoskit_LDFLAGS = $(OPENMP_CXXFLAGS)
 
-EXTRA_DIST = eoskit_config.h.in
+EXTRA_DIST = eoskit_config.h.in planet/plot_planet.py
 DISTCLEANFILES = eoskit_config.h

@@ -10,7 +10,8 @@ LDADD = $(top_builddir)/src/libeoskit_cli.la $(top_builddir)/src/libeoskit_sph.l
 # The unit tests (GoogleTest); without GoogleTest one skipped test says why.
 unit_tests = test_gas_eos test_parameters test_cli test_table_reader test_hdf5_io test_sph \
   test_gravity
-planetary_unit_tests = test_tillotson test_table_families test_speed_paths test_table_cache
+planetary_unit_tests = test_tillotson test_table_families test_speed_paths test_table_cache \
+  test_planet
 if EOSKIT_HAVE_GTEST
 check_PROGRAMS = $(unit_tests)
 if EOS_IS_PLANETARY
@@ -33,6 +34,9 @@ test_table_cache_SOURCES = test_table_cache.cc test_util.hpp
 test_speed_paths_SOURCES = test_speed_paths.cc test_util.hpp
 test_tillotson_SOURCES = test_tillotson.cc test_util.hpp
 test_table_families_SOURCES = test_table_families.cc test_util.hpp
+test_planet_SOURCES = test_planet.cc test_util.hpp
+test_planet_CPPFLAGS = $(AM_CPPFLAGS) $(GSL_CFLAGS)
+test_planet_LDADD = $(LDADD) $(GSL_LIBS)
 
 dist_check_SCRIPTS = test_c_compat.sh test_eoskit_program.sh test_get_eos_tables.sh \
   test_configure_errors.sh test_hdf5_snapshot_h5py.sh test_examples.sh test_stress.sh

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "planet_command.hpp"
 #include "sph_command.hpp"
 #include "stress_command.hpp"
 #include "eoskit_config.h"
@@ -80,6 +81,35 @@ int main(int argc, char **argv) {
   stress_cmd->add_option("--threads,-j", stress.threads, "Threads (default: all cores)")
       ->check(CLI::NonNegativeNumber);
 
+  eoskit::cli::PlanetCliOptions planet;
+  std::string planet_file;
+  auto *planet_cmd = app.add_subcommand(
+      "planet",
+      "Make a planet from a YAML file: its hydrostatic profile (TSV), a plot (PNG) and "
+      "SWIFT initial conditions, or the initial conditions of a two-body impact "
+      "(doc/planets.md; planetary build)");
+  planet_cmd->add_option("file", planet_file, "planet or impact file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  planet_cmd->add_option("--output,-o", planet.output_dir,
+                         "Folder for every output (default: the current directory)");
+  planet_cmd->add_option("--tables", planet.tables, "Folder holding the EoS tables")
+      ->check(CLI::ExistingDirectory);
+  planet_cmd->add_option("--particles,-n", planet.particles,
+                         "Number of particles (overrides Particles:number / Impact:number; "
+                         "0: none)")
+      ->check(CLI::NonNegativeNumber);
+  planet_cmd->add_flag("--check", planet.check,
+                       "Report the SPH density error of the particles against the profile");
+  planet_cmd->add_option("--check-particles", planet.check_particles,
+                         "Report the SPH density error of the particles of this IC file "
+                         "(e.g. from WoMa/SEAGen) against the planet's profile")
+      ->check(CLI::ExistingFile);
+  planet_cmd->add_flag("--no-plot", planet.no_plot, "Do not make the PNG plot");
+  planet_cmd->add_option("--threads,-j", planet.threads,
+                         "OpenMP threads of the density check (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+
   CLI11_PARSE(app, argc, argv);
 
   if (*info_cmd) return eoskit::cli::run_info(std::cout, std::cerr, info);
@@ -87,5 +117,6 @@ int main(int argc, char **argv) {
   if (*eval_cmd) return eoskit::cli::run_eval(std::cin, std::cout, std::cerr, eval);
   if (*stress_cmd) return eoskit::cli::run_stress(stress, std::cout, std::cerr);
   if (*sph_cmd) return eoskit::cli::run_sph(sph_params, sph, std::cout, std::cerr);
+  if (*planet_cmd) return eoskit::cli::run_planet(planet_file, planet, std::cout, std::cerr);
   return 2;
 }
