@@ -32,6 +32,19 @@ bench:
 endif
 .PHONY: bench
 
+# eoskit planet against WoMa and SEAGen on the same inputs, side by side
+# (doc/planets.md): `make -C bench bench-planets WOMA=DIR SEAGEN=DIR`, with DIR
+# the folders holding their public `woma` and `seagen` packages (fetched
+# outside this tree; /usr/bin/python3 with numba, scipy, h5py).  Never part of check.
+EXTRA_DIST += planets/compare_woma.py
+bench-planets:
+	@if test -z '$(WOMA)' || test -z '$(SEAGEN)'; then \
+	  echo "make bench-planets WOMA=DIR SEAGEN=DIR (folders holding the woma and seagen packages)"; \
+	  exit 2; fi
+	/usr/bin/python3 $(srcdir)/planets/compare_woma.py --woma '$(WOMA)' --seagen '$(SEAGEN)' \
+	  --eoskit $(top_builddir)/src/eoskit --tables '$(EOSKIT_TABLE_MIRROR)'
+.PHONY: bench-planets
+
 # Driver-level error against wall time (bench/driver/ladder.sh, doc/benchmarks-driver.md):
 # `make -C bench bench-driver`, never part of check.  One build runs the ladders its
 # dimension and EoS allow; give the others with EOSKIT_1D / EOSKIT_3D.

@@ -45,4 +45,11 @@ EXTRA_DIST = EoSTables/get_eos_tables.sh EoSTables/README.md .gitignore \
   LayeredShockTube/makeIC.py \
   LayeredShockTube/check.py \
   LayeredShockTube/run.sh \
-  LayeredShockTube/layered.yml
+  LayeredShockTube/layered.yml \
+  Planets/README.md \
+  Planets/run.sh \
+  Planets/check.py \
+  Planets/earth_like.yml \
+  Planets/sesame_planet.yml \
+  Planets/ice_giant.yml \
+  Planets/impact.yml

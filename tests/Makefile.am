@@ -12,15 +12,24 @@ unit_tests = test_gas_eos test_parameters test_cli test_table_reader test_hdf5_i
   test_gravity
 planetary_unit_tests = test_tillotson test_table_families test_speed_paths test_table_cache \
   test_planet
+check_PROGRAMS =
 if EOSKIT_HAVE_GTEST
-check_PROGRAMS = $(unit_tests)
+check_PROGRAMS += $(unit_tests)
 if EOS_IS_PLANETARY
 check_PROGRAMS += $(planetary_unit_tests)
 endif
 else
 check_SCRIPTS_NO_GTEST = test_unit_tests_need_gtest.sh
 endif
-EXTRA_PROGRAMS = $(unit_tests) $(planetary_unit_tests)
+# The planets' C entry points (planet.h) from a strict C99 program.
+if EOS_IS_PLANETARY
+check_PROGRAMS += c_planet
+endif
+EXTRA_PROGRAMS = $(unit_tests) $(planetary_unit_tests) c_planet
+c_planet_SOURCES = c_planet.c
+c_planet_CFLAGS = $(C99_STRICT_FLAGS)
+c_planet_LDADD = $(top_builddir)/src/libeoskit_sph.la $(top_builddir)/src/libeoskit.la
+c_planet_LINK = $(CXXLINK)
 test_gas_eos_SOURCES = test_gas_eos.cc test_util.hpp
 test_parameters_SOURCES = test_parameters.cc test_util.hpp
 test_cli_SOURCES = test_cli.cc test_util.hpp
@@ -28,21 +37,22 @@ test_table_reader_SOURCES = test_table_reader.cc test_util.hpp
 test_hdf5_io_SOURCES = test_hdf5_io.cc test_util.hpp
 test_sph_SOURCES = test_sph.cc test_util.hpp
 test_gravity_SOURCES = test_gravity.cc
+test_planet_SOURCES = test_planet.cc test_util.hpp
+test_planet_CPPFLAGS = $(AM_CPPFLAGS) $(GSL_CFLAGS)
+test_planet_LDADD = $(LDADD) $(GSL_LIBS)
 test_hdf5_io_CPPFLAGS = $(AM_CPPFLAGS) $(HDF5_CFLAGS)
 test_hdf5_io_LDADD = $(LDADD) $(HDF5_LIBS)
 test_table_cache_SOURCES = test_table_cache.cc test_util.hpp
 test_speed_paths_SOURCES = test_speed_paths.cc test_util.hpp
 test_tillotson_SOURCES = test_tillotson.cc test_util.hpp
 test_table_families_SOURCES = test_table_families.cc test_util.hpp
-test_planet_SOURCES = test_planet.cc test_util.hpp
-test_planet_CPPFLAGS = $(AM_CPPFLAGS) $(GSL_CFLAGS)
-test_planet_LDADD = $(LDADD) $(GSL_LIBS)
 
 dist_check_SCRIPTS = test_c_compat.sh test_eoskit_program.sh test_get_eos_tables.sh \
-  test_configure_errors.sh test_hdf5_snapshot_h5py.sh test_examples.sh test_stress.sh
+  test_configure_errors.sh test_hdf5_snapshot_h5py.sh test_examples.sh test_stress.sh \
+  test_planet_cli.sh
 TESTS = $(check_PROGRAMS) $(check_SCRIPTS_NO_GTEST) $(dist_check_SCRIPTS)
 
-EXTRA_DIST = c_hydro.c data/swift_parameter_example.yml check_snapshot_h5py.py \
+EXTRA_DIST = c_hydro.c c_planet.c data/swift_parameter_example.yml check_snapshot_h5py.py \
   test_unit_tests_need_gtest.sh
 
 AM_TESTS_ENVIRONMENT = \

@@ -30,7 +30,7 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/eoskit_examples.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 pass=0 fail=0 skip=0
 result() { # result NAME STATUS LOGFILE
-  local figs; figs=$(grep -v '^eoskit' "$3" | grep -E "L1|convergence|plateau|SquareTest|LayeredShockTube|^Stability .*: to t|FAILED" | tr '\n' ' ')
+  local figs; figs=$(grep -v '^eoskit' "$3" | grep -E "L1|convergence|plateau|SquareTest|LayeredShockTube|^Stability .*: to t|FAILED|: M = .* kg, R = |interior [0-9]+: median" | tr '\n' ' ')
   case $2 in
     0) echo "PASS: $1: $figs"; pass=$((pass + 1)) ;;
     77) echo "SKIP: $1: $(cat "$3")"; skip=$((skip + 1)) ;;
@@ -133,6 +133,46 @@ layered() {
   "$PY" "$ex/LayeredShockTube/check.py" layered_0001.hdf5 --max-energy 0.05
 }
 
+# Planets (examples/Planets): profile, particles, their SPH density error, the IC
+# checked and read back by eoskit sph; the plot (matplotlib: ~2 s) for earth_like only.
+plot_opt() { [ "$plot" = yes ] && "$PY" -c 'import matplotlib' 2>/dev/null || echo --no-plot; }
+planet_case() { # planet_case NAME N PLOT(yes|no) [TABLE...]
+  local name=$1 n=$2 plot=$3; shift 3
+  [ "$eos" = planetary ] && [ "$dim" = 3 ] || { echo "needs a planetary 3D build (this: $eos ${dim}D)"; return 77; }
+  for t in "$@"; do
+    [ -f "$tables/$t" ] || { echo "no $t in EOSKIT_TABLE_MIRROR='$tables'"; return 77; }
+  done
+  # shellcheck disable=SC2046
+  "$EOSKIT" planet "$ex/Planets/$name.yml" --tables "${tables:-.}" --particles "$n" --check \
+    $(plot_opt) || return 1
+  if [ -z "$(plot_opt)" ]; then
+    for f in *_profile.png; do [ -s "$f" ] || { echo "no plot $f"; return 1; }; done
+  fi
+}
+sph_reads() { # sph_reads IC: eoskit sph takes one step from the IC unchanged
+  printf 'TimeIntegration:\n  time_end: 1\n  dt_max: 1\nSnapshots:\n  basename: read\n  delta_time: 1\nInitialConditions:\n  file_name: %s\n' \
+    "$1" >read.yml
+  "$EOSKIT" sph read.yml --quiet --tables "${tables:-.}" >sph.log 2>&1 || { cat sph.log; return 1; }
+  echo "eoskit sph read $1: $(grep -c . sph.log) summary lines"
+}
+planets_earth() {
+  planet_case earth_like 3000 yes && sph_reads earth_like.hdf5 &&
+  "$PY" "$ex/Planets/check.py" --profile earth_like_profile.tsv --ic earth_like.hdf5
+}
+planets_impact() {
+  planet_case impact 4000 no && sph_reads impact.hdf5 &&
+  "$PY" "$ex/Planets/check.py" --profile impact_target_profile.tsv \
+    --profile impact_impactor_profile.tsv --ic impact.hdf5 --impact
+}
+planets_sesame() {
+  planet_case sesame_planet 2000 no SESAME_iron_2140.txt SESAME_basalt_7530.txt &&
+  "$PY" "$ex/Planets/check.py" --profile sesame_planet_profile.tsv --ic sesame_planet.hdf5
+}
+planets_ice_giant() {
+  planet_case ice_giant 2000 no HM80_rock.txt HM80_ice.txt HM80_HHe.txt &&
+  "$PY" "$ex/Planets/check.py" --profile ice_giant_profile.tsv --ic ice_giant.hdf5
+}
+
 run_scene SodShock_1D sod1d
 run_scene SodShock_3D sod3d
 run_scene PlanarImpact_granite planar
@@ -143,6 +183,10 @@ run_scene LayeredShockTube layered
 run_scene SquareTest_ideal_stability square_ideal_stability
 run_scene SquareTest_planetary_stability square_planetary_stability
 run_scene SettledSlab slab
+run_scene Planets_earth_like planets_earth
+run_scene Planets_impact planets_impact
+run_scene Planets_sesame planets_sesame
+run_scene Planets_ice_giant planets_ice_giant
 # Not the "N passed, N failed" form: only check.sh prints that line.
 echo "examples: scenes passed $pass, failed $fail, skipped $skip"
 [ $fail -gt 0 ] && exit 1

@@ -214,7 +214,9 @@ PlanetFile read_planet_file(const std::string &path) {
     f.table_directory = p.get_string("EoS:table_directory", "a folder holding the EoS tables");
   if (planet) {
     f.bodies.push_back(read_body(p, "Planet", stem));
-    if (p.has_section("Particles")) read_particles(p, "Particles", f.particles, stem + ".hdf5", {});
+    f.particles.file = f.bodies[0].name + ".hdf5"; /* for --particles without a section */
+    if (p.has_section("Particles"))
+      read_particles(p, "Particles", f.particles, f.bodies[0].name + ".hdf5", {});
     return f;
   }
   f.impact = true;
