@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <numeric>
 #include <sstream>
@@ -129,6 +130,9 @@ TEST(PlanetProfile, ConstantDensityPressureIsExact) {
   }
   EXPECT_LT(worst, 1e-10);
   EXPECT_LT(std::fabs(p.moment_of_inertia - 0.4), 1e-10);
+  std::printf("measured: constant density: |R/R_exact - 1| = %.1e, max |P/P_exact - 1| = %.1e, "
+              "|I/(M R^2) - 0.4| = %.1e\n",
+              std::fabs(p.radius / R - 1.), worst, std::fabs(p.moment_of_inertia - 0.4));
 }
 
 TEST(PlanetProfile, PolytropeN1MatchesSinXOverX) {
@@ -148,8 +152,12 @@ TEST(PlanetProfile, PolytropeN1MatchesSinXOverX) {
     /* R: sin(xi_s) / xi_s = rho_s / rho_c; M = 4 pi a^3 rho_c (sin xi - xi cos xi). */
     const double xs = p.radius / a, th_s = std::sqrt(P_s / K) / p.rho_c;
     EXPECT_LT(std::fabs(std::sin(xs) / xs - th_s), 1e-9) << "relation_step " << step;
-    EXPECT_LT(std::fabs(4. * pi * a * a * a * p.rho_c * (std::sin(xs) - xs * std::cos(xs)) / M - 1.),
-              1e-9);
+    const double dM =
+        std::fabs(4. * pi * a * a * a * p.rho_c * (std::sin(xs) - xs * std::cos(xs)) / M - 1.);
+    EXPECT_LT(dM, 1e-9);
+    std::printf("measured: n = 1 (relation_step %g): max |rho/rho_c - sin(xi)/xi| = %.1e, "
+                "|theta(R/a) - theta_s| = %.1e, |M(R)/M - 1| = %.1e\n",
+                step, worst, std::fabs(std::sin(xs) / xs - th_s), dM);
   }
 }
 
@@ -171,7 +179,9 @@ TEST(PlanetProfile, PolytropeN32MatchesLaneEmdenTo1e8) {
   for (double step : {0., 5e-4}) {
     s.relation_step = step;
     const Profile p = make_profile(s);
-    EXPECT_LT(lane_emden_error(p, 1.5, K), 1e-8) << "relation_step " << step;
+    const double e = lane_emden_error(p, 1.5, K);
+    EXPECT_LT(e, 1e-8) << "relation_step " << step;
+    std::printf("measured: n = 3/2 (relation_step %g): max |theta - theta_LE| = %.1e\n", step, e);
   }
 }
 
@@ -189,6 +199,8 @@ TEST(PlanetProfile, TwoConstantLayersFindTheCoreRadius) {
   s.relation_step = 0.;
   const Profile p = make_profile(s);
   EXPECT_LT(std::fabs(p.layer_radius[0] / R1 - 1.), 1e-10);
+  std::printf("measured: two constant layers: |R_1/R_1,exact - 1| = %.1e\n",
+              std::fabs(p.layer_radius[0] / R1 - 1.));
   /* P in the mantle: P_s + G rho2 (4 pi / 3) [(rho1 - rho2) R1^3 (1/r - 1/R) + rho2 (R^2 - r^2) / 2] */
   for (size_t i = 0; i < p.r.size(); ++i)
     if (p.layer[i] == 1) {
@@ -229,6 +241,10 @@ TEST(PlanetProfile, ThreeLayersFromMassRadiusAndMomentOfInertia) {
   const Profile p = make_profile(s);
   EXPECT_LT(std::fabs(p.layer_radius[0] / R1 - 1.), 1e-7);
   EXPECT_LT(std::fabs(p.layer_radius[1] / R2 - 1.), 1e-7);
+  std::printf("measured: three layers from M, R, I: |R_1/R_1,exact - 1| = %.1e, "
+              "|R_2/R_2,exact - 1| = %.1e (%ld integrations)\n",
+              std::fabs(p.layer_radius[0] / R1 - 1.), std::fabs(p.layer_radius[1] / R2 - 1.),
+              p.integrations);
   EXPECT_LT(std::fabs(p.moment_of_inertia - s.moment_of_inertia), 1e-10);
   /* The outer boundary alone, given R_1. */
   ProfileSpec t = s;
@@ -347,6 +363,9 @@ TEST(PlanetParticles, EqualMassesCountsAndDensity) {
   const auto d = density_error(p, a.x, a.m, a.h, o.eta);
   ASSERT_EQ(d.size(), 2u);
   for (const auto &e : d) {
+    std::printf("measured: constant-density layer %zu, N = %zu: interior SPH density median %.2e, "
+                "p95 %.2e, bias %+.2e\n",
+                e.layer + 1, o.number, e.interior_median, e.interior_p95, e.interior_bias);
     EXPECT_GT(e.interior_count, 1000u);
     EXPECT_LT(e.interior_median, 0.03) << "layer " << e.layer;
     EXPECT_LT(e.interior_p95, 0.05) << "layer " << e.layer;
@@ -444,7 +463,10 @@ TEST_F(PlanetEos, IdealGasAdiabatIsLaneEmdenN32) {
   s.surface_temperature = 20.;
   const Profile p = make_profile(s);
   const double K = p.P_c / std::pow(p.rho_c, 5. / 3.);
-  EXPECT_LT(lane_emden_error(p, 1.5, K), 2e-5);
+  const double e = lane_emden_error(p, 1.5, K);
+  EXPECT_LT(e, 2e-5);
+  std::printf("measured: ideal gas (MaterialID 0) adiabat: max |theta - theta_LE(3/2)| = %.1e\n",
+              e);
 }
 
 TEST_F(PlanetEos, TillotsonEarthConverges) {
