@@ -286,6 +286,33 @@ TEST(Hdf5Snapshot, RoundTripIsExact) {
   EXPECT_NEAR(back_h.time, 3.75, 1e-12);  /* both units have U_t = 1 s */
 }
 
+TEST(Hdf5Snapshot, InitialConditionsUseSwiftsIcNames) {
+  /* SWIFT's IC reader asks for SmoothingLength, InternalEnergy, Density. */
+  TempDir dir;
+  const ParticleSet p = sample_particles(33);
+  const std::string path = dir.file("ics.hdf5");
+  eoskit::io::write_initial_conditions(path, p, SimHeader{{2., 2., 2.}}, UnitSystem(),
+                                       Parameters());
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t g = H5Gopen2(f, sc::group::gas, H5P_DEFAULT);
+  for (const sc::Field *fl : {&sc::field::smoothing_lengths, &sc::field::internal_energies,
+                              &sc::field::densities}) {
+    EXPECT_GT(H5Lexists(g, fl->alt_name, H5P_DEFAULT), 0) << fl->alt_name;
+    EXPECT_EQ(H5Lexists(g, fl->name, H5P_DEFAULT), 0) << fl->name;
+  }
+  for (const sc::Field *fl : {&sc::field::coordinates, &sc::field::masses,
+                              &sc::field::particle_ids, &sc::field::material_ids})
+    EXPECT_GT(H5Lexists(g, fl->name, H5P_DEFAULT), 0) << fl->name;
+  H5Gclose(g);
+  H5Fclose(f);
+  SimHeader h;
+  const ParticleSet q = eoskit::io::read_initial_conditions(path, UnitSystem(), h, true);
+  EXPECT_EQ(q.h, p.h);
+  EXPECT_EQ(q.u, p.u);
+  EXPECT_EQ(q.rho, p.rho);
+  EXPECT_EQ(q.id, p.id);
+}
+
 TEST(Hdf5Snapshot, EmptyOptionalFieldsAreNotWritten) {
   TempDir dir;
   ParticleSet p = sample_particles(5);

@@ -2,7 +2,7 @@
 """eoskit planet against WoMa and SEAGen, side by side in one run.
 
     compare_woma.py --woma DIR --seagen DIR [--eoskit PATH] [--tables DIR]
-                    [--sizes 1e5,1e6] [--work DIR] [--lib libeoskit.so]
+                    [--sizes 1e5,1e6] [--work DIR] [--parts profiles,particles,orbit]
 
 DIR: folders holding the `woma` and `seagen` packages (their public sources,
 fetched outside this repository; see doc/planets.md).  Runs, on the same
@@ -23,7 +23,6 @@ Prints Markdown tables.  Needs /usr/bin/python3 with numpy, scipy, h5py,
 numba (Debian: python3-numba).  Not a test: speeds are measured, not checked.
 """
 import argparse
-import ctypes
 import os
 import re
 import subprocess
@@ -87,18 +86,6 @@ def woma_profile(case, num_prof):
     return dict(R1=p.A1_R_layer[0], P_c=p.P_0, T_c=p.T_0, rho_c=p.rho_0, M=p.M, seconds=dt)
 
 
-def default_lib(eoskit):
-    """libeoskit beside the program: the build tree's .libs/, or ../lib."""
-    exe = os.path.realpath(eoskit if os.sep in eoskit else
-                           subprocess.run(["which", eoskit], capture_output=True,
-                                          text=True).stdout.strip())
-    for cand in (os.path.join(os.path.dirname(exe), ".libs", "libeoskit.so"),
-                 os.path.join(os.path.dirname(exe), "..", "lib", "libeoskit.so")):
-        if os.path.exists(cand):
-            return cand
-    sys.exit("no libeoskit.so found beside " + exe + ": give --lib")
-
-
 def read_tsv(path):
     with open(path) as f:
         lines = [l for l in f if l.strip() and not l.startswith("#")]
@@ -157,7 +144,6 @@ def main():
     ap.add_argument("--tables", default=os.environ.get("EOSKIT_TABLE_MIRROR", "."))
     ap.add_argument("--sizes", default="1e5,1e6")
     ap.add_argument("--work", default=None)
-    ap.add_argument("--lib", default=None, help="libeoskit.so (default: beside --eoskit)")
     ap.add_argument("--parts", default="profiles,particles,orbit")
     args = ap.parse_args()
     sys.path[:0] = [args.woma, args.seagen]
@@ -170,6 +156,7 @@ def main():
     if "particles" in parts:
         particles(args, work)
     if "orbit" in parts:
+        args.work_dir = work
         orbit(args)
 
 
@@ -235,15 +222,25 @@ def orbit(args):
     pos, vel, t = woma.impact_pos_vel_b_v_c_r(np.sin(np.pi / 4), v_esc, 4 * R_E, R_t, R_i, M_t,
                                               M_i, return_t=True)
     print(f"WoMa:   x = {pos} m, v = {vel} m/s, t = {t:.9g} s")
-    lib = ctypes.CDLL(args.lib or default_lib(args.eoskit))
-    f = lib.eos_planet_impact_orbit
-    f.argtypes = [ctypes.c_double] * 7 + [ctypes.POINTER(ctypes.c_double)] * 3
-    x, v, tt = (ctypes.c_double * 3)(), (ctypes.c_double * 3)(), ctypes.c_double()
-    if f(M_t, M_i, R_t, R_i, np.sin(np.pi / 4), v_esc, 4 * R_E, x, v, ctypes.byref(tt)) != 0:
-        sys.exit("eos_planet_impact_orbit failed")
-    print(f"eoskit: x = {list(x)} m, v = {list(v)} m/s, t = {tt.value:.9g} s")
-    d = np.linalg.norm(np.array(list(x)) - pos) / np.linalg.norm(pos)
-    print(f"|dx| / |x| = {d:.2e}")
+    # eoskit: bodies solved to exactly these M and R (two Tillotson layers, R_1 free).
+    yml = os.path.join(args.work_dir, "orbit.yml")
+    with open(yml, "w") as f:
+        for sec, M, R in (("Target", M_t, R_t), ("Impactor", M_i, R_i)):
+            f.write(f"{sec}:\n  name: orbit_{sec.lower()}\n  layer_1_material: Til_iron\n"
+                    "  layer_1_T_rho: power=2\n  layer_2_material: Til_granite\n"
+                    f"  layer_2_T_rho: power=2\n  surface_pressure: 1e5\n"
+                    f"  surface_temperature: 500\n  mass: {M!r}\n  radius: {R!r}\n")
+        f.write("Impact:\n  impact_parameter: 0.7071067811865476\n"
+                f"  speed_at_contact: 1 v_esc\n  separation: {4 * R_E!r}\n  number: 1000\n")
+    text, _ = run_eoskit(args, yml)
+    m = re.search(r"x = \((\S+), (\S+), (\S+)\) m, v = \((\S+), (\S+), (\S+)\) m/s, "
+                  r"time to contact (\S+) s", text)
+    x, v, tt = [float(m[i]) for i in (1, 2, 3)], [float(m[i]) for i in (4, 5, 6)], float(m[7])
+    print(f"eoskit: x = {x} m, v = {v} m/s, t = {tt:.9g} s")
+    d = np.linalg.norm(np.array(x) - pos) / np.linalg.norm(pos)
+    print(f"|dx| / |x| = {d:.2e}, |dv| / |v| = "
+          f"{np.linalg.norm(np.array(v) - vel) / np.linalg.norm(vel):.2e}, "
+          f"|dt| / t = {abs(tt / t - 1):.2e}")
 
 
 if __name__ == "__main__":

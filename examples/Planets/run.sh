@@ -15,11 +15,11 @@ for c in "${which[@]}"; do
     earth_like|sesame_planet|ice_giant|impact) ;;
     *) echo "run.sh: unknown case '$c' (earth_like, sesame_planet, ice_giant, impact)" >&2; exit 2 ;;
   esac
-  "$EOSKIT" planet $c.yml --tables "$TABLES" --check ${THREADS:+--threads $THREADS} | tee $c.log
+  "$EOSKIT" planet $c.yml --tables "$TABLES" --check ${THREADS:+--threads $THREADS} | tee output_$c.log
   if [ $c = impact ]; then
     "$PYTHON" check.py --profile impact_target_profile.tsv \
-      --profile impact_impactor_profile.tsv --ic impact.hdf5 --impact | tee -a $c.log
+      --profile impact_impactor_profile.tsv --ic impact.hdf5 --impact | tee -a output_$c.log
   else
-    "$PYTHON" check.py --profile ${c}_profile.tsv --ic $c.hdf5 | tee -a $c.log
+    "$PYTHON" check.py --profile ${c}_profile.tsv --ic $c.hdf5 | tee -a output_$c.log
   fi
 done

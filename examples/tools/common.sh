@@ -18,7 +18,7 @@ if ! "$PYTHON" -c 'import numpy, h5py, matplotlib' 2>/dev/null; then
   exit 1
 fi
 # The build's configuration, from `eoskit info` (first lines).
-eoskit_info=$("$EOSKIT" info 2>/dev/null | head -n 20)
+eoskit_info=$("$EOSKIT" info 2>/dev/null | sed -n 1,20p)  # sed reads it all: no SIGPIPE under pipefail
 build_eos=$(printf '%s\n' "$eoskit_info" | sed -n 's/^Equation of state: \([^ ]*\).*/\1/p')
 build_gamma=$(printf '%s\n' "$eoskit_info" | sed -n 's/^Adiabatic index gamma: //p')
 build_dim=$(printf '%s\n' "$eoskit_info" | sed -n 's/^Hydro dimension: //p')

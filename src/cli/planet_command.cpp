@@ -313,9 +313,12 @@ int run_planet(const std::string &file, const PlanetCliOptions &opt, std::ostrea
             << " m/s = " << g.v_contact / v_esc << " v_esc (v_esc = " << v_esc
             << " m/s), separation " << g.separation << " m = " << g.separation / r_c
             << " (R_t + R_i), time to contact " << o.time_to_contact << " s\n";
-        out << "  impactor relative to the target: x = (" << o.position[0] << ", "
-            << o.position[1] << ", " << o.position[2] << ") m, v = (" << o.velocity[0] << ", "
-            << o.velocity[1] << ", " << o.velocity[2] << ") m/s; centre-of-mass frame\n";
+        out << std::setprecision(10) << "  impactor relative to the target: x = ("
+            << o.position[0] << ", " << o.position[1] << ", " << o.position[2] << ") m, v = ("
+            << o.velocity[0] << ", " << o.velocity[1] << ", " << o.velocity[2]
+            << ") m/s, time to contact " << o.time_to_contact
+            << " s; the ICs are in the centre-of-mass frame\n"
+            << std::setprecision(6);
       }
       const double box = f.particles.box_size > 0. ? f.particles.box_size : 100. * extent;
       header.box = {box * units.from_si(eos_quantity_length), box * units.from_si(eos_quantity_length),

@@ -363,6 +363,27 @@ Outcome Integrator::run_impl(const Trial &t, Profile *rec) {
   for (size_t kk = L; kk-- > 0;) {
     Relation &rel = *spec_.layers[kk].relation;
     const double P_top = std::exp(y[1]);
+    /* This layer's bottom: a radius, an enclosed mass (an event), or the
+     * centre.  The mass running out is always an event. */
+    double r_bot = r_centre, m_event = 0.;
+    bool mass_bottom = false;
+    if (kk > 0) {
+      const Boundary &b = t.inner[kk - 1];
+      if (b.kind == BoundaryKind::radius)
+        r_bot = std::max(b.value, r_centre);
+      else {
+        mass_bottom = true;
+        m_event = b.value / M;
+      }
+    }
+    const bool empty = !(r > r_bot) || (mass_bottom && y[0] <= m_event);
+    if (empty && kk > 0 && !rec) {
+      /* A layer of zero thickness (a search at the edge of its range): it
+       * holds no state, so it is not anchored; P and T pass through. */
+      out.boundary_r.insert(out.boundary_r.begin(), r);
+      out.boundary_m.insert(out.boundary_m.begin(), y[0] * M);
+      continue;
+    }
     rho = rel.anchor(P_top, T_top);
     if (kk + 1 < L && rho < rho_above * (1. - 1e-6) && !out.inverted) {
       out.inverted = true;
@@ -378,21 +399,8 @@ Outcome Integrator::run_impl(const Trial &t, Profile *rec) {
     ctx.hint = rho;
     record(rec, kk, r, y[0] * M, P_top, rho);
 
-    /* This layer's bottom: a radius, an enclosed mass (an event), or the
-     * centre.  The mass running out is always an event. */
-    double r_bot = r_centre, m_event = 0.;
-    bool mass_bottom = false;
-    if (kk > 0) {
-      const Boundary &b = t.inner[kk - 1];
-      if (b.kind == BoundaryKind::radius)
-        r_bot = std::max(b.value, r_centre);
-      else {
-        mass_bottom = true;
-        m_event = b.value / M;
-      }
-    }
     bool stopped = false;
-    if (r > r_bot && !(mass_bottom && y[0] <= m_event)) {
+    if (!empty) {
       gsl_odeiv2_system sys{rhs_function, nullptr, 3, &ctx};
       gsl_odeiv2_evolve_reset(evolve_);
       gsl_odeiv2_step_reset(step_);
@@ -557,6 +565,74 @@ class Solver {
     return "the outer radius of " + layer_name(spec_, k);
   }
   std::string mass_range_note(const Trial &base, size_t k);
+  /* F at lo and hi; where a material cannot follow its relation there
+   * (EOS_EDOM from an anchor, e.g. a layer at the surface with a material
+   * whose tables do not reach the surface state), the end moves towards the
+   * other one (bisection, 40 steps) to the last point that can be
+   * evaluated.  Throws the refusal when no point can. */
+  template <class F>
+  void safe_ends(F &&F_, double &lo, double &hi, double &flo, double &fhi) {
+    auto eval = [&](double x, double &fx) {
+      try {
+        fx = F_(x);
+        return true;
+      } catch (const Error &e) {
+        if (e.status() != EOS_EDOM) throw;
+        if (refusal_.empty()) refusal_ = e.what();
+        return false;
+      }
+    };
+    const bool ok_lo = eval(lo, flo), ok_hi = eval(hi, fhi);
+    if (ok_lo && ok_hi) return;
+    if (!ok_lo && !ok_hi) {
+      const double mid = 0.5 * (lo + hi);
+      double fm;
+      if (!eval(mid, fm)) throw Error(EOS_EDOM, refusal_);
+      double l2 = lo, h2 = hi;
+      /* Both halves from the middle. */
+      double good = mid, bad = l2, fg = fm;
+      for (int it = 0; it < 40; ++it) {
+        const double m = 0.5 * (good + bad);
+        double fx;
+        if (eval(m, fx)) {
+          good = m;
+          fg = fx;
+        } else {
+          bad = m;
+        }
+      }
+      lo = good;
+      flo = fg;
+      good = mid, bad = h2, fg = fm;
+      for (int it = 0; it < 40; ++it) {
+        const double m = 0.5 * (good + bad);
+        double fx;
+        if (eval(m, fx)) {
+          good = m;
+          fg = fx;
+        } else {
+          bad = m;
+        }
+      }
+      hi = good;
+      fhi = fg;
+      return;
+    }
+    double &x_bad = ok_lo ? hi : lo, &f_bad = ok_lo ? fhi : flo;
+    double good = ok_lo ? lo : hi, bad = x_bad, fg = ok_lo ? flo : fhi;
+    for (int it = 0; it < 40; ++it) {
+      const double m = 0.5 * (good + bad);
+      double fx;
+      if (eval(m, fx)) {
+        good = m;
+        fg = fx;
+      } else {
+        bad = m;
+      }
+    }
+    x_bad = good;
+    f_bad = fg;
+  }
   [[noreturn]] void unreachable(const Trial &base, Unknown u, size_t k, double lo, double hi,
                                 double flo, double fhi);
   /* R_1, R_2 of three layers from M, R and I / (M R^2). */
@@ -566,7 +642,7 @@ class Solver {
   Integrator integ_;
   long integrations_ = 0, steps_ = 0, rhs_ = 0;
   bool inversion_seen_ = false;
-  std::string inversion_, overflow_note_;
+  std::string inversion_, overflow_note_, refusal_;
   double rho_surface_ = 0.;
 };
 
@@ -663,17 +739,18 @@ double Solver::solve1(const Trial &base, Unknown u, size_t k) {
       hi = base.inner[j].value;
       break;
     }
-  const double flo = f(with(base, u, k, lo)), fhi = f(with(base, u, k, hi));
+  double flo, fhi;
+  safe_ends([&](double x) { return f(with(base, u, k, x)); }, lo, hi, flo, fhi);
   if ((flo > 0.) == (fhi > 0.) && flo != 0. && fhi != 0.)
     unreachable(base, u, k, lo, hi, flo, fhi);
   return root(base, u, k, lo, hi, flo, fhi);
 }
 
 Trial Solver::solve_moment(const Trial &base) {
-  /* For each R_1, R_2 in [R_1, R] leaves no mass at the centre.  That
-   * needs f(R_1, R_2 = R_1) > 0 (the planet without layer 2 is too heavy
-   * for this core) and f(R_1, R_2 = R) < 0 (without layer 3 too light):
-   * R_1 in (b, a) with a, b the two-layer solutions. */
+  /* For a core radius R_1, inner(R_1) is an R_2 in [R_1, R] that leaves
+   * no mass at the centre, if any (R_1 is then feasible); the feasible R_1
+   * form an interval, found on a grid of 12 and refined by bisection at its
+   * ends; on it, Brent on I(R_1, inner(R_1)) - I_target. */
   const double R = base.R, I_target = spec_.moment_of_inertia;
   auto trial = [&](double R1, double R2) {
     Trial t = base;
@@ -681,58 +758,86 @@ Trial Solver::solve_moment(const Trial &base) {
     t.inner[1] = {BoundaryKind::radius, R2};
     return t;
   };
-  auto g_lo = [&](double R1) { return f(trial(R1, R1)); };
-  auto g_hi = [&](double R1) { return f(trial(R1, R)); };
-  const double glo0 = g_lo(0.), gloR = g_lo(R), ghi0 = g_hi(0.);
-  if (!(glo0 > 0.) || !(gloR < 0.)) {
-    if (inversion_seen_) throw Error(EOS_EDOM, spec_.where + ": " + inversion_);
-    throw Error(EOS_EDOM,
-                spec_.where + ": no profile reaches M = " + num(base.M) + " kg with R = " +
-                    num(R) + " m: " +
-                    (glo0 > 0. ? "even a planet made only of " + layer_name(spec_, 0)
-                               : "a planet made only of " + layer_name(spec_, 2)) +
-                    (glo0 > 0. ? " leaves mass at the centre" : " runs out of mass"));
-  }
-  const RootResult ra = brent(g_lo, 0., R, glo0, gloR, 0., 1e-12, 200);
-  double b = 0.;
-  if (ghi0 > 0.) {
-    const RootResult rb = brent(g_hi, 0., R, ghi0, gloR, 0., 1e-12, 200);
-    b = rb.x;
-  }
-  const double a = ra.x;
-  if (!ra.converged || !(a > b))
-    throw Error(EOS_ENOCONV, spec_.where + ": cannot bracket R_1 for the moment of inertia");
-  /* R_2 for a given R_1 (an end of [R_1, R] when R_1 is at the edge of
-   * its range and rounding leaves no sign change). */
-  auto inner = [&](double R1) {
-    const double f_lo = f(trial(R1, R1)), f_hi = f(trial(R1, R));
-    if ((f_lo > 0.) == (f_hi > 0.) && f_lo != 0. && f_hi != 0.) return f_lo < 0. ? R1 : R;
-    return brent([&](double R2) { return f(trial(R1, R2)); }, R1, R, f_lo, f_hi, 0., 1e-12, 200)
-        .x;
+  /* f(R_1, R_2) need not be monotone in R_2 (a layer's relation is
+   * anchored at its top, which moves with R_2): the first sign change on a
+   * grid of 6 from R_1 up, points the materials cannot follow skipped. */
+  auto inner = [&](double R1, double &R2) {
+    constexpr int m = 6;
+    double x_prev = nan_value, f_prev = nan_value;
+    for (int j = 0; j <= m; ++j) {
+      const double x = R1 + (R - R1) * j / m;
+      double fx;
+      try {
+        fx = f(trial(R1, x));
+      } catch (const Error &e) {
+        if (e.status() != EOS_EDOM) throw;
+        if (refusal_.empty()) refusal_ = e.what();
+        continue;
+      }
+      if (fx == 0.) {
+        R2 = x;
+        return true;
+      }
+      if (std::isfinite(f_prev) && (fx > 0.) != (f_prev > 0.)) {
+        R2 = brent([&](double y) { return f(trial(R1, y)); }, x_prev, x, f_prev, fx, 0., 1e-12,
+                   200)
+                 .x;
+        return true;
+      }
+      x_prev = x;
+      f_prev = fx;
+    }
+    return false;
   };
+  constexpr int n = 12;
+  int first = -1, last = -1;
+  for (int i = 1; i < n; ++i) {
+    double R2;
+    if (inner(R * i / n, R2)) {
+      if (first < 0) first = i;
+      last = i;
+    }
+  }
+  if (first < 0) {
+    if (inversion_seen_) throw Error(EOS_EDOM, spec_.where + ": " + inversion_);
+    throw Error(EOS_EDOM, spec_.where + ": no profile reaches M = " + num(base.M) +
+                              " kg with R = " + num(R) + " m: no core radius R_1 (tried " +
+                              std::to_string(n - 1) + " in (0, R)) has an R_2 that leaves no "
+                              "mass at the centre" +
+                              (refusal_.empty() ? "" : "; " + refusal_));
+  }
+  /* Refine each end of the feasible interval to 1e-3 of its grid step. */
+  auto edge = [&](double good, double bad) {
+    for (int it = 0; it < 10; ++it) {
+      const double mid = 0.5 * (good + bad);
+      double R2;
+      (inner(mid, R2) ? good : bad) = mid;
+    }
+    return good;
+  };
+  const double a = edge(R * first / n, R * (first - 1) / n);
+  const double b = edge(R * last / n, R * (last + 1) / n);
   auto h = [&](double R1) {
-    const double R2 = inner(R1);
+    double R2 = nan_value;
+    if (!inner(R1, R2)) return nan_value;
     Outcome o;
     f(trial(R1, R2), &o);
     return o.moment_of_inertia - I_target;
   };
-  /* At R_1 = b there is no layer 3, at R_1 = a no layer 2. */
-  Outcome ob, oa;
-  f(trial(b, R), &ob);
-  f(trial(a, a), &oa);
-  const double hb = ob.moment_of_inertia - I_target, ha = oa.moment_of_inertia - I_target;
-  if ((hb > 0.) == (ha > 0.) && hb != 0. && ha != 0.)
+  const double ha = h(a), hb = h(b);
+  if (!std::isfinite(ha) || !std::isfinite(hb) || ((ha > 0.) == (hb > 0.) && ha != 0. && hb != 0.)) {
+    const double Ia = ha + I_target, Ib = hb + I_target;
     throw Error(EOS_EDOM,
                 spec_.where + ": moment_of_inertia_factor = " + num(I_target) +
                     " cannot be reached: planets of M = " + num(base.M) + " kg and R = " +
                     num(R) + " m with these layers have I / (M R^2) between " +
-                    num(std::min(oa.moment_of_inertia, ob.moment_of_inertia)) + " and " +
-                    num(std::max(oa.moment_of_inertia, ob.moment_of_inertia)) + " (" +
-                    layer_name(spec_, 1) + " or " + layer_name(spec_, 2) + " absent)");
-  const RootResult r1 = brent(h, b, a, hb, ha, 0., 1e-10, 200);
-  if (!r1.converged)
+                    num(std::min(Ia, Ib)) + " (R_1 = " + num(Ia < Ib ? a : b) + " m) and " +
+                    num(std::max(Ia, Ib)) + " (R_1 = " + num(Ia < Ib ? b : a) + " m)");
+  }
+  const RootResult r1 = brent(h, a, b, ha, hb, 0., 1e-10, 200);
+  double R2 = nan_value;
+  if (!r1.converged || !inner(r1.x, R2))
     throw Error(EOS_ENOCONV, spec_.where + ": the search for R_1 did not converge");
-  const double R2 = inner(r1.x);
   return trial(r1.x, R2);
 }
 
