@@ -527,7 +527,7 @@ TEST_F(PlanetEos, CEntryPoints) {
   s.radius = 6.371e6;
   eos_planet_profile p{};
   ASSERT_EQ(eos_planet_profile_make(&s, &p), EOS_SUCCESS);
-  const Profile q = make_profile(earth(1e-8, 5e-4));
+  const Profile q = make_profile(earth(1e-8, ProfileSpec{}.relation_step));
   EXPECT_EQ(p.num_points, q.r.size());
   EXPECT_EQ(p.layer_radius[0], q.layer_radius[0]);
   EXPECT_EQ(p.P_c, q.P_c);

@@ -108,7 +108,15 @@ struct Outcome {
  * P(rho) each; the direct form costs a root search per call. */
 class LayerDensity {
  public:
-  void reset(const Relation *rel, double rho_top, double step) {
+  /* A table for `rel` anchored at (P_top, T_top); kept as it is when the
+   * anchor is the one of the last call (the outer layer of every trial). */
+  void reset(const Relation *rel, double rho_top, double step, double P_top, double T_top) {
+    if (rel == rel_ && step == step_ && P_top == P_key_ && T_top == T_key_ && !x_.empty()) {
+      last_ = 0;
+      return;
+    }
+    P_key_ = P_top;
+    T_key_ = T_top;
     rel_ = rel;
     step_ = step;
     x_.clear();
@@ -130,7 +138,10 @@ class LayerDensity {
   double operator()(double P, double hint) {
     if (step_ <= 0.) return rel_->density(P, hint);
     const double y = std::log(P);
-    while (y > y_.back() && !dead_end_) extend();
+    /* The last segment's slope at its end changes when the table grows:
+     * extend before using it, so that rho(P) does not depend on which
+     * trials came before. */
+    while (!dead_end_ && (y_.size() < 3 || y >= y_[y_.size() - 2])) extend();
     if (y > y_.back() || y_.size() < 2) return nan_value;
     if (y < y_.front()) return rel_->density(P, hint);
     size_t i = std::min(last_, y_.size() - 2);
@@ -183,7 +194,7 @@ class LayerDensity {
   }
 
   const Relation *rel_ = nullptr;
-  double step_ = 0., x0_ = 0., x_max_ = 0.;
+  double step_ = 0., x0_ = 0., x_max_ = 0., P_key_ = NAN, T_key_ = NAN;
   std::vector<double> x_, y_, d_; /* ln rho, ln P, d ln rho / d ln P */
   size_t last_ = 0, tried_ = 0;
   bool dead_end_ = false;
@@ -306,7 +317,7 @@ class Integrator {
   gsl_odeiv2_control *control_ = nullptr;
   gsl_odeiv2_evolve *evolve_ = nullptr;
   long event_calls_ = 0;
-  LayerDensity dens_;
+  std::vector<LayerDensity> dens_; /* one per layer */
 };
 
 void Integrator::record(Profile *rec, size_t layer, double r, double m, double P,
@@ -394,8 +405,9 @@ Outcome Integrator::run_impl(const Trial &t, Profile *rec) {
                       " kg/m^3): the density must not decrease inward, so list the layers "
                       "densest first, from the centre outwards";
     }
-    dens_.reset(&rel, rho, spec_.relation_step);
-    ctx.dens = &dens_;
+    if (dens_.size() != L) dens_.resize(L);
+    dens_[kk].reset(&rel, rho, spec_.relation_step, P_top, T_top);
+    ctx.dens = &dens_[kk];
     ctx.hint = rho;
     record(rec, kk, r, y[0] * M, P_top, rho);
 
@@ -423,7 +435,7 @@ Outcome Integrator::run_impl(const Trial &t, Profile *rec) {
             out.kind = Outcome::overflow;
             out.stop_note = "no density of " + layer_name(spec_, kk) + " gives P = " +
                             num(std::exp(y[1])) + " Pa or more (r = " + num(r) + " m" +
-                            (dens_.note().empty() ? "" : ": " + dens_.note()) + ")";
+                            (dens_[kk].note().empty() ? "" : ": " + dens_[kk].note()) + ")";
             stopped = true;
             break;
           }

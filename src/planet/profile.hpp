@@ -66,7 +66,7 @@ struct ProfileSpec {
   /* Each layer's rho(P) is interpolated (monotone cubic in ln rho against
    * ln P) between nodes this far apart in ln rho; 0: the Relation's own
    * root search at every evaluation (slower, for checks). */
-  double relation_step = 5e-4;
+  double relation_step = 1e-4;
   int num_points = 2000;           /* rows of the profile over [0, R] */
   /* The integration stops at r_c = centre_fraction R (or a quarter of the
    * innermost given boundary radius, if smaller); inside, the series
