@@ -102,6 +102,32 @@ ProfileSpec one_layer(std::shared_ptr<Relation> r, double M, double P_s) {
   return s;
 }
 
+/* make_profile(s) throws `status` with every one of `parts` in its message. */
+void expect_error(const ProfileSpec &s, int status, const std::vector<std::string> &parts) {
+  try {
+    make_profile(s);
+    ADD_FAILURE() << "no error";
+  } catch (const Error &e) {
+    const std::string m = e.what();
+    EXPECT_EQ(e.status(), status) << m;
+    for (const auto &p : parts) EXPECT_NE(m.find(p), std::string::npos) << p << " in " << m;
+  }
+}
+
+/* Two incompressible layers (rho_core at the centre), P_s = 1e5 Pa. */
+ProfileSpec two_constant(double rho_core, double rho_mantle, double M, double R) {
+  ProfileSpec s;
+  s.layers = {{std::make_shared<ConstantDensity>(rho_core), 0., 0.},
+              {std::make_shared<ConstantDensity>(rho_mantle), 0., 0.}};
+  s.mass = M;
+  s.radius = R;
+  s.surface_pressure = 1e5;
+  s.surface_temperature = 1.;
+  s.tolerance = 1e-12;
+  s.relation_step = 0.;
+  return s;
+}
+
 /* Max |(rho / rho_c)^(1/n) - theta_LE(r / a)| over the rows. */
 double lane_emden_error(const Profile &p, double n, double K) {
   const double a = std::sqrt((n + 1.) * K * std::pow(p.rho_c, 1. / n - 1.) / (4. * pi * newton_G));
@@ -188,15 +214,7 @@ TEST(PlanetProfile, PolytropeN32MatchesLaneEmdenTo1e8) {
 TEST(PlanetProfile, TwoConstantLayersFindTheCoreRadius) {
   const double r1 = 9000., r2 = 3000., R = 6e6, R1 = 3e6;
   const double M = (4. * pi / 3.) * (r1 * std::pow(R1, 3) + r2 * (std::pow(R, 3) - std::pow(R1, 3)));
-  ProfileSpec s;
-  s.layers = {{std::make_shared<ConstantDensity>(r1), 0., 0.},
-              {std::make_shared<ConstantDensity>(r2), 0., 0.}};
-  s.mass = M;
-  s.radius = R;
-  s.surface_pressure = 1e5;
-  s.surface_temperature = 1.;
-  s.tolerance = 1e-12;
-  s.relation_step = 0.;
+  const ProfileSpec s = two_constant(r1, r2, M, R);
   const Profile p = make_profile(s);
   EXPECT_LT(std::fabs(p.layer_radius[0] / R1 - 1.), 1e-10);
   std::printf("measured: two constant layers: |R_1/R_1,exact - 1| = %.1e\n",
@@ -257,76 +275,25 @@ TEST(PlanetProfile, BadSpecsSayWhatIsMissing) {
   auto rel = std::make_shared<ConstantDensity>(3000.);
   ProfileSpec s = one_layer(rel, 6e24, 1e5);
   s.radius = 6e6; /* M and R: nothing left to solve */
-  try {
-    make_profile(s);
-    FAIL();
-  } catch (const Error &e) {
-    EXPECT_EQ(e.status(), EOS_EINVAL);
-    EXPECT_NE(std::string(e.what()).find("over-determined"), std::string::npos) << e.what();
-  }
+  expect_error(s, EOS_EINVAL, {"over-determined"});
   s.mass = s.radius = 0.;
-  try {
-    make_profile(s);
-    FAIL();
-  } catch (const Error &e) {
-    EXPECT_NE(std::string(e.what()).find("2 unknowns (R, M)"), std::string::npos) << e.what();
-  }
-  s = one_layer(rel, 6e24, -1.);
-  EXPECT_THROW(make_profile(s), Error);
+  expect_error(s, EOS_EINVAL, {"2 unknowns (R, M)"});
+  expect_error(one_layer(rel, 6e24, -1.), EOS_EINVAL, {"surface pressure"});
   s = one_layer(rel, 6e24, 1e5);
   s.moment_of_inertia = 0.3;
-  try {
-    make_profile(s);
-    FAIL();
-  } catch (const Error &e) {
-    EXPECT_NE(std::string(e.what()).find("moment_of_inertia_factor is used only"),
-              std::string::npos);
-  }
+  expect_error(s, EOS_EINVAL, {"moment_of_inertia_factor is used only"});
 }
 
 TEST(PlanetProfile, UnreachableMassNamesTheRange) {
   /* A mantle of 3000 and a core of 9000 kg/m^3 in R = 6e6 m hold between
    * 2.7e24 and 8.1e24 kg; 9e24 kg cannot be reached. */
-  ProfileSpec s;
-  s.layers = {{std::make_shared<ConstantDensity>(9000.), 0., 0.},
-              {std::make_shared<ConstantDensity>(3000.), 0., 0.}};
-  s.mass = 9e24;
-  s.radius = 6e6;
-  s.surface_pressure = 1e5;
-  s.surface_temperature = 1.;
-  s.relation_step = 0.;
-  try {
-    make_profile(s);
-    FAIL();
-  } catch (const Error &e) {
-    const std::string m = e.what();
-    EXPECT_EQ(e.status(), EOS_EDOM);
-    EXPECT_NE(m.find("no profile reaches"), std::string::npos) << m;
-    EXPECT_NE(m.find("holds between 2.71"), std::string::npos) << m;
-    EXPECT_NE(m.find("and 8.14"), std::string::npos) << m;
-    EXPECT_NE(m.find("layer 1 (rho = 9000"), std::string::npos) << m;
-  }
+  expect_error(two_constant(9000., 3000., 9e24, 6e6), EOS_EDOM,
+               {"no profile reaches", "holds between 2.71", "and 8.14", "layer 1 (rho = 9000"});
 }
 
 TEST(PlanetProfile, InvertedLayersAreRefused) {
-  ProfileSpec s;
-  s.layers = {{std::make_shared<ConstantDensity>(3000.), 0., 0.},
-              {std::make_shared<ConstantDensity>(9000.), 0., 0.}};
-  s.mass = 5e24;
-  s.radius = 6e6;
-  s.surface_pressure = 1e5;
-  s.surface_temperature = 1.;
-  s.relation_step = 0.;
-  try {
-    make_profile(s);
-    FAIL();
-  } catch (const Error &e) {
-    const std::string m = e.what();
-    EXPECT_EQ(e.status(), EOS_EDOM);
-    EXPECT_NE(m.find("layer 1 (rho = 3000"), std::string::npos) << m;
-    EXPECT_NE(m.find("is less dense"), std::string::npos) << m;
-    EXPECT_NE(m.find("densest first"), std::string::npos) << m;
-  }
+  expect_error(two_constant(3000., 9000., 5e24, 6e6), EOS_EDOM,
+               {"layer 1 (rho = 3000", "is less dense", "densest first"});
 }
 
 TEST(PlanetParticles, EqualMassesCountsAndDensity) {
@@ -501,16 +468,9 @@ TEST_F(PlanetEos, RelationOutsideTheMaterialIsRefused) {
   ProfileSpec s = earth(1e-8, 5e-4);
   s.layers[1].relation =
       std::make_shared<EosRelation>(101, parse_T_rho("entropy=-1e5", "t"), "layer 2");
-  try {
-    make_profile(s);
-    FAIL();
-  } catch (const Error &e) {
-    const std::string m = e.what();
-    EXPECT_EQ(e.status(), EOS_EDOM);
-    EXPECT_NE(m.find("layer 2 (MaterialID 101, Tillotson granite"), std::string::npos) << m;
-    EXPECT_NE(m.find("cannot follow this T-rho relation"), std::string::npos) << m;
-    EXPECT_NE(m.find("outside what the material represents"), std::string::npos) << m;
-  }
+  expect_error(s, EOS_EDOM,
+               {"layer 2 (MaterialID 101, Tillotson granite", "cannot follow this T-rho relation",
+                "outside what the material represents"});
   EXPECT_THROW(parse_T_rho("power", "t"), Error);
   EXPECT_THROW(parse_T_rho("polytrope=1", "t"), Error);
   EXPECT_THROW(EosRelation(300, parse_T_rho("adiabatic", "t"), "layer 1"), Error); /* not loaded */

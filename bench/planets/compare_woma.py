@@ -32,6 +32,10 @@ import time
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "src",
+                                "planet"))
+from plot_planet import read_profile  # noqa: E402  (the TSV reader of eoskit planet)
+
 R_E, M_E = 6.371e6, 5.9724e24
 
 CASES = {
@@ -68,7 +72,7 @@ def eoskit_profile(args, case, tol, work):
     planet_yml(case, tol, yml)
     text, wall = run_eoskit(args, yml, ["--particles", "0"])
     s = re.search(r"in (\d+) integrations \((\d+) steps.*\), (\S+) s", text)
-    prof = read_tsv(os.path.join(work, "case_profile.tsv"))
+    prof = read_profile(os.path.join(work, "case_profile.tsv"))
     with open(os.path.join(work, "case_profile.tsv")) as f:
         R1 = float(re.search(r"# layer 1: outer radius (\S+) m", f.read())[1])
     return dict(R1=R1, P_c=prof["P"][0], T_c=prof["T"][0], rho_c=prof["rho"][0],
@@ -84,14 +88,6 @@ def woma_profile(case, num_prof):
     p.gen_prof_L2_find_R1_given_M_R(tol=1e-7, verbosity=0)
     dt = time.perf_counter() - t0
     return dict(R1=p.A1_R_layer[0], P_c=p.P_0, T_c=p.T_0, rho_c=p.rho_0, M=p.M, seconds=dt)
-
-
-def read_tsv(path):
-    with open(path) as f:
-        lines = [l for l in f if l.strip() and not l.startswith("#")]
-    names = lines[0].split()
-    d = np.loadtxt(lines[1:], ndmin=2)
-    return {n: d[:, i] for i, n in enumerate(names)}
 
 
 def seagen_ic(profile, N, path):
@@ -193,7 +189,7 @@ def particles(args, work):
     yml = os.path.join(work, "case.yml")
     planet_yml("Tillotson Earth-like", 1e-8, yml)
     run_eoskit(args, yml, ["--particles", "0"])
-    prof = read_tsv(os.path.join(work, "case_profile.tsv"))
+    prof = read_profile(os.path.join(work, "case_profile.tsv"))
     print("| method | N | placement (s) | layer | median all | p95 all | median interior | "
           "p95 interior | bias interior |")
     print("|---|---|---|---|---|---|---|---|---|")

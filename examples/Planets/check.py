@@ -10,20 +10,22 @@ rounding of their particle numbers (1 / (2 N) of the smaller body), IDs
 --impact: centre of mass at the box centre, total momentum ~0.
 Prints one line of figures; exits 1 on a failed check."""
 import argparse
+import os
 import sys
 
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "src",
+                                "planet"))
+from plot_planet import read_profile  # noqa: E402  (the TSV reader of eoskit planet)
 
-def read_profile(path):
+
+def read_body(path):
+    """M (from the '# M = ' line) and the columns of a profile TSV."""
     with open(path) as f:
-        text = f.readlines()
-    M = float(next(l for l in text if l.startswith("# M = ")).split()[3])
-    rows = [l for l in text if l.strip() and not l.startswith("#")]
-    names = rows[0].split()
-    d = np.loadtxt(rows[1:], ndmin=2)
-    return M, {n: d[:, i] for i, n in enumerate(names)}
+        M = float(next(l for l in f if l.startswith("# M = ")).split()[3])
+    return M, read_profile(path)
 
 
 def main():
@@ -35,7 +37,7 @@ def main():
     bad = []
     masses, mats = [], set()
     for path in a.profile:
-        M, p = read_profile(path)
+        M, p = read_body(path)
         r, m, P, rho = p["r"], p["m"], p["P"], p["rho"]
         masses.append(M)
         mats |= set(p["mat_id"].astype(int))

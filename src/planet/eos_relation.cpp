@@ -17,13 +17,6 @@ namespace eoskit::planet {
 
 namespace {
 
-std::string num(double x) {
-  std::ostringstream o;
-  o.precision(6);
-  o << x;
-  return o.str();
-}
-
 inline enum eos_planetary_material_id mid(int id) {
   return (enum eos_planetary_material_id)id;
 }
@@ -70,11 +63,11 @@ TRho parse_T_rho(const std::string &text, const std::string &where) {
 std::string describe_T_rho(const TRho &t) {
   switch (t.kind) {
     case TRhoKind::power:
-      return t.alpha == 0. ? "isothermal" : "T = K rho^" + num(t.alpha);
+      return t.alpha == 0. ? "isothermal" : "T = K rho^" + fmt6(t.alpha);
     case TRhoKind::adiabatic:
       return "adiabatic";
     case TRhoKind::entropy:
-      return "s = " + num(t.entropy) + " J/K/kg";
+      return "s = " + fmt6(t.entropy) + " J/K/kg";
   }
   return "?";
 }
@@ -212,39 +205,39 @@ double EosRelation::anchor(double P, double T) {
     const double guess = density_PT(P, T);
     rho = Relation::density(P, guess > 0. ? guess : 1e3);
     if (!(rho > 0.))
-      refuse("no density of this material has P = " + num(P) + " Pa at s = " + num(s_) +
+      refuse("no density of this material has P = " + fmt6(P) + " Pa at s = " + fmt6(s_) +
              " J/K/kg");
   } else {
     rho = density_PT(P, T);
     if (!(rho > 0.))
-      refuse("no density of this material has P = " + num(P) + " Pa at T = " + num(T) + " K");
+      refuse("no density of this material has P = " + fmt6(P) + " Pa at T = " + fmt6(T) + " K");
   }
   if (t_rho_.kind == TRhoKind::power) {
     K_ = T / std::pow(rho, t_rho_.alpha);
     const double u = internal_energy(rho, T);
     if (!(u > 0.) || std::fabs(temperature(rho, u) - T) > 1e-3 * T)
-      refuse("no internal energy at rho = " + num(rho) + " kg/m^3 has T = " + num(T) +
-             " K (T(rho, u) reaches " + num(temperature(rho, u > 0. ? u : 1.)) + " K)");
+      refuse("no internal energy at rho = " + fmt6(rho) + " kg/m^3 has T = " + fmt6(T) +
+             " K (T(rho, u) reaches " + fmt6(temperature(rho, u > 0. ? u : 1.)) + " K)");
     if (!(temperature(rho, 2. * u) > temperature(rho, u)))
-      refuse("T(rho, u) does not increase with u at rho = " + num(rho) + " kg/m^3, u = " +
-             num(u) + " J/kg, so a temperature does not fix the state");
+      refuse("T(rho, u) does not increase with u at rho = " + fmt6(rho) + " kg/m^3, u = " +
+             fmt6(u) + " J/kg, so a temperature does not fix the state");
   } else {
     if (t_rho_.kind == TRhoKind::adiabatic) s_ = entropy(rho, internal_energy(rho, T));
     const double u = internal_energy_s(rho, s_);
     const double s_back = entropy(rho, u);
     const double scale = std::fabs(entropy(rho, 2. * u) - s_back);
     if (!(scale > 0.))
-      refuse("s(rho, u) does not increase with u at rho = " + num(rho) + " kg/m^3, u = " +
-             num(u) + " J/kg, so an entropy does not fix the state");
+      refuse("s(rho, u) does not increase with u at rho = " + fmt6(rho) + " kg/m^3, u = " +
+             fmt6(u) + " J/kg, so an entropy does not fix the state");
     if (!(std::fabs(s_back - s_) <= 1e-3 * scale))
-      refuse("s = " + num(s_) + " J/K/kg is outside what the material represents at rho = " +
-             num(rho) + " kg/m^3 (s(rho, u(rho, s)) = " + num(s_back) + " J/K/kg)");
+      refuse("s = " + fmt6(s_) + " J/K/kg is outside what the material represents at rho = " +
+             fmt6(rho) + " kg/m^3 (s(rho, u(rho, s)) = " + fmt6(s_back) + " J/K/kg)");
   }
   anchored_ = true;
   const double dP = pressure(rho * 1.001) - pressure(rho);
   if (!(dP > 0.))
-    refuse("P does not increase with rho along the relation at rho = " + num(rho) +
-           " kg/m^3, P = " + num(P) + " Pa: no hydrostatic layer can follow it");
+    refuse("P does not increase with rho along the relation at rho = " + fmt6(rho) +
+           " kg/m^3, P = " + fmt6(P) + " Pa: no hydrostatic layer can follow it");
   return rho;
 }
 

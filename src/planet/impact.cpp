@@ -14,13 +14,6 @@ namespace eoskit::planet {
 
 namespace {
 
-std::string num(double x) {
-  std::ostringstream o;
-  o.precision(6);
-  o << x;
-  return o.str();
-}
-
 /* Time from r_c to r on a radial orbit of energy eps: the integral of
  * dr / sqrt(2 (eps + mu / r)) (integrable 1 / sqrt at an apoapsis). */
 double radial_time(double mu, double eps, double r_c, double r) {
@@ -56,14 +49,14 @@ ImpactOrbit impact_orbit(const ImpactGeometry &g) {
   if (!(g.M_t > 0.) || !(g.M_i > 0.) || !(g.R_t > 0.) || !(g.R_i > 0.))
     throw Error(EOS_EINVAL, "impact: the masses and radii of both bodies must be > 0");
   if (!(g.b >= 0.) || !(g.b <= 1.))
-    throw Error(EOS_EINVAL, "impact: impact parameter b = " + num(g.b) +
+    throw Error(EOS_EINVAL, "impact: impact parameter b = " + fmt6(g.b) +
                                 " (expected 0 <= b = sin(angle) <= 1)");
   if (!(g.v_contact > 0.) || !std::isfinite(g.v_contact))
-    throw Error(EOS_EINVAL, "impact: speed at contact " + num(g.v_contact) + " m/s (expected > 0)");
+    throw Error(EOS_EINVAL, "impact: speed at contact " + fmt6(g.v_contact) + " m/s (expected > 0)");
   const double mu = newton_G * (g.M_t + g.M_i), r_c = g.R_t + g.R_i, r = g.separation;
   if (!(r >= r_c))
-    throw Error(EOS_EINVAL, "impact: separation " + num(r) + " m is below contact, R_t + R_i = " +
-                                num(r_c) + " m");
+    throw Error(EOS_EINVAL, "impact: separation " + fmt6(r) + " m is below contact, R_t + R_i = " +
+                                fmt6(r_c) + " m");
   const double v_c = g.v_contact;
   const double eps = 0.5 * v_c * v_c - mu / r_c, h = g.b * r_c * v_c;
   ImpactOrbit o;
@@ -71,9 +64,9 @@ ImpactOrbit impact_orbit(const ImpactGeometry &g) {
   o.semi_major_axis = eps != 0. ? -mu / (2. * eps) : INFINITY;
   const double v2 = 2. * (eps + mu / r);
   if (eps < 0. && !(v2 > 0.))
-    throw Error(EOS_EINVAL, "impact: separation " + num(r) + " m is beyond the apoapsis " +
-                                num(2. * o.semi_major_axis) + " m of this bound orbit (v_c = " +
-                                num(v_c) + " m/s < v_esc = " + num(o.v_esc) + " m/s)");
+    throw Error(EOS_EINVAL, "impact: separation " + fmt6(r) + " m is beyond the apoapsis " +
+                                fmt6(2. * o.semi_major_axis) + " m of this bound orbit (v_c = " +
+                                fmt6(v_c) + " m/s < v_esc = " + fmt6(o.v_esc) + " m/s)");
   const double v = std::sqrt(std::max(v2, 0.));
   if (h == 0.) { /* radial */
     o.eccentricity = 1.;
@@ -88,15 +81,15 @@ ImpactOrbit impact_orbit(const ImpactGeometry &g) {
   if (e < 1e-12) {
     if (std::fabs(r - r_c) > 1e-9 * r_c)
       throw Error(EOS_EINVAL, "impact: a circular orbit at contact never reaches separation " +
-                                  num(r) + " m");
+                                  fmt6(r) + " m");
     o.position = {0., r_c, 0.};
     o.velocity = {-v_c, 0., 0.};
     return o;
   }
   if (e < 1. && r > p / (1. - e) * (1. + 1e-12))
-    throw Error(EOS_EINVAL, "impact: separation " + num(r) + " m is beyond the apoapsis " +
-                                num(p / (1. - e)) + " m of this bound orbit (v_c = " + num(v_c) +
-                                " m/s < v_esc = " + num(o.v_esc) + " m/s)");
+    throw Error(EOS_EINVAL, "impact: separation " + fmt6(r) + " m is beyond the apoapsis " +
+                                fmt6(p / (1. - e)) + " m of this bound orbit (v_c = " + fmt6(v_c) +
+                                " m/s < v_esc = " + fmt6(o.v_esc) + " m/s)");
   auto anomaly = [&](double rr) { /* nu < 0: incoming */
     const double c = std::min(1., std::max(-1., (p / rr - 1.) / e));
     return -std::acos(c);

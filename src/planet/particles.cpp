@@ -16,13 +16,6 @@ namespace eoskit::planet {
 
 namespace {
 
-std::string num(double x) {
-  std::ostringstream o;
-  o.precision(6);
-  o << x;
-  return o.str();
-}
-
 using Vec = std::array<double, 3>;
 
 /* Uniform doubles in [0, 1) from the standard-specified mt19937_64, so a
@@ -167,8 +160,8 @@ Particles place_particles(const Profile &profile, const ParticleOptions &o) {
         k + 1 == L ? o.number : (size_t)std::llround(profile.m[ip.last(k)] / mp);
     if (c_top <= c_below)
       throw Error(EOS_EINVAL, "particles: layer " + std::to_string(k + 1) + " (mass " +
-                                  num(profile.m[ip.last(k)] - profile.m[ip.first(k)]) +
-                                  " kg) holds less than one particle of " + num(mp) +
+                                  fmt6(profile.m[ip.last(k)] - profile.m[ip.first(k)]) +
+                                  " kg) holds less than one particle of " + fmt6(mp) +
                                   " kg: use more particles");
     /* xi along the layer's rows (trapezoid), from its bottom. */
     const size_t a = ip.first(k), b = ip.last(k);

@@ -19,13 +19,6 @@ namespace {
 
 constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
 
-std::string num(double x) {
-  std::ostringstream o;
-  o.precision(6);
-  o << x;
-  return o.str();
-}
-
 }  // namespace
 
 /* ln P(rho) - ln P over x = ln rho, bracketed outward from the hint in steps
@@ -170,7 +163,7 @@ class LayerDensity {
         dead_end_ = true;
         note_ = x > x_max_ ? "rho reached e^100 times its value at the layer's top"
                            : "P(rho) stops increasing at rho = " +
-                                 num(std::exp(x_.empty() ? x : x_.back())) + " kg/m^3";
+                                 fmt6(std::exp(x_.empty() ? x : x_.back())) + " kg/m^3";
         break;
       }
       if (!grows) continue;
@@ -399,9 +392,9 @@ Outcome Integrator::run_impl(const Trial &t, Profile *rec) {
     if (kk + 1 < L && rho < rho_above * (1. - 1e-6) && !out.inverted) {
       out.inverted = true;
       out.inversion = layer_name(spec_, kk) + " is less dense at its outer boundary (rho = " +
-                      num(rho) + " kg/m^3 at r = " + num(r) + " m, P = " + num(P_top) +
-                      " Pa, T = " + num(T_top) + " K) than " + layer_name(spec_, kk + 1) +
-                      " above it (rho = " + num(rho_above) +
+                      fmt6(rho) + " kg/m^3 at r = " + fmt6(r) + " m, P = " + fmt6(P_top) +
+                      " Pa, T = " + fmt6(T_top) + " K) than " + layer_name(spec_, kk + 1) +
+                      " above it (rho = " + fmt6(rho_above) +
                       " kg/m^3): the density must not decrease inward, so list the layers "
                       "densest first, from the centre outwards";
     }
@@ -434,7 +427,7 @@ Outcome Integrator::run_impl(const Trial &t, Profile *rec) {
           if (++failures > 40 || std::fabs(h) < 1e-12 * R) {
             out.kind = Outcome::overflow;
             out.stop_note = "no density of " + layer_name(spec_, kk) + " gives P = " +
-                            num(std::exp(y[1])) + " Pa or more (r = " + num(r) + " m" +
+                            fmt6(std::exp(y[1])) + " Pa or more (r = " + fmt6(r) + " m" +
                             (dens_[kk].note().empty() ? "" : ": " + dens_[kk].note()) + ")";
             stopped = true;
             break;
@@ -565,7 +558,7 @@ class Solver {
     if (!r.converged)
       throw Error(EOS_ENOCONV, spec_.where + ": the search for " + unknown_name(u, k) +
                                    " did not converge in 200 integrations (last " +
-                                   num(r.x) + ")");
+                                   fmt6(r.x) + ")");
     return r.x;
   }
   /* Solves `base` for one unknown; throws naming the reason when no value
@@ -594,56 +587,30 @@ class Solver {
         return false;
       }
     };
+    /* From an evaluable x_good towards x_bad: the last evaluable point. */
+    auto approach = [&](double good, double f_good, double bad, double &x, double &fx) {
+      for (int it = 0; it < 40; ++it) {
+        const double m = 0.5 * (good + bad);
+        double fm;
+        if (eval(m, fm)) {
+          good = m;
+          f_good = fm;
+        } else {
+          bad = m;
+        }
+      }
+      x = good;
+      fx = f_good;
+    };
     const bool ok_lo = eval(lo, flo), ok_hi = eval(hi, fhi);
     if (ok_lo && ok_hi) return;
-    if (!ok_lo && !ok_hi) {
-      const double mid = 0.5 * (lo + hi);
-      double fm;
-      if (!eval(mid, fm)) throw Error(EOS_EDOM, refusal_);
-      double l2 = lo, h2 = hi;
-      /* Both halves from the middle. */
-      double good = mid, bad = l2, fg = fm;
-      for (int it = 0; it < 40; ++it) {
-        const double m = 0.5 * (good + bad);
-        double fx;
-        if (eval(m, fx)) {
-          good = m;
-          fg = fx;
-        } else {
-          bad = m;
-        }
-      }
-      lo = good;
-      flo = fg;
-      good = mid, bad = h2, fg = fm;
-      for (int it = 0; it < 40; ++it) {
-        const double m = 0.5 * (good + bad);
-        double fx;
-        if (eval(m, fx)) {
-          good = m;
-          fg = fx;
-        } else {
-          bad = m;
-        }
-      }
-      hi = good;
-      fhi = fg;
-      return;
-    }
-    double &x_bad = ok_lo ? hi : lo, &f_bad = ok_lo ? fhi : flo;
-    double good = ok_lo ? lo : hi, bad = x_bad, fg = ok_lo ? flo : fhi;
-    for (int it = 0; it < 40; ++it) {
-      const double m = 0.5 * (good + bad);
-      double fx;
-      if (eval(m, fx)) {
-        good = m;
-        fg = fx;
-      } else {
-        bad = m;
-      }
-    }
-    x_bad = good;
-    f_bad = fg;
+    if (ok_lo) return approach(lo, flo, hi, hi, fhi);
+    if (ok_hi) return approach(hi, fhi, lo, lo, flo);
+    const double mid = 0.5 * (lo + hi);
+    double fm;
+    if (!eval(mid, fm)) throw Error(EOS_EDOM, refusal_);
+    approach(mid, fm, lo, lo, flo);
+    approach(mid, fm, hi, hi, fhi);
   }
   [[noreturn]] void unreachable(const Trial &base, Unknown u, size_t k, double lo, double hi,
                                 double flo, double fhi);
@@ -658,11 +625,11 @@ class Solver {
   double rho_surface_ = 0.;
 };
 
-std::string Solver::mass_range_note(const Trial &base, size_t k) {
-  /* The masses of the planets of this R with layer k+1 absent (boundary at
-   * the layer below) and with it filling its neighbour (boundary at R or
-   * the next given radius). */
-  double lo = 0., hi = base.R;
+/* The given radii nearest below and above inner boundary k (0 and R if
+ * none). */
+void given_neighbours(const Trial &base, size_t k, double &lo, double &hi) {
+  lo = 0.;
+  hi = base.R;
   for (size_t j = k; j-- > 0;)
     if (base.inner[j].kind == BoundaryKind::radius) {
       lo = base.inner[j].value;
@@ -673,15 +640,23 @@ std::string Solver::mass_range_note(const Trial &base, size_t k) {
       hi = base.inner[j].value;
       break;
     }
+}
+
+std::string Solver::mass_range_note(const Trial &base, size_t k) {
+  /* The masses of the planets of this R with layer k+1 absent (boundary at
+   * the layer below) and with it filling its neighbour (boundary at R or
+   * the next given radius). */
+  double lo, hi;
+  given_neighbours(base, k, lo, hi);
   std::string note;
   try {
     Trial a = with(base, Unknown::boundary, k, lo), b = with(base, Unknown::boundary, k, hi);
     const double m_a = solve1(a, Unknown::M, 0), m_b = solve1(b, Unknown::M, 0);
-    note = ": with R = " + num(base.R) + " m the planet holds between " +
-           num(std::min(m_a, m_b)) + " kg (" + layer_name(spec_, k) +
+    note = ": with R = " + fmt6(base.R) + " m the planet holds between " +
+           fmt6(std::min(m_a, m_b)) + " kg (" + layer_name(spec_, k) +
            (m_a < m_b ? " absent" : " filling the layer above") + ") and " +
-           num(std::max(m_a, m_b)) + " kg (" + layer_name(spec_, k) +
-           (m_a < m_b ? " filling the layer above" : " absent") + "), M = " + num(base.M) +
+           fmt6(std::max(m_a, m_b)) + " kg (" + layer_name(spec_, k) +
+           (m_a < m_b ? " filling the layer above" : " absent") + "), M = " + fmt6(base.M) +
            " kg is outside";
   } catch (const Error &) {
     note = "";
@@ -693,9 +668,9 @@ void Solver::unreachable(const Trial &base, Unknown u, size_t k, double lo, doub
                          double flo, double fhi) {
   if (inversion_seen_) throw Error(EOS_EDOM, spec_.where + ": " + inversion_);
   std::string msg = spec_.where + ": no profile reaches the given masses and radii: no " +
-                    unknown_name(u, k) + " in [" + num(lo) + ", " + num(hi) +
-                    "] leaves no mass at the centre (left over: " + num(flo * base.M) +
-                    " kg at " + num(lo) + ", " + num(fhi * base.M) + " kg at " + num(hi) + ")";
+                    unknown_name(u, k) + " in [" + fmt6(lo) + ", " + fmt6(hi) +
+                    "] leaves no mass at the centre (left over: " + fmt6(flo * base.M) +
+                    " kg at " + fmt6(lo) + ", " + fmt6(fhi * base.M) + " kg at " + fmt6(hi) + ")";
   if (u == Unknown::boundary) msg += mass_range_note(base, k);
   if (!overflow_note_.empty()) msg += "; " + overflow_note_;
   throw Error(EOS_EDOM, msg);
@@ -740,17 +715,8 @@ double Solver::solve1(const Trial &base, Unknown u, size_t k) {
     return root(base, u, k, lo, hi, flo, fhi);
   }
   /* A boundary radius, between the given radii below and above it. */
-  double lo = 0., hi = base.R;
-  for (size_t j = k; j-- > 0;)
-    if (base.inner[j].kind == BoundaryKind::radius) {
-      lo = base.inner[j].value;
-      break;
-    }
-  for (size_t j = k + 1; j < base.inner.size(); ++j)
-    if (base.inner[j].kind == BoundaryKind::radius) {
-      hi = base.inner[j].value;
-      break;
-    }
+  double lo, hi;
+  given_neighbours(base, k, lo, hi);
   double flo, fhi;
   safe_ends([&](double x) { return f(with(base, u, k, x)); }, lo, hi, flo, fhi);
   if ((flo > 0.) == (fhi > 0.) && flo != 0. && fhi != 0.)
@@ -812,8 +778,8 @@ Trial Solver::solve_moment(const Trial &base) {
   }
   if (first < 0) {
     if (inversion_seen_) throw Error(EOS_EDOM, spec_.where + ": " + inversion_);
-    throw Error(EOS_EDOM, spec_.where + ": no profile reaches M = " + num(base.M) +
-                              " kg with R = " + num(R) + " m: no core radius R_1 (tried " +
+    throw Error(EOS_EDOM, spec_.where + ": no profile reaches M = " + fmt6(base.M) +
+                              " kg with R = " + fmt6(R) + " m: no core radius R_1 (tried " +
                               std::to_string(n - 1) + " in (0, R)) has an R_2 that leaves no "
                               "mass at the centre" +
                               (refusal_.empty() ? "" : "; " + refusal_));
@@ -840,11 +806,11 @@ Trial Solver::solve_moment(const Trial &base) {
   if (!std::isfinite(ha) || !std::isfinite(hb) || ((ha > 0.) == (hb > 0.) && ha != 0. && hb != 0.)) {
     const double Ia = ha + I_target, Ib = hb + I_target;
     throw Error(EOS_EDOM,
-                spec_.where + ": moment_of_inertia_factor = " + num(I_target) +
-                    " cannot be reached: planets of M = " + num(base.M) + " kg and R = " +
-                    num(R) + " m with these layers have I / (M R^2) between " +
-                    num(std::min(Ia, Ib)) + " (R_1 = " + num(Ia < Ib ? a : b) + " m) and " +
-                    num(std::max(Ia, Ib)) + " (R_1 = " + num(Ia < Ib ? b : a) + " m)");
+                spec_.where + ": moment_of_inertia_factor = " + fmt6(I_target) +
+                    " cannot be reached: planets of M = " + fmt6(base.M) + " kg and R = " +
+                    fmt6(R) + " m with these layers have I / (M R^2) between " +
+                    fmt6(std::min(Ia, Ib)) + " (R_1 = " + fmt6(Ia < Ib ? a : b) + " m) and " +
+                    fmt6(std::max(Ia, Ib)) + " (R_1 = " + fmt6(Ia < Ib ? b : a) + " m)");
   }
   const RootResult r1 = brent(h, a, b, ha, hb, 0., 1e-10, 200);
   double R2 = nan_value;
@@ -863,16 +829,16 @@ Profile Solver::solve() {
     if (!spec_.layers[k].relation)
       throw Error(EOS_EINVAL, w + ": layer " + std::to_string(k + 1) + " has no material");
   if (!(spec_.surface_pressure > 0.) || !std::isfinite(spec_.surface_pressure))
-    throw Error(EOS_EINVAL, w + ": surface pressure " + num(spec_.surface_pressure) +
+    throw Error(EOS_EINVAL, w + ": surface pressure " + fmt6(spec_.surface_pressure) +
                                 " Pa (expected > 0)");
   if (!(spec_.surface_temperature > 0.) || !std::isfinite(spec_.surface_temperature))
-    throw Error(EOS_EINVAL, w + ": surface temperature " + num(spec_.surface_temperature) +
+    throw Error(EOS_EINVAL, w + ": surface temperature " + fmt6(spec_.surface_temperature) +
                                 " K (expected > 0)");
   if (!(spec_.tolerance > 0.) || !(spec_.tolerance < 1e-2))
-    throw Error(EOS_EINVAL, w + ": tolerance " + num(spec_.tolerance) +
+    throw Error(EOS_EINVAL, w + ": tolerance " + fmt6(spec_.tolerance) +
                                 " (expected 0 < tolerance < 1e-2)");
   if (!(spec_.centre_fraction > 0.) || !(spec_.centre_fraction <= 0.1))
-    throw Error(EOS_EINVAL, w + ": centre_fraction " + num(spec_.centre_fraction) +
+    throw Error(EOS_EINVAL, w + ": centre_fraction " + fmt6(spec_.centre_fraction) +
                                 " (expected 0 < fraction <= 0.1)");
 
   /* What is given. */
@@ -881,8 +847,8 @@ Profile Solver::solve() {
   const double R_last = spec_.layers[L - 1].radius;
   if (R_last > 0. && base.R > 0. && std::fabs(R_last - base.R) > 1e-12 * base.R)
     throw Error(EOS_EINVAL, w + ": the radius of " + layer_name(spec_, L - 1) + " (" +
-                                num(R_last) + " m) differs from the planet's radius (" +
-                                num(base.R) + " m)");
+                                fmt6(R_last) + " m) differs from the planet's radius (" +
+                                fmt6(base.R) + " m)");
   if (!(base.R > 0.)) base.R = R_last;
   bool all_masses = true;
   double sum_masses = 0.;
@@ -895,8 +861,8 @@ Profile Solver::solve() {
   base.M = spec_.mass;
   if (all_masses) {
     if (base.M > 0. && std::fabs(base.M - sum_masses) > 1e-9 * base.M)
-      throw Error(EOS_EINVAL, w + ": the layer masses add up to " + num(sum_masses) +
-                                  " kg, not the planet's mass " + num(base.M) +
+      throw Error(EOS_EINVAL, w + ": the layer masses add up to " + fmt6(sum_masses) +
+                                  " kg, not the planet's mass " + fmt6(base.M) +
                                   " kg: give one or the other");
     base.M = sum_masses;
   }
@@ -925,18 +891,18 @@ Profile Solver::solve() {
       b = {BoundaryKind::radius, spec_.layers[k].radius};
       if (base.R > 0. && !(b.value < base.R))
         throw Error(EOS_EINVAL, w + ": the outer radius of " + layer_name(spec_, k) + " (" +
-                                    num(b.value) + " m) is not below R = " + num(base.R) + " m");
+                                    fmt6(b.value) + " m) is not below R = " + fmt6(base.R) + " m");
       if (k > 0 && base.inner[k - 1].kind == BoundaryKind::radius &&
           !(base.inner[k - 1].value < b.value))
         throw Error(EOS_EINVAL, w + ": layer radii must increase outwards (" +
                                     layer_name(spec_, k - 1) + ": " +
-                                    num(base.inner[k - 1].value) + " m, " +
-                                    layer_name(spec_, k) + ": " + num(b.value) + " m)");
+                                    fmt6(base.inner[k - 1].value) + " m, " +
+                                    layer_name(spec_, k) + ": " + fmt6(b.value) + " m)");
     } else if (by_mass) {
       if (!(mass > 0.) || (base.M > 0. && !(mass < base.M)))
         throw Error(EOS_EINVAL, w + ": the mass inside the outer boundary of " +
-                                    layer_name(spec_, k) + " would be " + num(mass) +
-                                    " kg (expected between 0 and M = " + num(base.M) + " kg)");
+                                    layer_name(spec_, k) + " would be " + fmt6(mass) +
+                                    " kg (expected between 0 and M = " + fmt6(base.M) + " kg)");
       b = {BoundaryKind::mass, mass};
     }
   }
@@ -970,7 +936,7 @@ Profile Solver::solve() {
                                   "of a 3-layer planet given M and R" + supported);
     if (!(spec_.moment_of_inertia < 2. / 3.))
       throw Error(EOS_EINVAL, w + ": moment_of_inertia_factor = " +
-                                  num(spec_.moment_of_inertia) + " (expected 0 < I/(M R^2) < 2/3)");
+                                  fmt6(spec_.moment_of_inertia) + " (expected 0 < I/(M R^2) < 2/3)");
   } else if (unknowns.size() != 1) {
     std::string list;
     for (const auto &s : unknowns) list += (list.empty() ? "" : ", ") + s;
@@ -986,8 +952,8 @@ Profile Solver::solve() {
                                                       spec_.surface_temperature);
   if (!(rho_surface_ > 0.) || !std::isfinite(rho_surface_))
     throw Error(EOS_EDOM, w + ": " + layer_name(spec_, L - 1) + " has no density at the surface "
-                              "(P = " + num(spec_.surface_pressure) + " Pa, T = " +
-                              num(spec_.surface_temperature) + " K)");
+                              "(P = " + fmt6(spec_.surface_pressure) + " Pa, T = " +
+                              fmt6(spec_.surface_temperature) + " K)");
 
   Trial solved = base;
   Profile p;
@@ -1010,7 +976,7 @@ Profile Solver::solve() {
   /* The recorded run steps differently from the trials (it stops on the
    * output rows): its residual is of the order of the tolerance. */
   if (std::fabs(o.residual) > std::max(1e-6, 1e3 * spec_.tolerance) * solved.M)
-    throw Error(EOS_ENOCONV, w + ": the solved profile leaves " + num(o.residual) +
+    throw Error(EOS_ENOCONV, w + ": the solved profile leaves " + fmt6(o.residual) +
                                  " kg at the centre");
   p.centre_residual = o.residual / solved.M;
 

@@ -16,10 +16,19 @@
 #define EOSKIT_PLANET_PROFILE_HPP
 
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
 namespace eoskit::planet {
+
+/* A number in messages (6 significant digits). */
+inline std::string fmt6(double x) {
+  std::ostringstream o;
+  o.precision(6);
+  o << x;
+  return o.str();
+}
 
 /* SWIFT's Newton constant (const_newton_G_cgs = 6.67408e-8), also WoMa's. */
 constexpr double newton_G = 6.67408e-11; /* m^3 kg^-1 s^-2 */

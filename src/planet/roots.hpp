@@ -1,13 +1,14 @@
-/* eoskit planets: bracketed scalar root finding (Brent 1973, "zeroin":
- * inverse quadratic interpolation or secant where it stays inside the
- * bracket and shrinks it fast enough, bisection otherwise). */
+/* eoskit planets: bracketed scalar root finding (GSL's Brent solver) and
+ * GSL's error handler turned off around the planet code. */
 #ifndef EOSKIT_PLANET_ROOTS_HPP
 #define EOSKIT_PLANET_ROOTS_HPP
 
 #include <cmath>
+#include <type_traits>
 #include <utility>
 
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
 
 namespace eoskit::planet {
 
@@ -32,8 +33,11 @@ struct RootResult {
 };
 
 /* Root of f in [a, b] given fa = f(a), fb = f(b) of opposite signs (or one
- * zero).  Stops when the bracket is narrower than 2 (xtol_abs + xtol_rel
- * |x|), when f(x) == 0, or after max_iter evaluations. */
+ * zero): GSL's Brent solver (Brent 1973: inverse quadratic interpolation or
+ * secant inside the bracket, bisection otherwise), the two known ends
+ * passed in rather than evaluated again.  Stops when the bracket is
+ * narrower than xtol_abs + xtol_rel |x| (gsl_root_test_interval), when
+ * f(x) == 0, or after max_iter iterations. */
 template <class F>
 RootResult brent(F &&f, double a, double b, double fa, double fb, double xtol_abs,
                  double xtol_rel, int max_iter) {
@@ -41,62 +45,43 @@ RootResult brent(F &&f, double a, double b, double fa, double fb, double xtol_ab
   if (fa == 0.) return {a, 0., 0, true};
   if (fb == 0.) return {b, 0., 0, true};
   if ((fa > 0.) == (fb > 0.)) return out;
-  double c = a, fc = fa, d = b - a, e = d;
-  for (int it = 1; it <= max_iter; ++it) {
-    if ((fb > 0.) == (fc > 0.)) { /* keep the root between b and c */
-      c = a;
-      fc = fa;
-      d = e = b - a;
-    }
-    if (std::fabs(fc) < std::fabs(fb)) { /* b is the best estimate */
-      a = b;
-      b = c;
-      c = a;
-      fa = fb;
-      fb = fc;
-      fc = fa;
-    }
-    const double tol = xtol_abs + xtol_rel * std::fabs(b);
-    const double m = 0.5 * (c - b);
-    if (std::fabs(m) <= tol || fb == 0.) {
-      out = {b, fb, it - 1, true};
-      return out;
-    }
-    if (std::fabs(e) >= tol && std::fabs(fa) > std::fabs(fb)) {
-      /* Interpolation: secant (two points) or inverse quadratic. */
-      double p, q;
-      const double s = fb / fa;
-      if (a == c) {
-        p = 2. * m * s;
-        q = 1. - s;
-      } else {
-        const double qq = fa / fc, r = fb / fc;
-        p = s * (2. * m * qq * (qq - r) - (b - a) * (r - 1.));
-        q = (qq - 1.) * (r - 1.) * (s - 1.);
-      }
-      if (p > 0.)
-        q = -q;
-      else
-        p = -p;
-      if (2. * p < std::fmin(3. * m * q - std::fabs(tol * q), std::fabs(e * q))) {
-        e = d;
-        d = p / q;
-      } else {
-        d = m;
-        e = m;
-      }
-    } else {
-      d = m;
-      e = m;
-    }
-    a = b;
-    fa = fb;
-    b += std::fabs(d) > tol ? d : (m > 0. ? tol : -tol);
-    fb = f(b);
-    out.iterations = it;
+  if (b < a) {
+    std::swap(a, b);
+    std::swap(fa, fb);
   }
-  out.x = b;
-  out.fx = fb;
+  struct Ctx {
+    std::remove_reference_t<F> *f;
+    double a, fa, b, fb, last_x, last_f;
+  } ctx{&f, a, fa, b, fb, NAN, NAN};
+  gsl_function G;
+  G.function = [](double x, void *p) {
+    Ctx &c = *static_cast<Ctx *>(p);
+    const double v = x == c.a ? c.fa : x == c.b ? c.fb : (*c.f)(x);
+    c.last_x = x;
+    c.last_f = v;
+    return v;
+  };
+  G.params = &ctx;
+  const GslQuiet quiet;
+  gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  if (!s || gsl_root_fsolver_set(s, &G, a, b) != GSL_SUCCESS) {
+    if (s) gsl_root_fsolver_free(s);
+    return out;
+  }
+  for (int it = 1; it <= max_iter; ++it) {
+    out.iterations = it;
+    if (gsl_root_fsolver_iterate(s) != GSL_SUCCESS) break;
+    const double x = gsl_root_fsolver_root(s);
+    const double lo = gsl_root_fsolver_x_lower(s), hi = gsl_root_fsolver_x_upper(s);
+    const double fx = x == ctx.last_x ? ctx.last_f : f(x);
+    out.x = x;
+    out.fx = fx;
+    if (fx == 0. || gsl_root_test_interval(lo, hi, xtol_abs, xtol_rel) == GSL_SUCCESS) {
+      out.converged = true;
+      break;
+    }
+  }
+  gsl_root_fsolver_free(s);
   return out;
 }
 
