@@ -46,7 +46,14 @@ EXTRA_DIST = EoSTables/get_eos_tables.sh EoSTables/README.md EoSTables/materials
   LayeredShockTube/makeIC.py \
   LayeredShockTube/check.py \
   LayeredShockTube/run.sh \
-  LayeredShockTube/layered.yml
+  LayeredShockTube/layered.yml \
+  Planets/README.md \
+  Planets/run.sh \
+  Planets/check.py \
+  Planets/earth_like.yml \
+  Planets/sesame_planet.yml \
+  Planets/ice_giant.yml \
+  Planets/impact.yml
 
 # The planetary build installs the table fetcher as eoskit-get-tables, with the
 # registry's table list (materials.list) in $(pkgdatadir): the installed copy
