@@ -56,7 +56,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
       (void)u.describe();
     } catch (const eoskit::Error &) {
     }
-    (void)p.dump();
+    (void)p.entries();
+    (void)p.sections();
   } catch (const eoskit::Error &) {
   }
   return 0;

@@ -5,7 +5,7 @@ AM_CXXFLAGS = -Wall -Wextra $(OPENMP_CXXFLAGS)
 
 lib_LTLIBRARIES = libeoskit.la
 libeoskit_la_SOURCES = \
-  eos/errors.cpp eos/units.cpp eos/parameters.cpp eos/eos_init.cpp \
+  eos/errors.cpp eos/units.cpp eos/parameters.cpp eos/eos_keys.cpp eos/eos_init.cpp \
   eos/ideal_gas_thermal.cpp tables/table_reader.cpp tables/table_cache.cpp \
   io/ic_reader.cpp io/snapshot_writer.cpp \
   sph/neighbours.cpp sph/hydro.cpp sph/driver.cpp sph/scenes.cpp
@@ -45,7 +45,7 @@ nodist_pkginclude_HEADERS = eoskit_config.h
 
 noinst_HEADERS = \
   eos/error.hpp eos/report.hpp eos/module.hpp eos/state.hpp eos/units.hpp \
-  eos/parameters.hpp eos/functions.hpp eos/ideal_gas_thermal.hpp tables/table_reader.hpp \
+  eos/parameters.hpp eos/eos_keys.hpp eos/functions.hpp eos/ideal_gas_thermal.hpp tables/table_reader.hpp \
   tables/table_cache.hpp tables/cache_schema.hpp \
   equation_of_state/planetary/registry.hpp equation_of_state/planetary/builders.hpp \
   io/hdf5_schema.hpp io/hdf5_util.hpp io/particles.hpp io/ic_reader.hpp io/snapshot_writer.hpp \

@@ -6,6 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "eos/eos_keys.hpp"
+#include "eos/error.hpp"
+#include "eos/parameters.hpp"
 #include "equation_of_state.h"
 #include "test_util.hpp"
 
@@ -119,7 +122,8 @@ TEST_F(Params, InvalidMeanMolecularWeight) {
 
 #if defined(EOS_ISOTHERMAL_GAS)
 TEST_F(Params, IsothermalEnergyIsRequiredAndPositive) {
-  expect_error("EoS:\n  other: 1\n", EOS_EINVAL, {"EoS:isothermal_internal_energy"});
+  expect_error("EoS:\n  mean_molecular_weight: 1\n", EOS_EINVAL,
+               {"EoS:isothermal_internal_energy"});
   captured = Captured();
   expect_error("EoS:\n  isothermal_internal_energy: 0\n", EOS_EINVAL,
                {"EoS:isothermal_internal_energy = '0'", "not positive"});
@@ -201,6 +205,123 @@ TEST_F(Params, SetHandlerReturnsThePreviousOne) {
 TEST_F(Params, BadQuantityIsReported) {
   EXPECT_EQ(eos_internal_to_si((enum eos_quantity)99), 0.);
   EXPECT_EQ(captured.status, EOS_EINVAL);
+}
+
+/* yaml-cpp keeps the first of two equal keys and ignores the second: both
+ * are errors here, naming both lines. */
+TEST_F(Params, DuplicateKeyNamesBothLines) {
+  expect_error(base_eos() + "InternalUnitSystem:\n  UnitMass_in_cgs: 1\n  UnitMass_in_cgs: 2\n",
+               EOS_EPARSE,
+               {":" + std::to_string(lines_of(base_eos()) + 3) + ": key InternalUnitSystem:UnitMass_in_cgs",
+                "appears twice (first at line " + std::to_string(lines_of(base_eos()) + 2)});
+}
+
+TEST_F(Params, DuplicateSectionNamesBothLines) {
+  expect_error("EoS:\n  mean_molecular_weight: 1\nSPH:\n  CFL_condition: 0.1\nEoS:\n"
+               "  mean_molecular_weight: 2\n",
+               EOS_EPARSE, {":5: section EoS: appears twice (first at line 1"});
+}
+
+/* InternalUnitSystem: 5 used to mean SI units silently. */
+TEST_F(Params, ScalarWhereASectionIsRequired) {
+  expect_error(base_eos() + "InternalUnitSystem: 5\n", EOS_EINVAL,
+               {":" + std::to_string(lines_of(base_eos()) + 1) + ": InternalUnitSystem = '5'",
+                "not a section"});
+  captured = Captured();
+  expect_error("EoS: [1, 2]\n", EOS_EINVAL, {":1: EoS = '[1, 2]' is a sequence, not a section"});
+}
+
+TEST_F(Params, UnknownEosKeyIsAnErrorWithTheClosestKnownKey) {
+  const std::string eos_head = base_eos().empty() ? "EoS:\n" : base_eos();
+  const std::string line = std::to_string(lines_of(eos_head) + 1);
+  expect_error(eos_head + "  planetary_use_Til_granit: 1\n", EOS_EINVAL,
+               {":" + line + ": unknown key EoS:planetary_use_Til_granit",
+                "did you mean EoS:planetary_use_Til_granite?"},
+               false);
+}
+
+TEST_F(Params, DeepNestingSaysHowDeep) {
+  std::string yaml = "EoS:\n  a: " + std::string(3000, '[') + std::string(3000, ']') + "\n";
+  expect_error(yaml, EOS_EPARSE, {":2: not a valid YAML parameter file: nested more than",
+                                  "levels deep"});
+}
+
+TEST_F(Params, SecondDocumentIsAnError) {
+  const std::string first = base_eos().empty() ? "EoS:\n  mean_molecular_weight: 1\n" : base_eos();
+  expect_error(first + "---\nSPH:\n  CFL_condition: 0.1\n", EOS_EPARSE,
+               {":" + std::to_string(lines_of(first) + 1) + ": a second YAML document"});
+}
+
+TEST(ParameterFile, IndexedKeysLinesAndFlowValues) {
+  const eoskit::Parameters p = eoskit::Parameters::from_string(
+      "A:\n  x: 1\n  s: [1, 2, {b: 3}]\n  r: &v 7\n  y: *v\n  n:\nB: [4]\nC:\n",
+      "p.yml");
+  EXPECT_EQ(p.sections(), (std::vector<std::string>{"A", "B", "C"}));
+  EXPECT_EQ(p.keys("A"), (std::vector<std::string>{"x", "s", "r", "y", "n"}));
+  EXPECT_EQ(p.line("A:s"), 3);
+  EXPECT_EQ(p.line("B"), 7);
+  EXPECT_EQ(p.line("A:none"), 0);
+  EXPECT_EQ(p.get_double("A:y", "a number"), 7.);
+  EXPECT_FALSE(p.has("A:none"));
+  EXPECT_TRUE(p.has_section("C")); /* empty: no keys */
+  EXPECT_THROW(p.has_section("B"), eoskit::Error);
+  EXPECT_THROW(p.get_double("A:n", "a number"), eoskit::Error); /* no value */
+  const auto e = p.entries();
+  ASSERT_EQ(e.size(), 7u);
+  EXPECT_EQ(e[1], std::make_pair(std::string("A:s"), std::string("[1, 2, {b: 3}]")));
+  EXPECT_EQ(e[5], std::make_pair(std::string("B"), std::string("[4]")));
+  EXPECT_EQ(e[6], std::make_pair(std::string("C"), std::string("")));
+  /* A large file: every key is found (the index is a hash map). */
+  std::string big = "S:\n";
+  for (int i = 0; i < 20000; ++i) big += "  k" + std::to_string(i) + ": " + std::to_string(i) + "\n";
+  const eoskit::Parameters q = eoskit::Parameters::from_string(big, "big.yml");
+  for (int i = 0; i < 20000; i += 997)
+    EXPECT_EQ(q.get_double("S:k" + std::to_string(i), "n"), double(i));
+  EXPECT_EQ(q.line("S:k19999"), 20001);
+}
+
+TEST(ParameterFile, UnknownKeysAndSuggestions) {
+  const eoskit::Parameters p = eoskit::Parameters::from_string(
+      "SPH:\n  resolution_etta: 1\n  CFL_condition: 0.1\n  minimal_temperature: 100\n",
+      "p.yml");
+  const auto u = p.unknown_keys("SPH", {"resolution_eta", "CFL_condition", "h_max"});
+  ASSERT_EQ(u.size(), 2u);
+  EXPECT_EQ(u[0].key, "SPH:resolution_etta");
+  EXPECT_EQ(u[0].line, 2);
+  EXPECT_EQ(u[0].suggestion, "SPH:resolution_eta");
+  EXPECT_EQ(u[1].key, "SPH:minimal_temperature");
+  EXPECT_EQ(u[1].suggestion, "");
+  EXPECT_EQ(eoskit::Parameters::closest("planetary_use_til_GRANIT",
+                                        {"planetary_use_Til_iron", "planetary_use_Til_granite"}),
+            "planetary_use_Til_granite");
+  EXPECT_EQ(eoskit::Parameters::closest("xyz", {"planetary_use_Til_iron"}), "");
+}
+
+/* Every key the modules read is known, in every build; a misspelt one is an
+ * error naming its line and the key meant. */
+TEST(ParameterFile, EosKeysComeFromTheRegistryAndTheModules) {
+  const auto &k = eoskit::known_eos_keys();
+  for (const char *key : {"isothermal_internal_energy", "mean_molecular_weight",
+                          "planetary_use_Til_granite", "planetary_SESAME_iron_table_file",
+                          "planetary_Til_custom_3_param_file", "planetary_custom_9_table_file",
+                          "planetary_use_custom_0", "table_cache_directory",
+                          "barotropic_core_density"})
+    EXPECT_NE(std::find(k.begin(), k.end(), key), k.end()) << key;
+  EXPECT_EQ(std::find(k.begin(), k.end(), "planetary_Til_iron_param_file"), k.end());
+  EXPECT_EQ(std::find(k.begin(), k.end(), "planetary_Til_iron_table_file"), k.end());
+  const eoskit::Parameters p = eoskit::Parameters::from_string(
+      "EoS:\n  mean_molecular_weight: 1\n  planetary_use_Til_granit: 1\n  other: 2\n", "t.yml");
+  try {
+    eoskit::check_eos_keys(p);
+    FAIL() << "accepted";
+  } catch (const eoskit::Error &e) {
+    EXPECT_EQ(e.status(), EOS_EINVAL);
+    EXPECT_NE(std::string(e.what()).find("t.yml:3: unknown key EoS:planetary_use_Til_granit "
+                                         "(did you mean EoS:planetary_use_Til_granite?); 1 "
+                                         "more unknown EoS: key after it"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Strerror, EveryCodeHasADescription) {

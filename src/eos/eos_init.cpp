@@ -3,6 +3,7 @@
 
 #include "eos.h"
 #include "eoskit_config.h"
+#include "eos_keys.hpp"
 #include "error.hpp"
 #include "module.hpp"
 #include "parameters.hpp"
@@ -23,6 +24,7 @@ void init(const eos_init_options &options) {
                             "(call eos_clean() first)");
   Parameters params = options.parameter_file ? Parameters::from_file(options.parameter_file)
                                              : Parameters();
+  check_eos_keys(params);
   UnitSystem units = UnitSystem::from_parameters(params);
   module::init(params, units, options);
   s.units = units;

@@ -1,16 +1,20 @@
-/* eoskit: SWIFT-style YAML parameter files (yaml-cpp).
+/* eoskit: SWIFT-style YAML parameter files (yaml-cpp's event parser).
  *
- * Keys are written "Section:key" as in SWIFT.  Only what is asked for is
- * read, so SWIFT's own files load unchanged; a key that is present but
- * invalid is an error naming the file, line, key, value and what is allowed. */
+ * Keys are written "Section:key" as in SWIFT.  The file is read once into a
+ * hash index of its sections and keys, so a lookup costs the same whatever
+ * the file's size, and the parsed parameters are immutable (safe to read from
+ * several threads).  Only what is asked for is read, so SWIFT's own files
+ * load unchanged; but a duplicated key or section is an error (naming both
+ * lines), and so is a present but invalid key (naming the file, line, key,
+ * value and what is allowed) or a section eoskit reads that is written as a
+ * scalar or a sequence. */
 #ifndef EOSKIT_EOS_PARAMETERS_HPP
 #define EOSKIT_EOS_PARAMETERS_HPP
 
-#include <optional>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 namespace eoskit {
 
@@ -23,10 +27,16 @@ class Parameters {
 
   /* The file name ("(defaults)" without one), for messages. */
   const std::string &file() const { return file_; }
+  /* Whether `section` is present (a map, possibly empty).  Present as a
+   * scalar or a sequence: throws EOS_EINVAL naming its line. */
   bool has_section(const std::string &section) const;
   bool has(const std::string &key) const;
   /* The keys of a section, in file order. */
   std::vector<std::string> keys(const std::string &section) const;
+  /* Every section, in file order. */
+  std::vector<std::string> sections() const;
+  /* 1-based line of "Section:key" or of "Section"; 0 when absent. */
+  int line(const std::string &key_or_section) const;
 
   /* Required values: a missing key is an error. */
   double get_double(const std::string &key, const char *expected) const;
@@ -48,15 +58,32 @@ class Parameters {
   [[noreturn]] void invalid(const std::string &key, const std::string &problem,
                             const char *expected) const;
 
-  /* The whole document, for recording in snapshots. */
-  std::string dump() const;
+  /* Every "Section:key" with its value (a scalar as written, a sequence or a
+   * map below a key in YAML flow style, "" for none), in file order: SWIFT's
+   * /Parameters layout of a snapshot. */
+  std::vector<std::pair<std::string, std::string>> entries() const;
+
+  /* The keys of `section` that are not in `known`, in file order, each with
+   * its line and the closest known key when one is near ("" otherwise). */
+  struct UnknownKey {
+    std::string key; /* "Section:key" */
+    int line;
+    std::string suggestion; /* "Section:known_key" or "" */
+  };
+  std::vector<UnknownKey> unknown_keys(const std::string &section,
+                                       const std::vector<std::string> &known) const;
+
+  /* The entry of `candidates` closest to `name` (case-insensitive edit
+   * distance at most 2, or a quarter of the name), or "". */
+  static std::string closest(const std::string &name, const std::vector<std::string> &candidates);
+
+  struct Data;
+  struct Item;
 
  private:
-  std::optional<YAML::Node> lookup(const std::string &key) const;
-  std::string raw(const YAML::Node &node) const;
-
+  const Item *lookup(const std::string &key) const;
   std::string file_;
-  YAML::Node root_;
+  std::shared_ptr<const Data> d_;
 };
 
 }  // namespace eoskit
