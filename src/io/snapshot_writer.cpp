@@ -11,7 +11,6 @@
 
 #include <hdf5.h>
 #include <unistd.h>
-#include <yaml-cpp/yaml.h>
 
 #include "eos/error.hpp"
 #include "eoskit_config.h"
@@ -35,8 +34,8 @@ class Writer {
     if (status < 0) fail(what);
   }
 
-  Handle group(hid_t loc, const char *name) const {
-    Handle g(H5Gcreate2(loc, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  Handle group(hid_t loc, const char *name, hid_t gcpl = H5P_DEFAULT) const {
+    Handle g(H5Gcreate2(loc, name, H5P_DEFAULT, gcpl, H5P_DEFAULT), H5Gclose);
     if (!g.ok()) fail(std::string("cannot create group /") + name);
     return g;
   }
@@ -118,42 +117,6 @@ class Writer {
   const std::string &tmp_;
 };
 
-/* Every parameter as ("Section:key", value), SWIFT's /Parameters layout;
- * sequences and maps below a key are written in YAML flow style. */
-void flatten(const YAML::Node &node, const std::string &prefix,
-             std::vector<std::pair<std::string, std::string>> &out) {
-  if (node.IsMap()) {
-    for (const auto &kv : node) {
-      const std::string key = kv.first.Scalar();
-      const std::string name = prefix.empty() ? key : prefix + ":" + key;
-      flatten(kv.second, name, out);
-    }
-    if (node.size() == 0 && !prefix.empty()) out.emplace_back(prefix, "{}");
-    return;
-  }
-  if (node.IsScalar()) {
-    out.emplace_back(prefix, node.Scalar());
-  } else if (node.IsNull() || !node.IsDefined()) {
-    out.emplace_back(prefix, "");
-  } else {
-    YAML::Emitter e;
-    e << YAML::Flow << node;
-    out.emplace_back(prefix, e.c_str());
-  }
-}
-
-std::vector<std::pair<std::string, std::string>> parameter_list(const Parameters &params) {
-  std::vector<std::pair<std::string, std::string>> out;
-  try {
-    const YAML::Node root = YAML::Load(params.dump());
-    if (root.IsMap()) flatten(root, "", out);
-  } catch (const YAML::Exception &e) {
-    throw Error(EOS_EINVAL, params.file() + ": cannot list the parameters for the snapshot: " +
-                                e.what());
-  }
-  return out;
-}
-
 void check_size(const std::string &path, const char *name, size_t got, size_t n,
                 bool may_be_empty) {
   if (got == n || (may_be_empty && got == 0)) return;
@@ -166,7 +129,13 @@ void write_file(const Writer &w, const std::string &tmp, const ParticleSet &p,
                 const SimHeader &h, const UnitSystem &internal, const Parameters &params,
                 const std::vector<int> &mat) {
   const size_t n = p.size();
-  Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+  /* The HDF5 1.8 format: attributes in dense storage (a B-tree by name), so
+   * that /Parameters with n keys costs O(n log n), not O(n^2) as in the
+   * object header of the 1.6 format. */
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  if (!fapl.ok() || H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST) < 0)
+    w.fail("cannot set the file format of " + tmp);
+  Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
   if (!file.ok()) w.fail("cannot create " + tmp);
   {
     const Handle g = w.group(file.get(), sc::group::header);
@@ -232,8 +201,11 @@ void write_file(const Writer &w, const std::string &tmp, const ParticleSet &p,
     if (!p.T.empty()) w.real_field(g.get(), sc::field::temperatures, p.T.data(), n, internal);
   }
   {
-    const Handle g = w.group(file.get(), sc::group::parameters);
-    for (const auto &kv : parameter_list(params)) w.attr_s(g.get(), kv.first.c_str(), kv.second);
+    Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+    if (!gcpl.ok() || H5Pset_attr_phase_change(gcpl.get(), 0, 0) < 0)
+      w.fail(std::string("cannot set the attribute storage of /") + sc::group::parameters);
+    const Handle g = w.group(file.get(), sc::group::parameters, gcpl.get());
+    for (const auto &kv : params.entries()) w.attr_s(g.get(), kv.first.c_str(), kv.second);
   }
   if (!file.close()) w.fail("cannot close " + tmp);
 }
