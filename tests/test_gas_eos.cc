@@ -32,7 +32,7 @@ const char *params_yaml =
     "EoS:\n  mean_molecular_weight: 0.6\n"
     "  isothermal_internal_energy: 20.26784\n";
 
-#define CALL(fn, a, b) EOSKIT_CALL(fn, a, b, 0)
+#define CALL(fn, a, b) eoskit::eos_call<fn>(a, b, 0)
 
 class GasEos : public ::testing::Test {
  protected:

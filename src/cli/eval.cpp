@@ -129,11 +129,11 @@ int run_eval(std::istream &in, std::ostream &out, std::ostream &err, const EvalO
   char buf[256];
   for (const auto &q : queries) {
     const float rho = float(q.rho / f_rho), u = float(q.u / f_u);
-    const double P = EOSKIT_CALL(gas_pressure_from_internal_energy, rho, u, q.id) * f_P;
-    const double c = EOSKIT_CALL(gas_soundspeed_from_internal_energy, rho, u, q.id) * f_c;
-    const double T = EOSKIT_CALL(gas_temperature_from_internal_energy, rho, u, q.id) * f_T;
+    const double P = eos_call<gas_pressure_from_internal_energy>(rho, u, q.id) * f_P;
+    const double c = eos_call<gas_soundspeed_from_internal_energy>(rho, u, q.id) * f_c;
+    const double T = eos_call<gas_temperature_from_internal_energy>(rho, u, q.id) * f_T;
     const double s =
-        EOSKIT_CALL(gas_specific_entropy_from_internal_energy, rho, u, q.id) * f_s;
+        eos_call<gas_specific_entropy_from_internal_energy>(rho, u, q.id) * f_s;
     std::snprintf(buf, sizeof buf, "%d %.9g %.9g %.9g %.9g %.9g %.9g\n", q.id, q.rho, q.u, P,
                   c, T, s);
     out << buf;

@@ -8,12 +8,22 @@
 
 namespace eoskit {
 
+/* fn(a, b) of the configured module for the MaterialID `mat`, with one
+ * signature in every build: the planetary functions take the MaterialID as
+ * a third argument; the gas modules have one material (0) and take none.
+ * E.g. eos_call<gas_pressure_from_internal_energy>(rho, u, mat). */
 #if defined(EOS_PLANETARY)
-#define EOSKIT_CALL(fn, a, b, mat) fn(a, b, (enum eos_planetary_material_id)(mat))
+template <float (*fn)(float, float, enum eos_planetary_material_id)>
+inline float eos_call(float a, float b, int mat) {
+  return fn(a, b, (enum eos_planetary_material_id)mat);
+}
 /* Planetary entropies are physical specific entropies. */
 #define EOSKIT_ENTROPY "s"
 #else
-#define EOSKIT_CALL(fn, a, b, mat) ((void)(mat), fn(a, b))
+template <float (*fn)(float, float)>
+inline float eos_call(float a, float b, int /* mat: the only material, 0 */) {
+  return fn(a, b);
+}
 /* SWIFT's entropic function A = P / rho^gamma. */
 #define EOSKIT_ENTROPY "A"
 #endif
@@ -35,7 +45,7 @@ struct Function {
 
 #define EOSKIT_FN(fn, label, in, out)                                 \
   {#fn, label, in, out, [](float a, float b, float, int m) -> float { \
-     return EOSKIT_CALL(fn, a, b, m);                                  \
+     return eos_call<fn>(a, b, m);                                     \
    }}
 
 inline const Function functions[] = {

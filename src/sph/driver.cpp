@@ -213,7 +213,7 @@ RunSummary run(io::ParticleSet &p, io::SimHeader &header, const RunConfig &confi
   hydro.density(p.x, p.v, p.m, p.h, p.id, f);
   if (header.entropy_ics) {
     for (size_t i = 0; i < N; ++i)
-      p.u[i] = EOSKIT_CALL(gas_internal_energy_from_entropy, (float)f.rho[i], (float)p.u[i],
+      p.u[i] = eos_call<gas_internal_energy_from_entropy>((float)f.rho[i], (float)p.u[i],
                            p.mat_id[i]);
     header.entropy_ics = false;
   }
@@ -242,9 +242,9 @@ RunSummary run(io::ParticleSet &p, io::SimHeader &header, const RunConfig &confi
     for (size_t i = 0; i < N; ++i) {
       const float rho = (float)f.rho[i], u = (float)p.u[i];
       const int mat = p.mat_id[i];
-      p.P[i] = EOSKIT_CALL(gas_pressure_from_internal_energy, rho, u, mat);
-      p.s[i] = EOSKIT_CALL(gas_specific_entropy_from_internal_energy, rho, u, mat);
-      p.T[i] = EOSKIT_CALL(gas_temperature_from_internal_energy, rho, u, mat);
+      p.P[i] = eos_call<gas_pressure_from_internal_energy>(rho, u, mat);
+      p.s[i] = eos_call<gas_specific_entropy_from_internal_energy>(rho, u, mat);
+      p.T[i] = eos_call<gas_temperature_from_internal_energy>(rho, u, mat);
     }
     char num[32];
     std::snprintf(num, sizeof num, "_%04d.hdf5", snap_number);
@@ -369,9 +369,9 @@ RunSummary run(io::ParticleSet &p, io::SimHeader &header, const RunConfig &confi
   p.T.resize(N);
   for (size_t i = 0; i < N; ++i) {
     const float rho = (float)f.rho[i], u = (float)p.u[i];
-    p.P[i] = EOSKIT_CALL(gas_pressure_from_internal_energy, rho, u, p.mat_id[i]);
-    p.s[i] = EOSKIT_CALL(gas_specific_entropy_from_internal_energy, rho, u, p.mat_id[i]);
-    p.T[i] = EOSKIT_CALL(gas_temperature_from_internal_energy, rho, u, p.mat_id[i]);
+    p.P[i] = eos_call<gas_pressure_from_internal_energy>(rho, u, p.mat_id[i]);
+    p.s[i] = eos_call<gas_specific_entropy_from_internal_energy>(rho, u, p.mat_id[i]);
+    p.T[i] = eos_call<gas_temperature_from_internal_energy>(rho, u, p.mat_id[i]);
   }
   header.time = t;
   return sum;

@@ -268,8 +268,8 @@ double Hydro::equation_of_state(const std::vector<double> &u,
   for (size_t i = 0; i < N; ++i) {
     const float rho = (float)out.rho[i], ui = (float)u[i];
     const int mat = mat_id[i];
-    out.P[i] = EOSKIT_CALL(gas_pressure_from_internal_energy, rho, ui, mat);
-    out.c[i] = EOSKIT_CALL(gas_soundspeed_from_internal_energy, rho, ui, mat);
+    out.P[i] = eos_call<gas_pressure_from_internal_energy>(rho, ui, mat);
+    out.c[i] = eos_call<gas_soundspeed_from_internal_energy>(rho, ui, mat);
   }
   const double t_eos = omp_get_wtime() - t0;
   const double alpha = s_.alpha;

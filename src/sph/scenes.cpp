@@ -35,8 +35,8 @@ Scene make_sod_scene(int resolution, int transverse, int dim) {
   s.header.time = 0.;
 
   const int mat = scene_material_id;
-  const double u_L = EOSKIT_CALL(gas_internal_energy_from_pressure, (float)rho_L, (float)P_L, mat);
-  const double u_R = EOSKIT_CALL(gas_internal_energy_from_pressure, (float)rho_R, (float)P_R, mat);
+  const double u_L = eos_call<gas_internal_energy_from_pressure>((float)rho_L, (float)P_L, mat);
+  const double u_R = eos_call<gas_internal_energy_from_pressure>((float)rho_R, (float)P_R, mat);
   if (!(u_L > 0.) || !(u_R > 0.))
     throw Error(EOS_ESTATE,
                 "sph: Sod scene: the EoS gives no internal energy for the Sod states "
