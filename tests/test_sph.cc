@@ -21,61 +21,15 @@
 #include "sph/kernel.hpp"
 #include "sph/neighbours.hpp"
 #include "sph/scenes.hpp"
-#include "test_util.hpp"
+#include "sph_test_util.hpp"
 
 using namespace eoskit;
 using namespace eoskit::sph;
+using namespace eoskit::test;
 
 namespace {
 
 constexpr double pi = 3.14159265358979323846;
-constexpr int D = hydro_dimension;
-
-/* The EoS every test uses: MaterialID 0 (u_iso = 1.5 when isothermal). */
-void ensure_eos() {
-  if (eos_is_initialised()) return;
-  const int ids[] = {0};
-  ASSERT_EQ(test::init_from_yaml("EoS:\n  isothermal_internal_energy: 1.5\n", ids, 1),
-            EOS_SUCCESS)
-      << eos_last_error_message();
-}
-
-/* A periodic box of side L in the build's dimension with n^D particles on a
- * lattice (optionally jittered), density rho0, internal energy u0. */
-io::ParticleSet lattice(int n, double L, double rho0, double u0, double jitter,
-                        unsigned seed, io::SimHeader &header) {
-  io::ParticleSet p;
-  const double a = L / n;
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> U(-0.5, 0.5);
-  const int ny = D >= 2 ? n : 1, nz = D >= 3 ? n : 1;
-  long long id = 1;
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < n; ++i) {
-        Vec3 x = {(i + 0.5) * a, D >= 2 ? (j + 0.5) * a : 0., D >= 3 ? (k + 0.5) * a : 0.};
-        for (int d = 0; d < D; ++d) x[d] += jitter * a * U(rng);
-        p.x.push_back(x);
-        p.v.push_back({0., 0., 0.});
-        p.m.push_back(rho0 * std::pow(a, D));
-        p.h.push_back(1.2348 * a);
-        p.u.push_back(u0);
-        p.id.push_back(id++);
-        p.mat_id.push_back(0);
-      }
-  header.box = {L, D >= 2 ? L : 1., D >= 3 ? L : 1.};
-  header.dimension = D;
-  header.periodic = true;
-  return p;
-}
-
-Domain domain_of(const io::SimHeader &h) {
-  Domain d;
-  d.box = h.box;
-  d.periodic = h.periodic;
-  d.dim = D;
-  return d;
-}
 
 /* Exact Riemann solver (Toro, ch. 4) for an ideal gas at rest on both sides:
  * the star pressure and velocity, the densities either side of the contact and
@@ -120,15 +74,6 @@ StarState exact_sod_star(double g, double rho_L, double P_L, double rho_R, doubl
   return s;
 }
 
-RunConfig quiet_config(double t_end) {
-  RunConfig c;
-  c.time_end = t_end;
-  c.dt_max = t_end;
-  c.dt_min = 1e-12;
-  c.write_snapshots = false;
-  c.quiet = true;
-  return c;
-}
 
 }  // namespace
 
@@ -380,20 +325,6 @@ TEST(SphDensity, HMaxCeilingIsRespected) {
 
 /* ---------------------------------------------------------------------- */
 
-namespace {
-io::ParticleSet random_box(io::SimHeader &hd, unsigned seed) {
-  const int n = D == 3 ? 10 : D == 2 ? 30 : 120;
-  io::ParticleSet p = lattice(n, 1., 1., 1., 0.5, seed, hd);
-  std::mt19937 rng(seed + 1);
-  std::uniform_real_distribution<double> U(-1., 1.);
-  for (size_t i = 0; i < p.size(); ++i) {
-    for (int d = 0; d < D; ++d) p.v[i][d] = 0.5 * U(rng);
-    p.u[i] = 1. + 0.5 * U(rng);
-    p.m[i] *= 1. + 0.3 * U(rng);
-  }
-  return p;
-}
-}  // namespace
 
 TEST(SphForces, MomentumConservedToRoundOff) {
   ensure_eos();
@@ -488,105 +419,6 @@ TEST(SphSod, PlateauMatchesExactSolution) {
               D, sc.particles.size(), s.steps, s.wall_seconds, mean, star.rho_R,
               100. * (mean / star.rho_R - 1.), 100. * worst, s.energy_error);
 }
-
-/* ---------------------------------------------------------------------- */
-
-namespace {
-/* The message of the error (EOS_EDOM) a short run of p must stop with. */
-std::string run_error(io::ParticleSet &p, io::SimHeader &hd) {
-  try {
-    run(p, hd, quiet_config(0.01), std::cerr, nullptr);
-  } catch (const Error &e) {
-    EXPECT_EQ(e.status(), EOS_EDOM) << e.what();
-    return e.what();
-  }
-  ADD_FAILURE() << "the run did not stop";
-  return "";
-}
-}  // namespace
-
-TEST(SphDriver, NanStopsTheRunNamingTheParticle) {
-  ensure_eos();
-  io::SimHeader hd;
-  io::ParticleSet p = random_box(hd, 41);
-  p.u[5] = std::nan("");
-  p.id[5] = 4242;
-  const std::string m = run_error(p, hd);
-  EXPECT_NE(m.find("particle 5 (ID 4242, MaterialID 0)"), std::string::npos) << m;
-  EXPECT_NE(m.find("non-finite"), std::string::npos) << m;
-  EXPECT_NE(m.find("u = nan"), std::string::npos) << m;
-}
-
-TEST(SphDriver, InfiniteVelocityInTheIcsIsCaught) {
-  ensure_eos();
-  io::SimHeader hd;
-  io::ParticleSet p = random_box(hd, 43);
-  p.v[7][0] = INFINITY;
-  const std::string m = run_error(p, hd);
-  EXPECT_NE(m.find("initial conditions: particle 7 (ID 8, MaterialID 0)"), std::string::npos)
-      << m;
-  EXPECT_NE(m.find("v = (inf, "), std::string::npos) << m;
-}
-
-/* A NaN h is reported with the particle's state before density() sees it. */
-TEST(SphDriver, NonFiniteSmoothingLengthNamesTheParticle) {
-  ensure_eos();
-  io::SimHeader hd;
-  io::ParticleSet p = random_box(hd, 45);
-  p.h[3] = std::nan("");
-  const std::string m = run_error(p, hd);
-  EXPECT_NE(m.find("initial conditions: particle 3 (ID 4, MaterialID 0)"), std::string::npos)
-      << m;
-  EXPECT_NE(m.find("h = nan"), std::string::npos) << m;
-  EXPECT_NE(m.find("not computed yet"), std::string::npos) << m;
-}
-
-/* A state that goes bad during the run: every IC value is finite, but one
- * particle at 1e300 m/s makes the viscous force between it and its
- * neighbours overflow to inf (v_sig mu ~ 1e600), so the first kick and drift
- * leave non-finite v and x.  The error must name a step (not the ICs) and a
- * particle whose ID and MaterialID are those of the index it gives. */
-TEST(SphDriver, OverflowDuringTheRunStopsAtThatStep) {
-  ensure_eos();
-  io::SimHeader hd;
-  io::ParticleSet p = random_box(hd, 47);
-  for (size_t i = 0; i < p.size(); ++i) p.id[i] = 1000 + 3 * (long long)i;
-  p.v[p.size() / 2][0] = 1e300;
-  const std::string m = run_error(p, hd);
-  long step = -1;
-  ASSERT_EQ(std::sscanf(m.c_str(), "sph: step %ld", &step), 1) << m;
-  EXPECT_GE(step, 1) << m;
-  const size_t at = m.find(": particle ");
-  ASSERT_NE(at, std::string::npos) << m;
-  size_t index = 0;
-  long long id = -1;
-  int mat = -1;
-  ASSERT_EQ(std::sscanf(m.c_str() + at, ": particle %zu (ID %lld, MaterialID %d)", &index,
-                        &id, &mat),
-            3)
-      << m;
-  ASSERT_LT(index, p.size());
-  EXPECT_EQ(id, 1000 + 3 * (long long)index) << m;
-  EXPECT_EQ(mat, 0);
-  EXPECT_TRUE(m.find("inf") != std::string::npos || m.find("nan") != std::string::npos) << m;
-  std::printf("[nan-check] %s\n", m.c_str());
-}
-
-#if defined(EOS_PLANETARY)
-/* A MaterialID that was not loaded evaluates to NaN: the first check stops it. */
-TEST(SphDriver, UnloadedMaterialStopsTheRun) {
-  ensure_eos(); /* material 0 only */
-  io::SimHeader hd;
-  io::ParticleSet p = random_box(hd, 49);
-  p.mat_id[9] = 101;
-  const std::string m = run_error(p, hd);
-  EXPECT_NE(m.find("initial conditions: particle 9 (ID 10, MaterialID 101)"),
-            std::string::npos)
-      << m;
-  EXPECT_NE(m.find("P = nan"), std::string::npos) << m;
-}
-#endif
-
 TEST(SphDriver, ParametersAreReadAndChecked) {
   const Parameters ok = Parameters::from_string(
       "SPH:\n  resolution_eta: 1.3\n  CFL_condition: 0.2\n  kernel: cubic_spline\n"

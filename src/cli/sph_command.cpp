@@ -1,7 +1,9 @@
 /* eoskit sph: parameter file (or built-in demo) -> SPH run. */
 #include "sph_command.hpp"
 
+#include <algorithm>
 #include <filesystem>
+#include <set>
 #include <ostream>
 #include <vector>
 
@@ -56,6 +58,39 @@ void banner(std::ostream &out, const std::string &what, size_t n, const sph::Run
       << c.time_end << "\n";
 }
 
+/* One warning for the sections of a SWIFT file that eoskit sph ignores
+ * (self-gravity, cosmology, restarts, ... would change the run in SWIFT), one
+ * for the keys it does not use in the sections it reads, with the closest
+ * known key when one is near (a misspelling).  EoS: is checked by eos_init
+ * (an unknown key there is an error). */
+void warn_ignored(const Parameters &params, std::ostream &err) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> read = sph::run_config_keys();
+  read.push_back({"InitialConditions", {"file_name", "periodic"}});
+  read.push_back({"MetaData", {"run_name"}});
+  /* Read as a whole elsewhere, or without effect on the run. */
+  const std::set<std::string> whole = {"InternalUnitSystem", "EoS", "Scheduler"};
+  std::string sections, keys;
+  for (const std::string &name : params.sections()) {
+    if (whole.count(name)) continue;
+    const auto it = std::find_if(read.begin(), read.end(),
+                                 [&](const auto &r) { return r.first == name; });
+    if (it == read.end()) {
+      sections += (sections.empty() ? "" : ", ") + name + " (line " +
+                  std::to_string(params.line(name)) + ")";
+      continue;
+    }
+    for (const auto &u : params.unknown_keys(name, it->second))
+      keys += (keys.empty() ? "" : ", ") + u.key + " (line " + std::to_string(u.line) +
+              (u.suggestion.empty() ? "" : ": did you mean " + u.suggestion + "?") + ")";
+  }
+  if (!sections.empty())
+    err << "eoskit sph: warning: " << params.file()
+        << ": sections eoskit sph does not implement are ignored: " << sections << "\n";
+  if (!keys.empty())
+    err << "eoskit sph: warning: " << params.file()
+        << ": keys eoskit sph does not use are ignored: " << keys << "\n";
+}
+
 }  // namespace
 
 int run_sph(const std::string &params_file, const SphCliOptions &opt, std::ostream &out,
@@ -106,6 +141,7 @@ int run_sph(const std::string &params_file, const SphCliOptions &opt, std::ostre
     }
 
     const Parameters params = Parameters::from_file(params_file);
+    warn_ignored(params, err);
     const UnitSystem units = UnitSystem::from_parameters(params);
     std::string ic = params.get_string("InitialConditions:file_name", "an HDF5 file name");
     /* Relative names are taken from the current directory (as SWIFT does),

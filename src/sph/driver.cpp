@@ -28,6 +28,16 @@ KernelType kernel_from_parameters(const Parameters &params, KernelType fallback)
   params.invalid(key, "unknown kernel", "wendland_C2 or cubic_spline");
 }
 
+const std::vector<std::pair<std::string, std::vector<std::string>>> &run_config_keys() {
+  static const std::vector<std::pair<std::string, std::vector<std::string>>> keys = {
+      {"SPH",
+       {"kernel", "resolution_eta", "CFL_condition", "h_tolerance", "h_max", "h_min_ratio",
+        "viscosity_alpha", "max_ghost_iterations"}},
+      {"TimeIntegration", {"time_begin", "time_end", "dt_min", "dt_max"}},
+      {"Snapshots", {"basename", "time_first", "delta_time", "subdir"}}};
+  return keys;
+}
+
 RunConfig run_config_from_parameters(const Parameters &params, RunConfig c) {
   SphSettings &s = c.sph;
   s.kernel = kernel_from_parameters(params, s.kernel);
@@ -57,13 +67,13 @@ RunConfig run_config_from_parameters(const Parameters &params, RunConfig c) {
   if (!(c.time_end > c.time_begin))
     params.invalid("TimeIntegration:time_end", "not after TimeIntegration:time_begin",
                    "time_end > time_begin");
-  c.dt_min = params.get_positive("TimeIntegration:dt_min",
-                                 c.dt_min > 0. ? c.dt_min : 1e-10 * (c.time_end - c.time_begin),
+  /* Absent: 0, and run() takes 1e-10 of the run (at least the resolution
+   * of t) and the whole run. */
+  c.dt_min = params.get_positive("TimeIntegration:dt_min", c.dt_min,
                                  "a positive time in internal units");
-  c.dt_max = params.get_positive("TimeIntegration:dt_max",
-                                 c.dt_max > 0. ? c.dt_max : c.time_end - c.time_begin,
+  c.dt_max = params.get_positive("TimeIntegration:dt_max", c.dt_max,
                                  "a positive time in internal units");
-  if (c.dt_min > c.dt_max)
+  if (c.dt_min > 0. && c.dt_max > 0. && c.dt_min > c.dt_max)
     params.invalid("TimeIntegration:dt_min", "larger than TimeIntegration:dt_max",
                    "dt_min <= dt_max");
 
@@ -154,227 +164,415 @@ std::string format_seconds(double s) {
   return buf;
 }
 
-}  // namespace
+/* The spacing of doubles at |t|: a step shorter than half of it leaves t
+ * unchanged. */
+double time_resolution(double t) {
+  const double a = std::fabs(t);
+  return std::nextafter(a, INFINITY) - a;
+}
 
-RunSummary run(io::ParticleSet &p, io::SimHeader &header, const RunConfig &config,
-               std::ostream &progress, const SnapshotWriter &writer) {
-  const double wall0 = omp_get_wtime();
-  check_sizes(p);
-  const size_t N = p.size();
-  if (N == 0) throw Error(EOS_EINVAL, "sph: there are no particles to run");
-  if (header.dimension != hydro_dimension) {
-    std::ostringstream msg;
-    msg << "sph: the initial conditions are " << header.dimension
-        << "-dimensional but this eoskit was configured with --with-hydro-dimension="
-        << hydro_dimension;
-    throw Error(EOS_EINVAL, msg.str());
+std::string g9(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+/* |v| without overflow (a velocity of 1e300 is a case to report). */
+double speed(const Vec3 &v) { return std::hypot(v[0], v[1], v[2]); }
+
+/* The time step limits and the snapshot times of a run, checked once so
+ * that the loop can neither stall nor skip forever. */
+struct Schedule {
+  double dt_min, dt_max;
+  double t_eps;             /* times closer than this are the same time */
+  bool snapshots;
+  double first, delta;      /* snapshot k at first + k delta */
+  long long index = 0;      /* the next snapshot */
+
+  explicit Schedule(const RunConfig &c) {
+    if (!(c.time_end > c.time_begin))
+      throw Error(EOS_EINVAL, "sph: time_end must be after time_begin");
+    const double span = c.time_end - c.time_begin;
+    const double T = std::max(std::fabs(c.time_begin), std::fabs(c.time_end));
+    const double res = time_resolution(T);
+    auto below_resolution = [&](const char *key, double v) {
+      throw Error(EOS_EINVAL, std::string("sph: TimeIntegration:") + key + " = " + g9(v) +
+                                  " is below the resolution of t near " + g9(T) + " (" +
+                                  g9(res) + " in double precision): t + " + key +
+                                  " would equal t and the run could not advance (shift "
+                                  "time_begin and time_end towards 0, or raise " + key + ")");
+    };
+    if (!(span >= 16. * res))
+      throw Error(EOS_EINVAL, "sph: TimeIntegration: time_end - time_begin = " + g9(span) +
+                                  " spans fewer than 16 distinct times near t = " + g9(T) +
+                                  " (resolution " + g9(res) + ")");
+    dt_max = c.dt_max > 0. ? c.dt_max : span;
+    if (dt_max < res) below_resolution("dt_max", dt_max);
+    dt_min = c.dt_min > 0. ? c.dt_min : std::max(1e-10 * span, res);
+    if (dt_min < res) below_resolution("dt_min", dt_min);
+    if (dt_min > dt_max)
+      throw Error(EOS_EINVAL, "sph: TimeIntegration:dt_min = " + g9(dt_min) +
+                                  " is larger than dt_max = " + g9(dt_max));
+    t_eps = std::max(1e-12 * std::max(span, std::fabs(c.time_end)), 4. * res);
+
+    snapshots = c.write_snapshots;
+    first = c.snapshot_first;
+    delta = c.snapshot_delta > 0. ? c.snapshot_delta : span;
+    if (!snapshots) return;
+    if (!std::isfinite(first) || !(delta > 0.) || !std::isfinite(delta))
+      throw Error(EOS_EINVAL, "sph: Snapshots: time_first = " + g9(first) + ", delta_time = " +
+                                  g9(delta) + " (expected finite times, delta_time > 0)");
+    if (delta < dt_min)
+      throw Error(EOS_EINVAL, "sph: Snapshots:delta_time = " + g9(delta) +
+                                  " is below TimeIntegration:dt_min = " + g9(dt_min) +
+                                  ": every step would have to be shorter than dt_min to land "
+                                  "on the snapshot times (expected delta_time >= dt_min)");
+    const double count = (c.time_end - first) / delta;
+    if (count > 4503599627370496.) /* 2^52: the times first + k delta stay distinct */
+      throw Error(EOS_EINVAL, "sph: Snapshots: time_first = " + g9(first) + " and delta_time = " +
+                                  g9(delta) + " give " + g9(count) +
+                                  " snapshot times before time_end (expected at most 2^52)");
+    const double in_run = (c.time_end - std::max(first, c.time_begin)) / delta;
+    if (in_run > 1e6)
+      throw Error(EOS_EINVAL, "sph: Snapshots:delta_time = " + g9(delta) + " would write " +
+                                  g9(std::floor(in_run) + 1) +
+                                  " snapshots (expected at most a million: raise delta_time)");
+    /* The first snapshot at or after time_begin, directly (not by stepping
+     * through the earlier ones), then settled against rounding. */
+    const double t = c.time_begin;
+    index = count > 0. ? (long long)std::max(0., std::ceil((t - t_eps - first) / delta)) : 0;
+    while (time(index) < t - t_eps) ++index;
+    while (index > 0 && time(index - 1) >= t - t_eps) --index;
   }
-  if (!(config.time_end > config.time_begin))
-    throw Error(EOS_EINVAL, "sph: time_end must be after time_begin");
 
-  Domain domain;
-  domain.box = header.box;
-  domain.periodic = header.periodic;
-  domain.dim = hydro_dimension;
-  auto wrap = [&](Vec3 &x) {
-    if (!domain.periodic) return;
-    for (int d = 0; d < domain.dim; ++d) {
-      const double L = domain.box[d];
+  double time(long long k) const { return first + (double)k * delta; }
+  /* The next snapshot time (INFINITY when none is left before t_end). */
+  double next(double t_end) const {
+    if (!snapshots) return INFINITY;
+    const double ts = time(index);
+    return ts <= t_end + t_eps ? ts : INFINITY;
+  }
+};
+
+/* One run of run(): the particles, the scheme and the clock, with the step
+ * split into its phases. */
+class Run {
+ public:
+  Run(io::ParticleSet &p, io::SimHeader &header, const RunConfig &config,
+      std::ostream &progress, const SnapshotWriter &writer)
+      : p_(p), header_(header), c_(config), progress_(progress), writer_(writer),
+        N_(check_input(p, header)), sched_(config), domain_(make_domain(header)),
+        hydro_(settings(config, p), domain_), v_pred_(N_), u_pred_(N_) {
+    for (Vec3 &x : p_.x) wrap(x);
+    sum_.particles = N_;
+    sum_.threads = omp_get_max_threads();
+    t_ = config.time_begin;
+  }
+
+  /* Density, EoS and forces of the initial conditions. */
+  void start() {
+    header_.time = t_;
+    check_finite(p_, f_, "initial conditions");
+    density(p_.v, "initial conditions");
+    if (header_.entropy_ics) {
+      for (size_t i = 0; i < N_; ++i)
+        p_.u[i] = eos_call<gas_internal_energy_from_entropy>((float)f_.rho[i], (float)p_.u[i],
+                                                             p_.mat_id[i]);
+      header_.entropy_ics = false;
+    }
+    hydro_.equation_of_state(p_.u, p_.mat_id, p_.h, f_);
+    hydro_.forces(p_.x, p_.v, p_.m, p_.h, f_);
+    check_finite(p_, f_, "initial conditions");
+    sum_.energy_begin = total_energy(p_);
+    if (snapshot_due()) write_snapshot();
+    loop0_ = last_print_ = omp_get_wtime();
+    snap_in_loop0_ = sum_.snapshot_seconds;
+  }
+
+  bool done() const {
+    return !(t_ < c_.time_end - sched_.t_eps) || (c_.max_steps > 0 && steps_ >= c_.max_steps);
+  }
+
+  /* The CFL step, limited to dt_max and shortened to land on the next
+   * snapshot or t_end.  Below dt_min the run stops (as SWIFT's does). */
+  double next_timestep() {
+    size_t limiter = 0;
+    const double dt_cfl = hydro_.timestep(p_.h, f_, &limiter);
+    if (dt_cfl < sched_.dt_min) fail_below_dt_min(dt_cfl, limiter);
+    limiter_ = limiter;
+    double dt = std::min(dt_cfl, sched_.dt_max);
+    const double t_target = std::min(c_.time_end, sched_.next(c_.time_end));
+    if (t_ + dt >= t_target - sched_.t_eps) dt = t_target - t_;
+    return dt;
+  }
+
+  /* First half kick, drift, and v, u predicted at the end of the step. */
+  void kick_and_drift(double dt) {
+    const double half = 0.5 * dt;
+#pragma omp parallel for schedule(static) if (use_threads_for_particles(N_))
+    for (size_t i = 0; i < N_; ++i) {
+      for (int d = 0; d < 3; ++d) p_.v[i][d] += f_.a[i][d] * half;
+      const double u0 = p_.u[i];
+      p_.u[i] = std::max(u0 + f_.du_dt[i] * half, 0.5 * u0);
+      for (int d = 0; d < 3; ++d) p_.x[i][d] += p_.v[i][d] * dt;
+      wrap(p_.x[i]);
+      const double w = std::clamp(f_.h_dt[i] / p_.h[i] * dt, -0.5, 0.5);
+      p_.h[i] *= std::exp(w);
+      for (int d = 0; d < 3; ++d) v_pred_[i][d] = p_.v[i][d] + f_.a[i][d] * half;
+      u_pred_[i] = std::max(p_.u[i] + f_.du_dt[i] * half, 0.5 * p_.u[i]);
+    }
+    const double t0 = t_;
+    t_ += dt;
+    if (!(t_ > t0))
+      throw Error(EOS_EDOM, "sph: step " + std::to_string(steps_ + 1) + ": t stopped advancing at t = " +
+                                g9(t0) + " (dt = " + g9(dt) + ")");
+    /* The drifted x, h and half-kicked v, u (rho, P, c_s still of the last step). */
+    check_finite(p_, f_, when(steps_ + 1, " (after the drift)"));
+  }
+
+  /* Density, EoS and forces at the drifted positions. */
+  void forces() {
+    density(v_pred_, when(steps_ + 1, ""));
+    eos_seconds_ += hydro_.equation_of_state(u_pred_, p_.mat_id, p_.h, f_);
+    hydro_.forces(p_.x, v_pred_, p_.m, p_.h, f_);
+  }
+
+  /* Second half kick, then the checks, statistics, snapshot and progress. */
+  void finish_step(double dt) {
+    const double half = 0.5 * dt;
+#pragma omp parallel for schedule(static) if (use_threads_for_particles(N_))
+    for (size_t i = 0; i < N_; ++i) {
+      for (int d = 0; d < 3; ++d) p_.v[i][d] += f_.a[i][d] * half;
+      const double u0 = p_.u[i];
+      p_.u[i] = std::max(u0 + f_.du_dt[i] * half, 0.5 * u0);
+    }
+    ++steps_;
+    double ngb = 0.;
+    for (size_t i = 0; i < N_; ++i) ngb += f_.num_ngb[i];
+    ngb_sum_ += ngb / (double)N_;
+    iter_sum_ += hydro_.mean_h_iterations();
+    check_finite(p_, f_, when(steps_, ""));
+    if (snapshot_due()) write_snapshot();
+    print_progress(dt);
+  }
+
+  /* The summary, with the final state complete (rho, P, s, T). */
+  RunSummary finish() {
+    const double wall1 = omp_get_wtime();
+    const double step_seconds =
+        std::max(wall1 - loop0_ - (sum_.snapshot_seconds - snap_in_loop0_), 1e-12);
+    sum_.steps = steps_;
+    sum_.time_end = t_;
+    sum_.wall_seconds = wall1 - wall0_;
+    sum_.updates_per_second = steps_ > 0 ? (double)N_ * (double)steps_ / step_seconds : 0.;
+    sum_.energy_end = total_energy(p_);
+    sum_.energy_error = std::fabs(sum_.energy_end - sum_.energy_begin) /
+                        std::max(std::fabs(sum_.energy_begin), 1e-300);
+    sum_.eos_seconds = eos_seconds_;
+    sum_.eos_fraction = steps_ > 0 ? eos_seconds_ / step_seconds : 0.;
+    sum_.snapshots_written = snap_number_;
+    sum_.mean_neighbours = steps_ > 0 ? ngb_sum_ / (double)steps_ : 0.;
+    sum_.mean_h_iterations = steps_ > 0 ? iter_sum_ / (double)steps_ : 0.;
+    fill_outputs();
+    header_.time = t_;
+    return sum_;
+  }
+
+ private:
+  static size_t check_input(const io::ParticleSet &p, const io::SimHeader &header) {
+    check_sizes(p);
+    if (p.size() == 0) throw Error(EOS_EINVAL, "sph: there are no particles to run");
+    if (header.dimension != hydro_dimension) {
+      std::ostringstream msg;
+      msg << "sph: the initial conditions are " << header.dimension
+          << "-dimensional but this eoskit was configured with --with-hydro-dimension="
+          << hydro_dimension;
+      throw Error(EOS_EINVAL, msg.str());
+    }
+    return p.size();
+  }
+  static Domain make_domain(const io::SimHeader &header) {
+    Domain d;
+    d.box = header.box;
+    d.periodic = header.periodic;
+    d.dim = hydro_dimension;
+    if (d.periodic)
+      for (int k = 0; k < d.dim; ++k)
+        if (!(d.box[k] > 0.) || !std::isfinite(d.box[k]))
+          throw Error(EOS_EINVAL, "sph: the run is periodic but the box size along axis " +
+                                      std::to_string(k) + " is " + g9(d.box[k]) +
+                                      " (expected a positive length: set the box in the "
+                                      "initial conditions or InitialConditions:periodic: 0)");
+    return d;
+  }
+  static SphSettings settings(const RunConfig &c, const io::ParticleSet &p) {
+    SphSettings s = c.sph;
+    if (c.h_min_ratio > 0.) s.h_min = c.h_min_ratio * *std::min_element(p.h.begin(), p.h.end());
+    return s;
+  }
+
+  /* Into [0, L) along the periodic axes; fmod is exact, so a particle far
+   * outside the box still lands inside it. */
+  void wrap(Vec3 &x) const {
+    if (!domain_.periodic) return;
+    for (int d = 0; d < domain_.dim; ++d) {
+      const double L = domain_.box[d];
       if (x[d] < 0. || x[d] >= L) {
-        x[d] -= L * std::floor(x[d] / L);
-        if (x[d] >= L) x[d] = 0.;
+        double r = std::fmod(x[d], L);
+        if (r < 0.) r += L;
+        x[d] = r < L ? r : 0.;
       }
     }
-  };
-  for (Vec3 &x : p.x) wrap(x);
-
-  SphSettings settings = config.sph;
-  if (config.h_min_ratio > 0.)
-    settings.h_min = config.h_min_ratio * *std::min_element(p.h.begin(), p.h.end());
-  Hydro hydro(settings, domain);
-  HydroFields f;
-  std::vector<Vec3> v_pred(N);
-  std::vector<double> u_pred(N);
-
-  const double span = config.time_end - config.time_begin;
-  const double dt_min = config.dt_min > 0. ? config.dt_min : 1e-10 * span;
-  const double dt_max = config.dt_max > 0. ? config.dt_max : span;
-  const double t_eps = 1e-12 * std::max(span, std::fabs(config.time_end));
-
-  RunSummary sum;
-  sum.particles = N;
-  sum.threads = omp_get_max_threads();
-
-  /* First density and forces (the ICs checked first, so a bad h or x is
-   * reported with its particle's state rather than by density()). */
-  double t = config.time_begin;
-  header.time = t;
-  check_finite(p, f, "initial conditions");
-  hydro.density(p.x, p.v, p.m, p.h, p.id, f);
-  if (header.entropy_ics) {
-    for (size_t i = 0; i < N; ++i)
-      p.u[i] = eos_call<gas_internal_energy_from_entropy>((float)f.rho[i], (float)p.u[i],
-                           p.mat_id[i]);
-    header.entropy_ics = false;
   }
-  hydro.equation_of_state(p.u, p.mat_id, p.h, f);
-  hydro.forces(p.x, p.v, p.m, p.h, f);
-  check_finite(p, f, "initial conditions");
-  sum.energy_begin = total_energy(p);
 
-  /* Snapshots at time_first + k delta_time. */
-  long snap_index = 0;
-  int snap_number = 0;
-  auto snap_time = [&](long k) { return config.snapshot_first + (double)k * config.snapshot_delta; };
-  while (config.write_snapshots && snap_time(snap_index) < t - t_eps) ++snap_index;
-  auto next_snapshot = [&]() -> double {
-    if (!config.write_snapshots) return INFINITY;
-    const double ts = snap_time(snap_index);
-    return ts <= config.time_end + t_eps ? ts : INFINITY;
-  };
-  auto write = [&]() {
-    const double w0 = omp_get_wtime();
-    p.rho = f.rho;
-    p.P.resize(N);
-    p.s.resize(N);
-    p.T.resize(N);
-#pragma omp parallel for schedule(static) if (use_threads_for_particles(N))
-    for (size_t i = 0; i < N; ++i) {
-      const float rho = (float)f.rho[i], u = (float)p.u[i];
-      const int mat = p.mat_id[i];
-      p.P[i] = eos_call<gas_pressure_from_internal_energy>(rho, u, mat);
-      p.s[i] = eos_call<gas_specific_entropy_from_internal_energy>(rho, u, mat);
-      p.T[i] = eos_call<gas_temperature_from_internal_energy>(rho, u, mat);
+  std::string when(long step, const char *what) const {
+    std::ostringstream w;
+    w << "step " << step << what << ", t = " << t_;
+    return w.str();
+  }
+
+  /* The particles with the largest sound speed and speed: the usual cause
+   * when one of them breaks the step or the density loop. */
+  std::string extremes() const {
+    size_t fast = 0;
+    for (size_t i = 1; i < N_; ++i)
+      if (speed(p_.v[i]) > speed(p_.v[fast])) fast = i;
+    std::ostringstream s;
+    s << std::setprecision(6);
+    if (f_.c.size() == N_) {
+      size_t loud = 0;
+      for (size_t i = 1; i < N_; ++i)
+        if (f_.c[i] > f_.c[loud]) loud = i;
+      s << "the largest sound speed is that of particle " << loud << " (ID " << p_.id[loud]
+        << ", MaterialID " << p_.mat_id[loud] << "): c_s = " << f_.c[loud]
+        << " at rho = " << f_.rho[loud] << ", u = " << p_.u[loud] << "; ";
     }
+    s << "the fastest particle is " << fast << " (ID " << p_.id[fast] << ", MaterialID "
+      << p_.mat_id[fast] << "): |v| = " << speed(p_.v[fast]) << " (internal units)";
+    return s.str();
+  }
+
+  [[noreturn]] void fail_below_dt_min(double dt, size_t i) const {
+    const double c = f_.c[i], vs = f_.v_sig[i];
+    std::ostringstream msg;
+    msg << std::setprecision(6) << "sph: "
+        << (steps_ == 0 ? std::string("initial conditions") : when(steps_ + 1, ""))
+        << ": particle " << i << " (ID " << p_.id[i] << ", MaterialID " << p_.mat_id[i]
+        << ") needs a time step of " << dt << " (2 CFL kernel_gamma h / v_sig, h = " << p_.h[i]
+        << ", v_sig = " << vs << "), below TimeIntegration:dt_min = " << sched_.dt_min << ": ";
+    if (vs <= 2.5 * c)
+      msg << "its own sound speed c_s = " << c << " (rho = " << f_.rho[i] << ", u = " << p_.u[i]
+          << ") sets the signal velocity";
+    else
+      msg << "its signal velocity is " << vs / std::max(c, 1e-300)
+          << " times its sound speed c_s = " << c
+          << ": a neighbour's sound speed or approach speed sets it (its own |v| = "
+          << speed(p_.v[i]) << ")";
+    msg << "; " << extremes();
+    throw Error(EOS_EDOM, msg.str());
+  }
+
+  /* h and rho; a failure gets the time and the particles that usually cause it. */
+  void density(const std::vector<Vec3> &v, const std::string &at) {
+    try {
+      hydro_.density(p_.x, v, p_.m, p_.h, p_.id, f_);
+    } catch (const Error &e) {
+      std::string what = e.what();
+      if (what.rfind("sph: ", 0) == 0) what = what.substr(5);
+      throw Error(e.status(), "sph: " + at + ": " + what + "; " + extremes());
+    }
+  }
+
+  bool snapshot_due() const { return std::fabs(sched_.next(c_.time_end) - t_) <= sched_.t_eps; }
+
+  /* rho, P, s and T of every particle, for snapshots and the final state. */
+  void fill_outputs() {
+    p_.rho = f_.rho;
+    p_.P.resize(N_);
+    p_.s.resize(N_);
+    p_.T.resize(N_);
+#pragma omp parallel for schedule(static) if (use_threads_for_particles(N_))
+    for (size_t i = 0; i < N_; ++i) {
+      const float rho = (float)f_.rho[i], u = (float)p_.u[i];
+      const int mat = p_.mat_id[i];
+      p_.P[i] = eos_call<gas_pressure_from_internal_energy>(rho, u, mat);
+      p_.s[i] = eos_call<gas_specific_entropy_from_internal_energy>(rho, u, mat);
+      p_.T[i] = eos_call<gas_temperature_from_internal_energy>(rho, u, mat);
+    }
+  }
+
+  void write_snapshot() {
+    const double w0 = omp_get_wtime();
+    fill_outputs();
     char num[32];
-    std::snprintf(num, sizeof num, "_%04d.hdf5", snap_number);
-    const std::filesystem::path dir(config.snapshot_dir.empty() ? "." : config.snapshot_dir);
+    std::snprintf(num, sizeof num, "_%04d.hdf5", snap_number_);
+    const std::filesystem::path dir(c_.snapshot_dir.empty() ? "." : c_.snapshot_dir);
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec)
       throw Error(EOS_EFILE, "sph: cannot create the snapshot folder '" + dir.string() +
                                  "': " + ec.message());
-    const std::string path = (dir / (config.snapshot_basename + num)).string();
-    header.time = t;
-    if (writer) writer(path, p, header);
-    if (!config.quiet) progress << "[sph] snapshot " << path << " at t = " << t << "\n";
-    ++snap_number;
-    ++snap_index;
-    sum.snapshot_seconds += omp_get_wtime() - w0;
-  };
-  if (std::fabs(next_snapshot() - t) <= t_eps) write();
+    const std::string path = (dir / (c_.snapshot_basename + num)).string();
+    header_.time = t_;
+    if (writer_) writer_(path, p_, header_);
+    if (!c_.quiet) progress_ << "[sph] snapshot " << path << " at t = " << t_ << "\n";
+    ++snap_number_;
+    ++sched_.index;
+    sum_.snapshot_seconds += omp_get_wtime() - w0;
+  }
 
-  const double loop0 = omp_get_wtime();
-  double last_print = loop0, eos_seconds = 0., snap_in_loop0 = sum.snapshot_seconds;
-  double ngb_sum = 0., iter_sum = 0.;
-  bool warned_dt_min = false;
-  long steps = 0;
-  while (t < config.time_end - t_eps) {
-    if (config.max_steps > 0 && steps >= config.max_steps) break;
-    size_t limiter = 0;
-    const double dt_cfl = hydro.timestep(p.h, f, &limiter);
-    double dt = std::min(dt_cfl, dt_max);
-    if (dt < dt_min) {
-      if (!warned_dt_min && !config.quiet) {
-        progress << "[sph] warning: the CFL time step " << dt_cfl << " of particle " << limiter
-                 << " (ID " << p.id[limiter] << ") is below TimeIntegration:dt_min = " << dt_min
-                 << "; using dt_min\n";
-        warned_dt_min = true;
-      }
-      dt = dt_min;
-    }
-    const double t_target = std::min(config.time_end, next_snapshot());
-    if (t + dt >= t_target - t_eps) dt = t_target - t;
-    const double half = 0.5 * dt;
-
-    /* Kick (half), drift, and the predicted v and u at the new time. */
-#pragma omp parallel for schedule(static) if (use_threads_for_particles(N))
-    for (size_t i = 0; i < N; ++i) {
-      for (int d = 0; d < 3; ++d) p.v[i][d] += f.a[i][d] * half;
-      const double u0 = p.u[i];
-      p.u[i] = std::max(u0 + f.du_dt[i] * half, 0.5 * u0);
-      for (int d = 0; d < 3; ++d) p.x[i][d] += p.v[i][d] * dt;
-      wrap(p.x[i]);
-      const double w = std::clamp(f.h_dt[i] / p.h[i] * dt, -0.5, 0.5);
-      p.h[i] *= std::exp(w);
-      for (int d = 0; d < 3; ++d) v_pred[i][d] = p.v[i][d] + f.a[i][d] * half;
-      u_pred[i] = std::max(p.u[i] + f.du_dt[i] * half, 0.5 * p.u[i]);
-    }
-    t += dt;
-    /* The drifted x, h and half-kicked v, u (rho, P, c_s still of the last step). */
-    {
-      std::ostringstream where;
-      where << "step " << steps + 1 << " (after the drift), t = " << t;
-      check_finite(p, f, where.str());
-    }
-
-    hydro.density(p.x, v_pred, p.m, p.h, p.id, f);
-    eos_seconds += hydro.equation_of_state(u_pred, p.mat_id, p.h, f);
-    hydro.forces(p.x, v_pred, p.m, p.h, f);
-
-    /* Second half kick. */
-#pragma omp parallel for schedule(static) if (use_threads_for_particles(N))
-    for (size_t i = 0; i < N; ++i) {
-      for (int d = 0; d < 3; ++d) p.v[i][d] += f.a[i][d] * half;
-      const double u0 = p.u[i];
-      p.u[i] = std::max(u0 + f.du_dt[i] * half, 0.5 * u0);
-    }
-    ++steps;
-    {
-      double ngb = 0.;
-      for (size_t i = 0; i < N; ++i) ngb += f.num_ngb[i];
-      ngb_sum += ngb / (double)N;
-      iter_sum += hydro.mean_h_iterations();
-    }
-    std::ostringstream where;
-    where << "step " << steps << ", t = " << t;
-    check_finite(p, f, where.str());
-
-    if (std::fabs(next_snapshot() - t) <= t_eps) write();
-
+  void print_progress(double dt) {
     const double now = omp_get_wtime();
-    if (!config.quiet && now - last_print >= config.progress_interval) {
-      last_print = now;
-      const double elapsed = now - loop0;
-      const double eta = elapsed * (config.time_end - t) / std::max(t - config.time_begin, t_eps);
-      char line[256];
-      std::snprintf(line, sizeof line,
-                    "[sph] step %ld  t = %.6g  dt = %.3g  N = %zu  %.3g updates/s  ETA %s\n",
-                    steps, t, dt, N, (double)N * (double)steps / elapsed,
-                    format_seconds(eta).c_str());
-      progress << line << std::flush;
-    }
+    if (c_.quiet || now - last_print_ < c_.progress_interval) return;
+    last_print_ = now;
+    const double elapsed = now - loop0_;
+    const double eta =
+        elapsed * (c_.time_end - t_) / std::max(t_ - c_.time_begin, sched_.t_eps);
+    /* The particle that sets dt, and its signal velocity: a long ETA has a name. */
+    char line[320];
+    std::snprintf(line, sizeof line,
+                  "[sph] step %ld  t = %.6g  dt = %.3g (particle %zu, ID %lld: v_sig %.3g)  "
+                  "N = %zu  %.3g updates/s  ETA %s\n",
+                  steps_, t_, dt, limiter_, p_.id[limiter_], f_.v_sig[limiter_], N_,
+                  (double)N_ * (double)steps_ / elapsed, format_seconds(eta).c_str());
+    progress_ << line << std::flush;
   }
-  const double wall1 = omp_get_wtime();
-  const double step_seconds =
-      std::max(wall1 - loop0 - (sum.snapshot_seconds - snap_in_loop0), 1e-12);
 
-  sum.steps = steps;
-  sum.time_end = t;
-  sum.wall_seconds = wall1 - wall0;
-  sum.updates_per_second = steps > 0 ? (double)N * (double)steps / step_seconds : 0.;
-  sum.energy_end = total_energy(p);
-  sum.energy_error = std::fabs(sum.energy_end - sum.energy_begin) /
-                     std::max(std::fabs(sum.energy_begin), 1e-300);
-  sum.eos_seconds = eos_seconds;
-  sum.eos_fraction = steps > 0 ? eos_seconds / step_seconds : 0.;
-  sum.snapshots_written = snap_number;
-  sum.mean_neighbours = steps > 0 ? ngb_sum / (double)steps : 0.;
-  sum.mean_h_iterations = steps > 0 ? iter_sum / (double)steps : 0.;
+  const double wall0_ = omp_get_wtime();
+  io::ParticleSet &p_;
+  io::SimHeader &header_;
+  const RunConfig &c_;
+  std::ostream &progress_;
+  const SnapshotWriter &writer_;
+  const size_t N_;
+  Schedule sched_;
+  const Domain domain_;
+  Hydro hydro_;
+  HydroFields f_;
+  std::vector<Vec3> v_pred_;
+  std::vector<double> u_pred_;
+  RunSummary sum_;
+  double t_ = 0.;
+  long steps_ = 0;
+  size_t limiter_ = 0; /* the particle that set the last dt */
+  int snap_number_ = 0;
+  double loop0_ = 0., last_print_ = 0., snap_in_loop0_ = 0.;
+  double eos_seconds_ = 0., ngb_sum_ = 0., iter_sum_ = 0.;
+};
 
-  /* Leave the final state complete (rho, P, s, T) for the caller. */
-  p.rho = f.rho;
-  p.P.resize(N);
-  p.s.resize(N);
-  p.T.resize(N);
-  for (size_t i = 0; i < N; ++i) {
-    const float rho = (float)f.rho[i], u = (float)p.u[i];
-    p.P[i] = eos_call<gas_pressure_from_internal_energy>(rho, u, p.mat_id[i]);
-    p.s[i] = eos_call<gas_specific_entropy_from_internal_energy>(rho, u, p.mat_id[i]);
-    p.T[i] = eos_call<gas_temperature_from_internal_energy>(rho, u, p.mat_id[i]);
+}  // namespace
+
+RunSummary run(io::ParticleSet &p, io::SimHeader &header, const RunConfig &config,
+               std::ostream &progress, const SnapshotWriter &writer) {
+  Run r(p, header, config, progress, writer);
+  r.start();
+  while (!r.done()) {
+    const double dt = r.next_timestep();
+    r.kick_and_drift(dt);
+    r.forces();
+    r.finish_step(dt);
   }
-  header.time = t;
-  return sum;
+  return r.finish();
 }
 
 void print_summary(std::ostream &out, const RunSummary &s) {

@@ -2,8 +2,12 @@
  *
  * Kick-drift-kick leapfrog with one global time step: dt = min over the
  * particles of 2 CFL kernel_gamma h_i / v_sig_i (SWIFT's CFL condition),
- * clamped to [dt_min, dt_max] and shortened to land on snapshot times and
- * t_end.  Internal energies may not drop by more than a factor 2 in one kick
+ * limited to dt_max and shortened to land on snapshot times and t_end; a CFL
+ * step below dt_min stops the run naming the particle and what sets its
+ * signal velocity (SWIFT stops too).  Before the run, dt_min, dt_max and the
+ * snapshot times are checked against the resolution of t (doubles near
+ * |t|), so that t always advances and the first snapshot is found directly.
+ * Internal energies may not drop by more than a factor 2 in one kick
  * (SWIFT's rule).  The state (rho, u, P, c, h, x, v) of every particle is
  * checked before the first density, after every drift and after every step: a
  * NaN or infinity stops the run with an eoskit::Error naming the step, the
@@ -14,6 +18,8 @@
 #include <functional>
 #include <iosfwd>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "eos/parameters.hpp"
 #include "eos/units.hpp"
@@ -27,13 +33,14 @@ struct RunConfig {
   double h_min_ratio = 0.;   /* SPH:h_min_ratio: h_min = ratio x smallest initial h */
   double time_begin = 0.;    /* TimeIntegration:time_begin */
   double time_end = 0.;      /* TimeIntegration:time_end */
-  double dt_min = 0.;        /* TimeIntegration:dt_min (0: 1e-10 of the run) */
+  double dt_min = 0.;        /* TimeIntegration:dt_min (0: 1e-10 of the run, at least the
+                                resolution of t) */
   double dt_max = 0.;        /* TimeIntegration:dt_max (0: the whole run) */
   bool write_snapshots = true;
   std::string snapshot_basename = "snapshot"; /* Snapshots:basename */
   std::string snapshot_dir = ".";             /* output folder / Snapshots:subdir */
   double snapshot_first = 0.;                 /* Snapshots:time_first */
-  double snapshot_delta = 0.;                 /* Snapshots:delta_time (0: none but the first) */
+  double snapshot_delta = 0.;                 /* Snapshots:delta_time (0: the whole run) */
   bool quiet = false;                         /* no progress lines */
   double progress_interval = 1.;              /* seconds between progress lines */
   long max_steps = 0;                         /* 0: unlimited */
@@ -42,6 +49,10 @@ struct RunConfig {
 /* Reads SPH:, TimeIntegration: and Snapshots: (keys absent from the file keep
  * the values already in `defaults`; a present but invalid key is an error). */
 RunConfig run_config_from_parameters(const Parameters &params, RunConfig defaults);
+
+/* The keys run_config_from_parameters reads, by section (SPH,
+ * TimeIntegration, Snapshots). */
+const std::vector<std::pair<std::string, std::vector<std::string>>> &run_config_keys();
 
 /* SPH:kernel ("wendland_C2" or "cubic_spline"). */
 KernelType kernel_from_parameters(const Parameters &params, KernelType fallback);

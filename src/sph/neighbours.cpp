@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <string>
 
 #include "eos/error.hpp"
 
@@ -72,6 +73,12 @@ void CellGrid::build(const std::vector<Vec3> &x, const Domain &domain, double ce
   for (size_t i = 0; i < N; ++i) {
     size_t c = 0;
     for (int d = dim - 1; d >= 0; --d) {
+      /* The walk maps only one image either side of the box. */
+      if (periodic_[d] && !(x[i][d] >= 0. && x[i][d] < box_[d]))
+        throw Error(EOS_EINVAL, "neighbour grid: particle " + std::to_string(i) +
+                                    " lies outside the periodic box (coordinate " +
+                                    std::to_string(d) + " = " + std::to_string(x[i][d]) +
+                                    ", box [0, " + std::to_string(box_[d]) + "))");
       long k = (long)std::floor((x[i][d] - origin_[d]) * inv_cs_[d]);
       if (periodic_[d]) k = ((k % n_[d]) + n_[d]) % n_[d];
       k = std::clamp(k, 0L, (long)n_[d] - 1);
