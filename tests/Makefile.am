@@ -7,7 +7,7 @@ AM_LDFLAGS = $(OPENMP_CXXFLAGS)
 LDADD = $(top_builddir)/src/libeoskit_cli.la $(top_builddir)/src/libeoskit.la $(GTEST_LIBS)
 
 check_PROGRAMS = test_gas_eos test_parameters test_cli test_table_reader test_hdf5_io \
-  test_sph test_sph_errors
+  test_sph test_sph_errors test_hdf5_ic_compat
 test_gas_eos_SOURCES = test_gas_eos.cc test_util.hpp
 test_parameters_SOURCES = test_parameters.cc test_util.hpp
 test_cli_SOURCES = test_cli.cc test_util.hpp
@@ -17,6 +17,9 @@ test_sph_SOURCES = test_sph.cc test_util.hpp sph_test_util.hpp
 test_sph_errors_SOURCES = test_sph_errors.cc test_util.hpp sph_test_util.hpp
 test_hdf5_io_CPPFLAGS = $(AM_CPPFLAGS) $(HDF5_CFLAGS)
 test_hdf5_io_LDADD = $(LDADD) $(HDF5_LIBS)
+test_hdf5_ic_compat_SOURCES = test_hdf5_ic_compat.cc test_util.hpp sph_test_util.hpp
+test_hdf5_ic_compat_CPPFLAGS = $(AM_CPPFLAGS) $(HDF5_CFLAGS)
+test_hdf5_ic_compat_LDADD = $(LDADD) $(HDF5_LIBS)
 # Planetary-only tests.
 if EOS_IS_PLANETARY
 check_PROGRAMS += test_tillotson test_table_families test_speed_paths test_table_cache

@@ -28,6 +28,7 @@
 #include "io/ic_reader.hpp"
 #include "io/particles.hpp"
 #include "io/snapshot_writer.hpp"
+#include "test_util.hpp"
 #if defined(EOS_PLANETARY)
 #include "equation_of_state/planetary/registry.hpp"
 #endif
@@ -38,27 +39,9 @@ using eoskit::Parameters;
 using eoskit::UnitSystem;
 using eoskit::io::ParticleSet;
 using eoskit::io::SimHeader;
+using eoskit::test::TempDir;
 
 namespace {
-
-/* A fresh folder for each test, removed with its files. */
-class TempDir {
- public:
-  TempDir() {
-    char tmpl[] = "/tmp/eoskit-hdf5-XXXXXX";
-    if (!mkdtemp(tmpl)) std::abort();
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    const std::string cmd = "rm -rf '" + path_ + "'";
-    if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "cannot remove %s\n", path_.c_str());
-  }
-  std::string file(const std::string &name) const { return path_ + "/" + name; }
-  const std::string &path() const { return path_; }
-
- private:
-  std::string path_;
-};
 
 /* The MaterialIDs this build knows (the planetary registry, else 0). */
 std::vector<int> known_materials() {
@@ -620,14 +603,19 @@ TEST(Hdf5IcErrors, MissingGroupsAndDatasets) {
   EXPECT_EQ(f.status, EOS_EPARSE);
   EXPECT_CONTAINS(f.message, "missing dataset /PartType0/MaterialIDs");
 
+  /* Both spellings with different values (equal ones are accepted:
+   * test_hdf5_ic_compat). */
   IcSpec both;
+  std::vector<double> other_u = both.u;
+  other_u[4] += 1.;
   both.extra = [&](hid_t, hid_t g) {
     dataset(g, sc::field::internal_energies.name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
-            both.u.data(), {both.n});
+            other_u.data(), {both.n});
   };
   f = ic_failure(both);
   EXPECT_EQ(f.status, EOS_EPARSE);
-  EXPECT_CONTAINS(f.message, "both /PartType0/InternalEnergies and /PartType0/InternalEnergy");
+  EXPECT_CONTAINS(f.message, "both /PartType0/InternalEnergies and /PartType0/InternalEnergy "
+                             "are present and differ: particle index 4 has 105 and 104");
 
   /* No /PartType0 at all. */
   IcSpec nogas;

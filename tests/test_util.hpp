@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <array>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -52,6 +53,25 @@ class TempFile {
   ~TempFile() { std::remove(path_.c_str()); }
   const std::string &path() const { return path_; }
   const char *c_str() const { return path_.c_str(); }
+
+ private:
+  std::string path_;
+};
+
+/* A fresh folder, removed with its files when the object goes. */
+class TempDir {
+ public:
+  TempDir() {
+    char tmpl[] = "/tmp/eoskit-test-XXXXXX";
+    if (!mkdtemp(tmpl)) std::abort();
+    path_ = tmpl;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  std::string file(const std::string &name) const { return path_ + "/" + name; }
+  const std::string &path() const { return path_; }
 
  private:
   std::string path_;

@@ -98,6 +98,8 @@ int run_sph(const std::string &params_file, const SphCliOptions &opt, std::ostre
   try {
     if (opt.threads < 0) throw Error(EOS_EINVAL, "--threads must be >= 0");
     if (opt.threads > 0) omp_set_num_threads(opt.threads);
+    /* Ctrl-C or a kill during a snapshot leaves no NAME.hdf5.tmp.<pid>. */
+    const io::InterruptCleanup interrupts("eoskit sph");
     EosGuard guard;
     const std::string out_dir = opt.output_dir.empty() ? "." : opt.output_dir;
 

@@ -9,6 +9,8 @@
 #include <map>
 #include <new>
 #include <numeric>
+#include <set>
+#include <string>
 #include <algorithm>
 #include <utility>
 #include <vector>
@@ -73,7 +75,7 @@ class Reader {
     return e > 0;
   }
   Handle open_group(const char *name, bool required) const;
-  bool attr_exists(hid_t obj, const std::string &where) const;
+  std::set<std::string> attribute_names(hid_t obj, const std::string &where) const;
   std::vector<double> attr_numbers(hid_t obj, const std::string &objpath,
                                    const char *name) const;
   double attr_scalar(hid_t obj, const std::string &objpath, const char *name) const;
@@ -89,6 +91,7 @@ class Reader {
   std::vector<long long> read_integers(hid_t gas, const sc::Field &f, bool required,
                                        bool &found);
   void check_dataset(const Handle &ds, const std::string &where, int columns) const;
+  void same_field(hid_t gas, const sc::Field &f) const;
 
   /* Particle-wise checks. */
   template <class Bad, class Show>
@@ -121,12 +124,20 @@ Handle Reader::open_group(const char *name, bool required) const {
   return g;
 }
 
-bool Reader::attr_exists(hid_t obj, const std::string &where) const {
-  const auto slash = where.rfind('/');
-  const std::string name = where.substr(slash + 1);
-  const htri_t e = H5Aexists(obj, name.c_str());
-  if (e < 0) fail(EOS_EPARSE, "cannot look up attribute " + where + hdf5_reason());
-  return e > 0;
+/* The attribute names of an object, by iterating over them: HDF5 1.10's
+ * H5Aexists can read freed memory on a corrupt file (found by fuzzing). */
+std::set<std::string> Reader::attribute_names(hid_t obj, const std::string &where) const {
+  std::set<std::string> names;
+  hsize_t idx = 0;
+  const herr_t r = H5Aiterate2(
+      obj, H5_INDEX_NAME, H5_ITER_NATIVE, &idx,
+      [](hid_t, const char *name, const H5A_info_t *, void *data) -> herr_t {
+        static_cast<std::set<std::string> *>(data)->insert(name);
+        return 0;
+      },
+      &names);
+  if (r < 0) fail(EOS_EPARSE, "cannot list the attributes of " + where + hdf5_reason());
+  return names;
 }
 
 std::vector<double> Reader::attr_numbers(hid_t obj, const std::string &objpath,
@@ -164,7 +175,8 @@ double Reader::attr_scalar(hid_t obj, const std::string &objpath, const char *na
 void Reader::read_header(SimHeader &header) {
   const Handle g = open_group(sc::group::header, true);
   const std::string hp = std::string("/") + sc::group::header;
-  auto has = [&](const char *name) { return attr_exists(g.get(), hp + "/" + name); };
+  const std::set<std::string> names = attribute_names(g.get(), hp);
+  auto has = [&](const char *name) { return names.count(name) > 0; };
   auto require = [&](const char *name) {
     if (!has(name)) fail(EOS_EPARSE, "missing attribute " + hp + "/" + name);
   };
@@ -246,12 +258,13 @@ void Reader::read_header(SimHeader &header) {
   if (box.size() != 1 && box.size() != 3)
     fail(EOS_EPARSE, "attribute " + hp + "/" + sc::header::box_size + " has " +
                          std::to_string(box.size()) + " entries (expected 1 or 3)");
+  /* 0 means no box (WoMa writes [0, 0, 0] for a planet centred on the
+   * origin): fine for an open run, refused by the driver for a periodic one. */
   for (int k = 0; k < 3; ++k) {
     const double b = box.size() == 1 ? box[0] : box[k];
-    const bool needed = k < EOSKIT_HYDRO_DIMENSION;
-    if (!std::isfinite(b) || b < 0. || (needed && b == 0.))
+    if (!std::isfinite(b) || b < 0.)
       fail(EOS_EINVAL, hp + "/" + sc::header::box_size + "[" + std::to_string(k) +
-                           "] = " + number(b) + " (expected a positive finite length)");
+                           "] = " + number(b) + " (expected a finite length >= 0, 0 for none)");
     header.box[k] = b;
   }
 
@@ -271,9 +284,10 @@ void Reader::read_units() {
   const Handle g = open_group(sc::group::units, false);
   if (!g.ok()) return;
   const std::string up = std::string("/") + sc::group::units;
+  const std::set<std::string> names = attribute_names(g.get(), up);
   for (size_t k = 0; k < sc::units::all.size(); ++k) {
     const char *name = sc::units::all[k];
-    if (!attr_exists(g.get(), up + "/" + name))
+    if (!names.count(name))
       fail(EOS_EPARSE, "missing attribute " + up + "/" + name +
                            " (a /Units group must give all five base units in cgs)");
     const double v = attr_scalar(g.get(), up, name);
@@ -302,9 +316,7 @@ Handle Reader::open_field(hid_t gas, const sc::Field &f, bool required,
                           std::string &name) const {
   const bool main = link_exists(gas, where(f.name), f.name);
   const bool alt = f.alt_name && link_exists(gas, where(f.alt_name), f.alt_name);
-  if (main && alt)
-    fail(EOS_EPARSE, "both " + where(f.name) + " and " + where(f.alt_name) +
-                         " are present (expected one of them)");
+  if (main && alt) same_field(gas, f);
   if (!main && !alt) {
     if (required)
       fail(EOS_EPARSE, "missing dataset " + where(f.name) +
@@ -315,6 +327,44 @@ Handle Reader::open_field(hid_t gas, const sc::Field &f, bool required,
   Handle ds(H5Dopen2(gas, name.c_str(), H5P_DEFAULT), H5Dclose);
   if (!ds.ok()) fail(EOS_EPARSE, where(name) + " is not a readable dataset" + hdf5_reason());
   return ds;
+}
+
+/* Both spellings of a field (WoMa writes SmoothingLength as a hard link to
+ * SmoothingLengths, ...): accepted when they are one object or hold the same
+ * values, refused naming the first difference otherwise. */
+void Reader::same_field(hid_t gas, const sc::Field &f) const {
+  const std::string a = where(f.name), b = where(f.alt_name);
+#if H5_VERSION_GE(1, 12, 0)
+  H5O_info2_t ia, ib;
+  if (H5Oget_info_by_name3(gas, f.name, &ia, H5O_INFO_BASIC, H5P_DEFAULT) < 0 ||
+      H5Oget_info_by_name3(gas, f.alt_name, &ib, H5O_INFO_BASIC, H5P_DEFAULT) < 0)
+    fail(EOS_EPARSE, "cannot look up " + a + " and " + b + hdf5_reason());
+  int cmp = 1;
+  if (ia.fileno == ib.fileno && H5Otoken_cmp(gas, &ia.token, &ib.token, &cmp) >= 0 && cmp == 0)
+    return;
+#else
+  H5O_info_t ia, ib;
+  if (H5Oget_info_by_name2(gas, f.name, &ia, H5O_INFO_BASIC, H5P_DEFAULT) < 0 ||
+      H5Oget_info_by_name2(gas, f.alt_name, &ib, H5O_INFO_BASIC, H5P_DEFAULT) < 0)
+    fail(EOS_EPARSE, "cannot look up " + a + " and " + b + hdf5_reason());
+  if (ia.fileno == ib.fileno && ia.addr == ib.addr) return;
+#endif
+  auto values = [&](const char *name, const std::string &w) {
+    Handle ds(H5Dopen2(gas, name, H5P_DEFAULT), H5Dclose);
+    if (!ds.ok()) fail(EOS_EPARSE, w + " is not a readable dataset" + hdf5_reason());
+    check_dataset(ds, w, f.columns);
+    std::vector<double> v(n_ * size_t(f.columns));
+    if (!v.empty() &&
+        H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+      fail(EOS_EPARSE, "cannot read " + w + hdf5_reason());
+    return v;
+  };
+  const std::vector<double> va = values(f.name, a), vb = values(f.alt_name, b);
+  for (size_t k = 0; k < va.size(); ++k)
+    if (!(va[k] == vb[k] || (std::isnan(va[k]) && std::isnan(vb[k]))))
+      fail(EOS_EPARSE, "both " + a + " and " + b + " are present and differ: particle index " +
+                           std::to_string(k / size_t(f.columns)) + " has " + number(va[k]) +
+                           " and " + number(vb[k]) + " (expected one of them, or equal data)");
 }
 
 void Reader::check_dataset(const Handle &ds, const std::string &w, int columns) const {

@@ -212,6 +212,66 @@ void write_file(const Writer &w, const std::string &tmp, const ParticleSet &p,
 
 }  // namespace
 
+namespace {
+
+/* The state the signal handler reads: fixed buffers, set before use. */
+char unfinished_path[4096];
+volatile std::sig_atomic_t unfinished_set = 0;
+char program_name[64] = "eoskit";
+
+void say(const char *text) {
+  ssize_t r = ::write(STDERR_FILENO, text, std::strlen(text));
+  (void)r;
+}
+
+extern "C" void on_interrupt(int sig) {
+  say(program_name);
+  say(sig == SIGINT ? ": interrupted by SIGINT" : ": interrupted by SIGTERM");
+  if (unfinished_set && ::unlink(unfinished_path) == 0) {
+    say("; removed the unfinished snapshot ");
+    say(unfinished_path);
+  }
+  say("\n");
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+
+}  // namespace
+
+UnfinishedFile::UnfinishedFile(const std::string &path) {
+  unfinished_set = 0;
+  if (path.size() >= sizeof unfinished_path) return; /* too long to register */
+  std::memcpy(unfinished_path, path.c_str(), path.size() + 1);
+  unfinished_set = 1;
+}
+
+void UnfinishedFile::done() { unfinished_set = 0; }
+
+InterruptCleanup::InterruptCleanup(const char *program) {
+  std::snprintf(program_name, sizeof program_name, "%s", program);
+  const int sigs[2] = {SIGINT, SIGTERM};
+  for (int k = 0; k < 2; ++k) {
+    old_[k] = nullptr;
+    struct sigaction previous;
+    if (::sigaction(sigs[k], nullptr, &previous) != 0 || previous.sa_handler == SIG_IGN)
+      continue;
+    struct sigaction act {};
+    act.sa_handler = on_interrupt;
+    sigemptyset(&act.sa_mask);
+    old_[k] = new struct sigaction(previous);
+    ::sigaction(sigs[k], &act, nullptr);
+  }
+}
+
+InterruptCleanup::~InterruptCleanup() {
+  const int sigs[2] = {SIGINT, SIGTERM};
+  for (int k = 0; k < 2; ++k)
+    if (old_[k]) {
+      ::sigaction(sigs[k], old_[k], nullptr);
+      delete old_[k];
+    }
+}
+
 void write_snapshot(const std::string &path, const ParticleSet &p, const SimHeader &h,
                     const UnitSystem &internal, const Parameters &params) {
   const size_t n = p.size();
@@ -235,6 +295,7 @@ void write_snapshot(const std::string &path, const ParticleSet &p, const SimHead
   QuietHdf5 quiet;
   const std::string tmp = path + ".tmp." + std::to_string(long(getpid()));
   const Writer w(path, tmp);
+  UnfinishedFile unfinished(tmp);
   try {
     write_file(w, tmp, p, h, internal, params, mat);
   } catch (const std::bad_alloc &) {
@@ -244,7 +305,9 @@ void write_snapshot(const std::string &path, const ParticleSet &p, const SimHead
     std::remove(tmp.c_str());
     throw;
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+  const int renamed = std::rename(tmp.c_str(), path.c_str());
+  if (renamed == 0) unfinished.done();
+  if (renamed != 0) {
     const int e = errno;
     std::remove(tmp.c_str());
     throw Error(EOS_EFILE, path + ": cannot write the snapshot: cannot rename " + tmp +

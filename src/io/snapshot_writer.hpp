@@ -8,6 +8,7 @@
 #ifndef EOSKIT_IO_SNAPSHOT_WRITER_HPP
 #define EOSKIT_IO_SNAPSHOT_WRITER_HPP
 
+#include <csignal>
 #include <string>
 
 #include "eos/parameters.hpp"
@@ -26,6 +27,33 @@ namespace eoskit::io {
  * written). */
 void write_snapshot(const std::string &path, const ParticleSet &p, const SimHeader &h,
                     const UnitSystem &internal, const Parameters &params);
+
+/* The file being written (one at a time): removed by InterruptCleanup's
+ * signal handler until done() or destruction. */
+class UnfinishedFile {
+ public:
+  explicit UnfinishedFile(const std::string &path);
+  ~UnfinishedFile() { done(); }
+  void done();
+  UnfinishedFile(const UnfinishedFile &) = delete;
+  UnfinishedFile &operator=(const UnfinishedFile &) = delete;
+};
+
+/* While alive, SIGINT and SIGTERM remove the unfinished file (a snapshot's
+ * temporary file: finished snapshots are never touched), print
+ * "<program>: interrupted by SIGINT/SIGTERM[; removed ...]" on stderr and
+ * end the process by the same signal (a non-zero exit status).  A signal
+ * that was ignored when it is created stays ignored. */
+class InterruptCleanup {
+ public:
+  explicit InterruptCleanup(const char *program);
+  ~InterruptCleanup();
+  InterruptCleanup(const InterruptCleanup &) = delete;
+  InterruptCleanup &operator=(const InterruptCleanup &) = delete;
+
+ private:
+  struct sigaction *old_[2];
+};
 
 }  // namespace eoskit::io
 
