@@ -57,6 +57,12 @@ struct eos_init_options {
    * the caller; read-only or missing: built as without a cache).  NULL:
    * EoS:table_cache_directory if set, else no cache. */
   const char *cache_directory;
+  /* Planetary: non-zero: a material that cannot be built (a missing table,
+   * a bad parameter file) does not fail the initialisation; it is left
+   * unloaded (its functions give NaN) and eos_material_error() gives the
+   * reason.  0: the first failure fails eos_init_with_options and nothing is
+   * loaded. */
+  int allow_partial;
 };
 
 /* Initialises the configured equation of state from a parameter file (NULL
@@ -65,6 +71,11 @@ int eos_init(const char *parameter_file);
 
 /* As eos_init(), with the options above. */
 int eos_init_with_options(const struct eos_init_options *options);
+
+/* Why material mat_id could not be built by the last eos_init_with_options()
+ * with allow_partial set; NULL when it was built, not requested, or the
+ * initialisation was not partial. */
+const char *eos_material_error(int mat_id);
 
 /* Non-zero once eos_init*() has succeeded (and until eos_clean()). */
 int eos_is_initialised(void);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <streambuf>
 #include <string>
 #include <vector>
 
@@ -117,6 +118,168 @@ TEST(Eval, BadParameterFileFailsClearly) {
   EXPECT_NE(err.str().find("/nonexistent/params.yml"), std::string::npos);
   EXPECT_EQ(out.str(), "");
 }
+
+/* "0\0garbage 1 1" used to be answered as "0 1 1": every byte of a token
+ * must belong to the number. */
+TEST(Eval, NulAndOtherBytesMakeALineMalformed) {
+  const Outcome r = eval(std::string("0\0garbage 1 1\n0 1\0 1\n0 1 1\x01\n0 2 3\n", 33));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("<stdin>:1: MAT_ID '0\\x00garbage' is not an integer"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("<stdin>:2: RHO '1\\x00' is not a number"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("<stdin>:3: U '1\\x01' is not a number"), std::string::npos) << r.err;
+  EXPECT_EQ(rows(r.out).size(), 1u) << r.out;
+}
+
+/* The kernels work in single precision: a value they would see as inf, 0 or
+ * a denormal is refused with its line (1e308 used to be echoed while FLT_MAX
+ * was computed, 1e-320 silently flushed to 0). */
+TEST(Eval, ValuesOutsideTheFloatRangeAreRefused) {
+  const Outcome r = eval("0 1e308 1\n0 1e-320 1\n0 1 1e-320\n0 1 1e39\n0 1e-40 1\n0 1 0\n"
+                         "0 3.4e38 1\n0 1e999 1\n");
+  EXPECT_EQ(r.status, 1);
+  for (int line = 1; line <= 5; ++line)
+    EXPECT_NE(r.err.find("<stdin>:" + std::to_string(line) + ":"), std::string::npos)
+        << line << "\n" << r.err;
+  EXPECT_NE(r.err.find("<stdin>:1: RHO '1e308' is outside the single-precision range of the "
+                       "kernels (1.17549435e-38 to 3.40282347e+38 in internal units)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("<stdin>:8: RHO '1e999' is outside the single-precision range"),
+            std::string::npos)
+      << r.err;
+  const auto v = rows(r.out);
+  ASSERT_EQ(v.size(), 2u) << r.out;
+  EXPECT_EQ(v[0][2], 0.);
+  EXPECT_EQ(v[1][1], 3.4e38); /* the echo is the value used */
+}
+
+/* A 1 MB token or binary bytes are quoted to about 60 characters. */
+TEST(Eval, LongAndBinaryTokensAreQuotedShort) {
+  std::string big(1000000, 'x');
+  big[3] = '\xff';
+  const Outcome r = eval("0 " + big + " 1\n");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_LT(r.err.size(), 400u) << r.err.substr(0, 400);
+  EXPECT_NE(r.err.find("RHO 'xxx\\xffxxxx"), std::string::npos) << r.err.substr(0, 400);
+  EXPECT_NE(r.err.find("'... (1000000 bytes) is not a number"), std::string::npos)
+      << r.err.substr(0, 400);
+}
+
+namespace {
+/* Input that arrives one line at a time (nothing more is waiting until the
+ * line is consumed), and output that records how many lines had been given
+ * out at each flush. */
+class LineFeeder : public std::streambuf {
+ public:
+  explicit LineFeeder(std::vector<std::string> lines) : lines_(std::move(lines)) {}
+  size_t given = 0;
+
+ protected:
+  int_type underflow() override {
+    if (given == lines_.size()) return traits_type::eof();
+    cur_ = lines_[given++] + "\n";
+    setg(&cur_[0], &cur_[0], &cur_[0] + cur_.size());
+    return traits_type::to_int_type(cur_[0]);
+  }
+  std::streamsize showmanyc() override { return 0; }
+
+ private:
+  std::vector<std::string> lines_;
+  std::string cur_;
+};
+class FlushLog : public std::stringbuf {
+ public:
+  explicit FlushLog(const LineFeeder &in) : in_(in) {}
+  std::vector<size_t> at; /* lines given out at each flush with output */
+ protected:
+  int sync() override {
+    if (str().size() > seen_) at.push_back(in_.given);
+    seen_ = str().size();
+    return 0;
+  }
+ private:
+  const LineFeeder &in_;
+  size_t seen_ = 0;
+};
+/* Output that cannot be written (a full disk). */
+class FullDisk : public std::streambuf {
+ protected:
+  int_type overflow(int_type) override { return traits_type::eof(); }
+  std::streamsize xsputn(const char *, std::streamsize) override { return 0; }
+};
+}  // namespace
+
+/* eval used to read everything first: now each line is answered before the
+ * next one is read when nothing more is waiting (a program that writes a line
+ * and waits for the answer gets it). */
+TEST(Eval, AnswersFollowTheInputLineByLine) {
+  LineFeeder feed({"0 1 1", "# a comment", "0 2 3", "0 4 5"});
+  FlushLog log(feed);
+  std::istream in(&feed);
+  std::ostream out(&log);
+  std::ostringstream err;
+  eoskit::cli::EvalOptions opt;
+  opt.params = params_file()->path();
+  EXPECT_EQ(eoskit::cli::run_eval(in, out, err, opt), 0) << err.str();
+  EXPECT_EQ(log.at, (std::vector<size_t>{1, 3, 4})) << log.str();
+  EXPECT_EQ(rows(log.str()).size(), 3u);
+}
+
+TEST(Eval, AnswersThatCannotBeWrittenAreAnError) {
+  FullDisk full;
+  std::ostream out(&full);
+  std::istringstream in("0 1 1\n0 2 2\n");
+  std::ostringstream err;
+  eoskit::cli::EvalOptions opt;
+  opt.params = params_file()->path();
+  EXPECT_EQ(eoskit::cli::run_eval(in, out, err, opt), 1);
+  EXPECT_NE(err.str().find("eoskit eval: cannot write the answers to standard output"),
+            std::string::npos)
+      << err.str();
+}
+
+#if defined(EOS_PLANETARY)
+/* One material that cannot be loaded (no tables) used to silence every
+ * line; now the others are answered, it is reported once with the reason,
+ * and the exit status says that lines were left unanswered. */
+TEST(Eval, AMaterialThatCannotLoadDoesNotSilenceTheRest) {
+  const Outcome r = eval("0 1 1\n300 8000 1e6\n0 2 3\n300 9000 1e6\n");
+  EXPECT_EQ(r.status, 1);
+  const auto v = rows(r.out);
+  ASSERT_EQ(v.size(), 2u) << r.out;
+  EXPECT_EQ(v[1][1], 2.);
+  const std::string once = "material 300 (SESAME iron 2140) could not be loaded";
+  const size_t at = r.err.find(once);
+  ASSERT_NE(at, std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(once, at + 1), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("needs its table"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("2 lines of material 300 not answered"), std::string::npos) << r.err;
+}
+
+/* The C side: allow_partial loads what it can and says why the rest failed;
+ * without it (the default) the first failure fails eos_init. */
+TEST(Eval, PartialInitialisationReportsEachFailure) {
+  const int ids[2] = {0, 300};
+  eos_init_options o{};
+  o.material_ids = ids;
+  o.num_material_ids = 2;
+  eos_error_handler_t *old = eos_set_error_handler(nullptr);
+  EXPECT_EQ(eos_init_with_options(&o), EOS_EFILE);
+  EXPECT_EQ(eos_is_initialised(), 0);
+  o.allow_partial = 1;
+  ASSERT_EQ(eos_init_with_options(&o), EOS_SUCCESS) << eos_last_error_message();
+  eos_set_error_handler(old);
+  EXPECT_EQ(eos_material_error(0), nullptr);
+  EXPECT_EQ(eos_material_error(101), nullptr); /* not requested */
+  ASSERT_NE(eos_material_error(300), nullptr);
+  EXPECT_NE(std::string(eos_material_error(300)).find("needs its table"), std::string::npos);
+  EXPECT_TRUE(std::isfinite(gas_pressure_from_internal_energy(1.f, 1.f, eos_planetary_id_idg_def)));
+  EXPECT_TRUE(std::isnan(gas_pressure_from_internal_energy(8000.f, 1e6f, eos_planetary_id_SESAME_iron)));
+  eos_clean();
+  EXPECT_EQ(eos_material_error(300), nullptr);
+}
+#endif
 
 TEST(Info, ShowsTheConfigurationAndAFullMatrix) {
   std::ostringstream out, err;

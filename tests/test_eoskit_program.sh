@@ -36,6 +36,22 @@ if [ $rc -ne 0 ] && grep -q '<stdin>:2:' "$work/err" && [ "$(wc -l <"$work/out")
   pass "eval: bad line reported with its number, good lines answered, non-zero exit"
 else fail "eval malformed-line handling (rc=$rc)"; cat "$work/out" "$work/err"; fi
 
+# Output that cannot be written is an error, never a silent success.
+if [ -w /dev/full ]; then
+  echo "0 1 1" | "$eoskit" eval "${params[@]}" >/dev/full 2>"$work/err"; rc=$?
+  if [ $rc -ne 0 ] && grep -q "cannot write the answers to standard output (No space left on device)" "$work/err"; then
+    pass "eval >/dev/full: non-zero exit with a message"
+  else fail "eval >/dev/full (rc=$rc)"; cat "$work/err"; fi
+  "$eoskit" info "${params[@]}" >/dev/full 2>"$work/err"; rc=$?
+  if [ $rc -ne 0 ] && grep -q "eoskit: cannot write standard output" "$work/err"; then
+    pass "info >/dev/full: non-zero exit with a message"
+  else fail "info >/dev/full (rc=$rc)"; cat "$work/err"; fi
+fi
+echo "0 1 1" | "$eoskit" eval "${params[@]}" >&- 2>"$work/err"; rc=$?
+if [ $rc -ne 0 ] && grep -q "cannot write the answers to standard output (Bad file descriptor)" "$work/err"; then
+  pass "eval with stdout closed: non-zero exit with a message"
+else fail "eval with stdout closed (rc=$rc)"; cat "$work/err"; fi
+
 "$eoskit" eval --params /nonexistent.yml </dev/null >/dev/null 2>&1 &&
   fail "missing --params file accepted" || pass "eval: missing --params file is an error"
 

@@ -1,5 +1,10 @@
 /* eoskit: the command-line program. */
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 
 #include "commands.hpp"
@@ -7,7 +12,32 @@
 #include "stress_command.hpp"
 #include "eoskit_config.h"
 
+namespace {
+
+/* The end of every subcommand: standard output flushed and closed, so that
+ * output lost to a full disk or a closed descriptor is an error (exit 1 with
+ * a message), never a silent success. */
+int finish_stdout(int status) {
+  errno = 0;
+  std::cout.flush();
+  bool failed = !std::cout;
+  int e = failed ? errno : 0; /* 0: an earlier write failed, its errno is gone */
+  if (!failed && (std::fflush(stdout) != 0 || std::ferror(stdout))) failed = true, e = errno;
+  /* Closing reports what a delayed write (NFS, a full disk) could not do;
+   * EBADF: standard output was closed before eoskit started. */
+  if (!failed && ::close(STDOUT_FILENO) != 0 && errno != EBADF) failed = true, e = errno;
+  if (!failed) return status;
+  std::cerr << "eoskit: cannot write standard output ("
+            << (e ? std::strerror(e) : "a write failed") << ")" << std::endl;
+  return status ? status : 1;
+}
+
+}  // namespace
+
 int main(int argc, char **argv) {
+  /* std::cin and std::cout with their own buffers (eval streams millions of
+   * lines); nothing in eoskit writes to stdout through C stdio. */
+  std::ios::sync_with_stdio(false);
   CLI::App app{"eoskit " EOSKIT_VERSION
                ": SWIFT-style equations of state for SPH (configured: " EOSKIT_EOS_NAME
                ", gamma = " EOSKIT_GAMMA_NAME ")"};
@@ -38,8 +68,10 @@ int main(int argc, char **argv) {
       ->check(CLI::ExistingDirectory);
   eval_cmd->footer(
       "Blank lines and '#' comments are ignored; MAT_ID is 0 in the non-planetary builds.\n"
-      "A malformed line is reported on stderr with its line number and makes the exit\n"
-      "status non-zero, but every good line is still answered.");
+      "A malformed line (or a RHO or U outside the single-precision range) is reported on\n"
+      "stderr with its line number and makes the exit status non-zero, but every good line\n"
+      "is still answered; a material that cannot be loaded is reported once and its lines\n"
+      "are not answered.  Answers are written as the input arrives.");
 
   eoskit::cli::SphCliOptions sph;
   std::string sph_params;
@@ -82,10 +114,11 @@ int main(int argc, char **argv) {
 
   CLI11_PARSE(app, argc, argv);
 
-  if (*info_cmd) return eoskit::cli::run_info(std::cout, std::cerr, info);
-  if (*materials_cmd) return eoskit::cli::run_materials(std::cout);
-  if (*eval_cmd) return eoskit::cli::run_eval(std::cin, std::cout, std::cerr, eval);
-  if (*stress_cmd) return eoskit::cli::run_stress(stress, std::cout, std::cerr);
-  if (*sph_cmd) return eoskit::cli::run_sph(sph_params, sph, std::cout, std::cerr);
-  return 2;
+  int status = 2;
+  if (*info_cmd) status = eoskit::cli::run_info(std::cout, std::cerr, info);
+  if (*materials_cmd) status = eoskit::cli::run_materials(std::cout);
+  if (*eval_cmd) status = eoskit::cli::run_eval(std::cin, std::cout, std::cerr, eval);
+  if (*stress_cmd) status = eoskit::cli::run_stress(stress, std::cout, std::cerr);
+  if (*sph_cmd) status = eoskit::cli::run_sph(sph_params, sph, std::cout, std::cerr);
+  return finish_stdout(status);
 }

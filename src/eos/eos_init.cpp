@@ -61,6 +61,17 @@ int eos_init_with_options(const eos_init_options *options) {
   EOSKIT_C_BOUNDARY(eoskit::init(*options));
 }
 
+const char *eos_material_error(int mat_id) {
+  static thread_local std::string message;
+  if (!eoskit::state().initialised) return nullptr;
+  for (const auto &m : eoskit::module::materials())
+    if (m.id == mat_id && !m.error.empty()) {
+      message = m.error;
+      return message.c_str();
+    }
+  return nullptr;
+}
+
 int eos_is_initialised(void) { return eoskit::state().initialised ? 1 : 0; }
 
 void eos_print(FILE *stream) {

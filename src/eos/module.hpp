@@ -27,6 +27,8 @@ struct MaterialInfo {
   double rho_ref_si;
   double u_ref_si;
   bool loaded;
+  /* Requested but not built (eos_init_options.allow_partial): the reason. */
+  std::string error = {};
 };
 
 namespace module {

@@ -30,6 +30,8 @@ namespace {
 UnitSystem init_units;
 /* Owns the arrays (cold curves, tables) the loaded materials point into. */
 std::vector<std::unique_ptr<planetary::MaterialStorage>> storages;
+/* Requested materials that could not be built (allow_partial): the reason. */
+std::vector<std::pair<int, std::string>> failures;
 
 std::set<int> requested_materials(const Parameters &params, const eos_init_options &options) {
   std::set<int> ids;
@@ -121,9 +123,19 @@ void init(const Parameters &params, const UnitSystem &units, const eos_init_opti
     }
   }
   for (long k = 0; k < n; ++k)
-    if (failed[k]) std::rethrow_exception(failed[k]);
+    if (failed[k] && !options.allow_partial) std::rethrow_exception(failed[k]);
   int slot = 0;
   for (long k = 0; k < n; ++k) {
+    if (failed[k]) { /* allow_partial: keep the reason, load the rest */
+      try {
+        std::rethrow_exception(failed[k]);
+      } catch (const std::exception &e) {
+        failures.emplace_back(list[k], e.what());
+      } catch (...) {
+        failures.emplace_back(list[k], "an unknown failure");
+      }
+      continue;
+    }
     ++slot;
     eos.material[slot] = built[k];
     eos.slot[list[k]] = (unsigned char)slot;
@@ -155,6 +167,7 @@ void print(std::ostream &out) {
 void clean() {
   eos = eos_parameters{};
   storages.clear();
+  failures.clear();
 }
 
 /* A typical state of a loaded material (SI), where every function is
@@ -189,6 +202,8 @@ std::vector<MaterialInfo> materials() {
     const int slot = eos.slot[e.id];
     MaterialInfo info{e.id, e.name, e.family, e.source, 1., 1e5, slot != 0};
     if (slot) reference_state(eos.material[slot], info.rho_ref_si, info.u_ref_si);
+    for (const auto &f : failures)
+      if (f.first == e.id) info.error = f.second;
     out.push_back(info);
   }
   return out;
