@@ -1,7 +1,9 @@
 /* eoskit tests: the eval and info subcommands, on strings. */
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <fstream>
 #include <sstream>
 #include <streambuf>
 #include <string>
@@ -278,6 +280,40 @@ TEST(Eval, PartialInitialisationReportsEachFailure) {
   EXPECT_TRUE(std::isnan(gas_pressure_from_internal_energy(8000.f, 1e6f, eos_planetary_id_SESAME_iron)));
   eos_clean();
   EXPECT_EQ(eos_material_error(300), nullptr);
+}
+
+/* Two densities of a table that are equal once in float: the message names
+ * the file, the line and both values (it used to give indices only). */
+TEST(Eval, TableDensitiesEqualInFloatNameTheirLines) {
+  const std::vector<double> rho = {0., 1., 1.00000001, 2., 4.}, T = {0., 100., 1000., 1e4};
+  std::string text = eoskit::test::sesame_table_text(
+      "float-equal densities", 20220714, rho, T, [&](size_t i, size_t j) {
+        const double u = 1e5 * (1. + (double)i) * (1. + (double)j);
+        return std::array<double, 4>{u, 1e3 * (1. + (double)i + (double)j), 1e3, 1e3 * (1. + (double)j)};
+      });
+  /* One density per line: lines 15 to 19. */
+  const size_t at = [&] {
+    size_t p = 0;
+    for (int k = 0; k < 14; ++k) p = text.find('\n', p) + 1;
+    return p;
+  }();
+  const size_t end = text.find('\n', at);
+  std::string axis = text.substr(at, end - at);
+  for (char &ch : axis)
+    if (ch == ' ') ch = '\n';
+  text = text.substr(0, at) + axis + text.substr(end);
+  eoskit::test::TempDir dir;
+  std::ofstream(dir.file("custom.txt")) << text;
+  eoskit::test::TempFile params("EoS:\n  planetary_custom_0_table_file: " + dir.file("custom.txt") + "\n");
+  std::istringstream in("900 1.5 1e6\n");
+  std::ostringstream out, err;
+  eoskit::cli::EvalOptions opt;
+  opt.params = params.path();
+  EXPECT_EQ(eoskit::cli::run_eval(in, out, err, opt), 1);
+  EXPECT_NE(err.str().find(dir.file("custom.txt") + ":17: densities 1 and 2 (1 and 1.00000001 "
+                           "kg/m^3, lines 16 and 17) are equal in single precision"),
+            std::string::npos)
+      << err.str();
 }
 #endif
 

@@ -341,8 +341,9 @@ class Parser {
   /* An axis must be finite, non-negative and strictly increasing, or no
    * interpolation over it can work. */
   std::vector<double> read_axis(const char *name, const char *unit, int n,
-                                const char *count_name) {
+                                const char *count_name, std::vector<long> *lines = nullptr) {
     std::vector<double> a(static_cast<size_t>(n));
+    if (lines) lines->assign(static_cast<size_t>(n), 0);
     const std::string expected = std::string("a number ") + name + " (" +
                                  unit + ")";
     long prev_line = 0;
@@ -373,6 +374,7 @@ class Parser {
                  " (line " + std::to_string(prev_line) + "), expected a " +
                  "value greater than " + fmt_double(a[i - 1]));
       a[static_cast<size_t>(i)] = v;
+      if (lines) (*lines)[static_cast<size_t>(i)] = line;
       prev_line = line;
     }
     return a;
@@ -524,7 +526,7 @@ SesameTable parse_sesame(const std::string &path,
                              " and num_T = " + std::to_string(t.num_T);
 
   /* Axes are at most kMaxAxisPoints long, so allocating them is safe. */
-  t.rho = in.read_axis("rho", "kg/m^3", t.num_rho, "num_rho");
+  t.rho = in.read_axis("rho", "kg/m^3", t.num_rho, "num_rho", &t.rho_line);
   t.T = in.read_axis("T", "K", t.num_T, "num_T");
 
   const std::uint64_t cells =

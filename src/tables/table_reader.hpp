@@ -55,6 +55,7 @@ struct SesameTable {
    * most SESAME-style files start with (SWIFT skips the first entry of each
    * axis when it loads a table; these readers keep everything). */
   std::vector<double> rho, T;  /* kg/m^3, K */
+  std::vector<long> rho_line;  /* the 1-based line of each rho (for messages) */
   /* u (J/kg), P (Pa), c (m/s), s (J/K/kg), index [i_rho * num_T + i_T],
    * whatever the order in the file (which is T outer, rho inner). */
   std::vector<double> u, P, c, s;

@@ -10,8 +10,10 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <iomanip>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -323,9 +325,24 @@ static std::unique_ptr<SesameStorage> sesame_from_text(const BuildContext &ctx,
     st->s[k] = (float)(s[k] * fs);
   }
   for (int i = 1; i < nr; ++i)
-    if (!(st->log_rho[i] > st->log_rho[i - 1]))
-      throw Error(EOS_EPARSE, path + ": densities " + std::to_string(i - 1) + " and " +
-                                  std::to_string(i) + " are equal in single precision");
+    if (!(st->log_rho[i] > st->log_rho[i - 1])) {
+      const bool lines = t.rho_line.size() == (size_t)nr;
+      auto number_g9 = [](double v) {
+        std::ostringstream o;
+        o << std::setprecision(9) << v;
+        return o.str();
+      };
+      throw Error(EOS_EPARSE,
+                  path + (lines ? ":" + std::to_string(t.rho_line[i]) : std::string()) +
+                      ": densities " + std::to_string(i - 1) + " and " + std::to_string(i) +
+                      " (" + number_g9(t.rho[i - 1]) + " and " + number_g9(t.rho[i]) +
+                      " kg/m^3" +
+                      (lines ? ", lines " + std::to_string(t.rho_line[i - 1]) + " and " +
+                                   std::to_string(t.rho_line[i])
+                             : std::string()) +
+                      ") are equal in single precision (expected densities that differ "
+                      "in float)");
+    }
 
   out = SESAME_params{};
   out.num_rho = nr;
