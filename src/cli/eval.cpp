@@ -83,13 +83,10 @@ Number whole_double(std::string_view t, double &v) {
   return errno == ERANGE ? Number::out_of_range : Number::ok;
 }
 
-/* Parses one input line; returns false with a message for a malformed one,
- * true with `blank` set for blank or comment-only lines.  f_rho, f_u: SI per
- * internal unit (the kernels work in single precision, internal units). */
-bool parse_line(std::string_view raw, Query &q, bool &blank, std::string &problem,
-                double f_rho, double f_u) {
+/* The whitespace-separated tokens of a line before any '#' (at most 4 kept);
+ * returns how many there are. */
+size_t tokenize(std::string_view raw, std::string_view tok[4]) {
   const std::string_view text = raw.substr(0, raw.find('#'));
-  std::string_view tok[4];
   size_t n = 0, k = 0;
   while (k < text.size()) {
     while (k < text.size() && is_space(text[k])) ++k;
@@ -99,6 +96,27 @@ bool parse_line(std::string_view raw, Query &q, bool &blank, std::string &proble
     if (n < 4) tok[n] = text.substr(b, k - b);
     ++n;
   }
+  return n;
+}
+
+/* " is outside the single-precision range of the kernels (...)" */
+const std::string &range_text() {
+  static const std::string text = [] {
+    char t[160];
+    std::snprintf(t, sizeof t,
+                  " is outside the single-precision range of the kernels (%.9g to %.9g "
+                  "in internal units)",
+                  (double)FLT_MIN, (double)FLT_MAX);
+    return std::string(t);
+  }();
+  return text;
+}
+
+/* Parses one input line; returns false with a message for a malformed one,
+ * true with `blank` set for blank or comment-only lines. */
+bool parse_line(std::string_view raw, Query &q, bool &blank, std::string &problem) {
+  std::string_view tok[4];
+  const size_t n = tokenize(raw, tok);
   blank = n == 0;
   if (blank) return true;
   if (n != 3) {
@@ -111,16 +129,6 @@ bool parse_line(std::string_view raw, Query &q, bool &blank, std::string &proble
     return false;
   }
   q.id = int(id);
-  /* Answered in single precision: a value the kernels would see as inf, 0
-   * or a denormal is refused rather than silently changed. */
-  static const std::string range = [] {
-    char text[160];
-    std::snprintf(text, sizeof text,
-                  " is outside the single-precision range of the kernels (%.9g to %.9g "
-                  "in internal units)",
-                  (double)FLT_MIN, (double)FLT_MAX);
-    return std::string(text);
-  }();
   const char *names[2] = {"RHO", "U"};
   double *vals[2] = {&q.rho, &q.u};
   for (int j = 0; j < 2; ++j) {
@@ -130,7 +138,7 @@ bool parse_line(std::string_view raw, Query &q, bool &blank, std::string &proble
       return false;
     }
     if (r == Number::out_of_range) {
-      problem = std::string(names[j]) + " " + quote(tok[j + 1]) + range;
+      problem = std::string(names[j]) + " " + quote(tok[j + 1]) + range_text();
       return false;
     }
   }
@@ -142,16 +150,19 @@ bool parse_line(std::string_view raw, Query &q, bool &blank, std::string &proble
     problem = "U " + quote(tok[2]) + " must be a finite specific internal energy >= 0 (J/kg)";
     return false;
   }
-  const double rho_int = q.rho / f_rho, u_int = q.u / f_u;
-  if (!(rho_int >= FLT_MIN && rho_int <= FLT_MAX)) {
-    problem = "RHO " + quote(tok[1]) + range;
-    return false;
-  }
-  if (!(u_int == 0. || (u_int >= FLT_MIN && u_int <= FLT_MAX))) {
-    problem = "U " + quote(tok[2]) + range;
-    return false;
-  }
   return true;
+}
+
+/* Answered in single precision: a RHO or U the kernels would see as inf, 0
+ * or a denormal (in internal units: known once the EoS is initialised) is
+ * refused rather than silently changed.  "" when q is in range. */
+std::string range_problem(std::string_view raw, const Query &q, double f_rho, double f_u) {
+  const double rho = q.rho / f_rho, u = q.u / f_u;
+  const bool rho_ok = rho >= FLT_MIN && rho <= FLT_MAX;
+  if (rho_ok && (u == 0. || (u >= FLT_MIN && u <= FLT_MAX))) return "";
+  std::string_view tok[4];
+  tokenize(raw, tok);
+  return (rho_ok ? "U " + quote(tok[2]) : "RHO " + quote(tok[1])) + range_text();
 }
 
 /* "%.9g" of v appended to out: std::to_chars in scientific notation with 8
@@ -262,43 +273,58 @@ class Evaluator {
 
   /* Answers `in` block by block; returns the exit status. */
   int run(std::istream &in, std::ostream &out) {
-    if (!load(seen_)) return 1;
-    std::vector<Query> block;
+    /* A block: its lines in order, each a query (raw kept for a message) or
+     * a problem; the entries are reused from block to block. */
+    struct Entry {
+      Query q;
+      std::string raw, problem;
+    };
+    std::vector<Entry> block(kBlockLines);
     std::string line, answers;
     long n = 0;
     bool eof = false;
     while (!eof) {
-      block.clear();
+      size_t count = 0;
       bool fresh = false;
-      while (block.size() < kBlockLines) {
+      while (count < kBlockLines) {
         if (!std::getline(in, line)) {
           eof = true;
           break;
         }
         ++n;
-        Query q{n, 0, 0., 0.};
+        Entry &e = block[count];
+        e.q = Query{n, 0, 0., 0.};
+        e.problem.clear();
         bool blank = false;
-        std::string problem;
-        if (!parse_line(line, q, blank, problem, f_rho_, f_u_)) {
-          err_ << "eoskit eval: <stdin>:" << n << ": " << problem << "\n";
-          status_ = 1;
-        } else if (!blank && !supported_.count(q.id)) {
+        if (!parse_line(line, e.q, blank, e.problem)) {
+          ++count;
+        } else if (!blank && !supported_.count(e.q.id)) {
           std::ostringstream ids;
           for (int id : supported_) ids << (ids.tellp() > 0 ? ", " : "") << id;
-          err_ << "eoskit eval: <stdin>:" << n << ": material " << q.id
-               << " is not available in this build (" EOSKIT_EOS_NAME ": " << ids.str()
-               << ")\n";
-          status_ = 1;
+          e.problem = "material " + std::to_string(e.q.id) +
+                      " is not available in this build (" EOSKIT_EOS_NAME ": " + ids.str() + ")";
+          ++count;
         } else if (!blank) {
-          block.push_back(q);
-          fresh |= seen_.insert(q.id).second;
+          e.raw.assign(line);
+          fresh |= seen_.insert(e.q.id).second;
+          ++count;
         }
         /* Nothing more is waiting: answer before blocking on the next read. */
         if (in.rdbuf()->in_avail() <= 0) break;
       }
-      if (fresh && !load(seen_)) return 1;
+      /* The parameter file is read even when no line needs a material. */
+      if ((fresh || (eof && !eos_is_initialised())) && !load(seen_)) return 1;
       answers.clear();
-      for (const Query &q : block) answer(q, answers);
+      for (size_t k = 0; k < count; ++k) {
+        Entry &e = block[k];
+        if (e.problem.empty()) e.problem = range_problem(e.raw, e.q, f_rho_, f_u_);
+        if (!e.problem.empty()) {
+          err_ << "eoskit eval: <stdin>:" << e.q.line << ": " << e.problem << "\n";
+          status_ = 1;
+          continue;
+        }
+        answer(e.q, answers);
+      }
       errno = 0;
       out.write(answers.data(), (std::streamsize)answers.size());
       out.flush();
