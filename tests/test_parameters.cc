@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -278,6 +279,29 @@ TEST(ParameterFile, IndexedKeysLinesAndFlowValues) {
   for (int i = 0; i < 20000; i += 997)
     EXPECT_EQ(q.get_double("S:k" + std::to_string(i), "n"), double(i));
   EXPECT_EQ(q.line("S:k19999"), 20001);
+}
+
+/* The last file parsed is kept (eoskit info initialises 41 times); a file
+ * that changes is read again. */
+TEST(ParameterFile, ARepeatedFileIsParsedOnceAndAChangedOneAgain) {
+  TempFile f("A:\n  x: 1\n");
+  const eoskit::Parameters a = eoskit::Parameters::from_file(f.path());
+  EXPECT_EQ(a.get_double("A:x", "n"), 1.);
+  const eoskit::Parameters b = eoskit::Parameters::from_file(f.path());
+  EXPECT_EQ(b.get_double("A:x", "n"), 1.);
+  std::ofstream(f.path()) << "A:\n  x: 2\n";
+  EXPECT_EQ(eoskit::Parameters::from_file(f.path()).get_double("A:x", "n"), 2.);
+  std::ofstream(f.path()) << "A:\n  x: 333\n";
+  EXPECT_EQ(eoskit::Parameters::from_file(f.path()).get_double("A:x", "n"), 333.);
+  EXPECT_EQ(a.get_double("A:x", "n"), 1.); /* a parsed set never changes */
+  try {
+    eoskit::Parameters::from_file("/");
+    FAIL() << "a directory was read";
+  } catch (const eoskit::Error &e) {
+    EXPECT_NE(std::string(e.what()).find("/: cannot read the parameter file (a directory)"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(ParameterFile, UnknownKeysAndSuggestions) {

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <unordered_map>
 
@@ -287,10 +288,40 @@ Parameters Parameters::from_string(const std::string &text, const std::string &n
   return p;
 }
 
+namespace {
+/* The last file parsed, by identity and modification time: eoskit info
+ * initialises once per material (41 times), and each eos_init would parse
+ * the same file again. */
+struct LastFile {
+  std::string path;
+  dev_t dev = 0;
+  ino_t ino = 0;
+  off_t size = -1;
+  struct timespec mtime {};
+  std::shared_ptr<const Parameters::Data> data;
+  bool same(const std::string &p, const struct stat &st) const {
+    return data && p == path && st.st_dev == dev && st.st_ino == ino && st.st_size == size &&
+           st.st_mtim.tv_sec == mtime.tv_sec && st.st_mtim.tv_nsec == mtime.tv_nsec;
+  }
+};
+std::mutex last_file_mutex;
+LastFile last_file;
+}  // namespace
+
 Parameters Parameters::from_file(const std::string &path) {
   struct stat st;
-  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+  const bool known = ::stat(path.c_str(), &st) == 0;
+  if (known && S_ISDIR(st.st_mode))
     throw Error(EOS_EFILE, path + ": cannot read the parameter file (a directory)");
+  if (known && S_ISREG(st.st_mode)) {
+    const std::lock_guard<std::mutex> lock(last_file_mutex);
+    if (last_file.same(path, st)) {
+      Parameters p;
+      p.file_ = path;
+      p.d_ = last_file.data;
+      return p;
+    }
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw Error(EOS_EFILE, path + ": cannot open the parameter file (" +
@@ -301,7 +332,12 @@ Parameters Parameters::from_file(const std::string &path) {
   if (in.bad())
     throw Error(EOS_EFILE, path + ": cannot read the parameter file (" +
                                std::strerror(errno) + ")");
-  return from_string(text, path);
+  Parameters p = from_string(text, path);
+  if (known && S_ISREG(st.st_mode)) {
+    const std::lock_guard<std::mutex> lock(last_file_mutex);
+    last_file = LastFile{path, st.st_dev, st.st_ino, st.st_size, st.st_mtim, p.d_};
+  }
+  return p;
 }
 
 const Parameters::Item *Parameters::lookup(const std::string &key) const {
