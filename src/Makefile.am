@@ -22,7 +22,7 @@ planetary_sources = equation_of_state/planetary/init.cpp \
 
 lib_LTLIBRARIES = libeoskit.la
 libeoskit_la_SOURCES = \
-  eos/errors.cpp eos/units.cpp eos/parameters.cpp eos/eos_init.cpp \
+  eos/errors.cpp eos/units.cpp eos/parameters.cpp eos/eos_keys.cpp eos/eos_init.cpp \
   eos/ideal_gas_thermal.cpp tables/table_reader.cpp tables/table_cache.cpp
 # Exactly one module's C++ side is built: the configured one.
 if EOS_IS_IDEAL_GAS
@@ -55,7 +55,7 @@ nodist_pkginclude_HEADERS = eoskit_config.h
 
 noinst_HEADERS = \
   eos/error.hpp eos/report.hpp eos/module.hpp eos/state.hpp eos/units.hpp \
-  eos/parameters.hpp eos/functions.hpp eos/ideal_gas_thermal.hpp tables/table_reader.hpp \
+  eos/parameters.hpp eos/eos_keys.hpp eos/functions.hpp eos/ideal_gas_thermal.hpp tables/table_reader.hpp \
   tables/table_cache.hpp tables/cache_schema.hpp \
   equation_of_state/planetary/registry.hpp equation_of_state/planetary/builders.hpp \
   io/hdf5_schema.hpp io/hdf5_util.hpp io/particles.hpp io/ic_reader.hpp io/snapshot_writer.hpp \

@@ -9,7 +9,7 @@ LDADD = $(top_builddir)/src/libeoskit_cli.la $(top_builddir)/src/libeoskit_sph.l
 
 # The unit tests (GoogleTest); without GoogleTest one skipped test says why.
 unit_tests = test_gas_eos test_parameters test_cli test_table_reader test_hdf5_io test_sph \
-  test_gravity
+  test_sph_errors test_hdf5_ic_compat test_gravity
 planetary_unit_tests = test_tillotson test_table_families test_speed_paths test_table_cache \
   test_planet
 check_PROGRAMS =
@@ -35,13 +35,17 @@ test_parameters_SOURCES = test_parameters.cc test_util.hpp
 test_cli_SOURCES = test_cli.cc test_util.hpp
 test_table_reader_SOURCES = test_table_reader.cc test_util.hpp
 test_hdf5_io_SOURCES = test_hdf5_io.cc test_util.hpp
-test_sph_SOURCES = test_sph.cc test_util.hpp
+test_sph_SOURCES = test_sph.cc test_util.hpp sph_test_util.hpp
+test_sph_errors_SOURCES = test_sph_errors.cc test_util.hpp sph_test_util.hpp
 test_gravity_SOURCES = test_gravity.cc
 test_planet_SOURCES = test_planet.cc test_util.hpp
 test_planet_CPPFLAGS = $(AM_CPPFLAGS) $(GSL_CFLAGS)
 test_planet_LDADD = $(LDADD) $(GSL_LIBS)
 test_hdf5_io_CPPFLAGS = $(AM_CPPFLAGS) $(HDF5_CFLAGS)
 test_hdf5_io_LDADD = $(LDADD) $(HDF5_LIBS)
+test_hdf5_ic_compat_SOURCES = test_hdf5_ic_compat.cc test_util.hpp sph_test_util.hpp
+test_hdf5_ic_compat_CPPFLAGS = $(AM_CPPFLAGS) $(HDF5_CFLAGS)
+test_hdf5_ic_compat_LDADD = $(LDADD) $(HDF5_LIBS)
 test_table_cache_SOURCES = test_table_cache.cc test_util.hpp
 test_speed_paths_SOURCES = test_speed_paths.cc test_util.hpp
 test_tillotson_SOURCES = test_tillotson.cc test_util.hpp

@@ -3,6 +3,7 @@
 
 #include "eos.h"
 #include "eoskit_config.h"
+#include "eos_keys.hpp"
 #include "error.hpp"
 #include "module.hpp"
 #include "parameters.hpp"
@@ -23,6 +24,7 @@ void init(const eos_init_options &options) {
                             "(call eos_clean() first)");
   Parameters params = options.parameter_file ? Parameters::from_file(options.parameter_file)
                                              : Parameters();
+  check_eos_keys(params);
   UnitSystem units = UnitSystem::from_parameters(params);
   module::init(params, units, options);
   s.units = units;
@@ -57,6 +59,17 @@ int eos_init_with_options(const eos_init_options *options) {
     return eoskit::report_error(EOS_EINVAL, "eos_init_with_options: options is NULL",
                                 __FILE__, __LINE__);
   EOSKIT_C_BOUNDARY(eoskit::init(*options));
+}
+
+const char *eos_material_error(int mat_id) {
+  static thread_local std::string message;
+  if (!eoskit::state().initialised) return nullptr;
+  for (const auto &m : eoskit::module::materials())
+    if (m.id == mat_id && !m.error.empty()) {
+      message = m.error;
+      return message.c_str();
+    }
+  return nullptr;
 }
 
 int eos_is_initialised(void) { return eoskit::state().initialised ? 1 : 0; }

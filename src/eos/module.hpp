@@ -28,6 +28,8 @@ struct MaterialInfo {
   double rho_ref_si;
   double u_ref_si;
   bool loaded;
+  /* Requested but not built (eos_init_options.allow_partial): the reason. */
+  std::string error = {};
 };
 
 /* What a family documents about its outputs (doc/stress.md checks it). */

@@ -29,6 +29,8 @@ namespace {
 UnitSystem init_units;
 /* Owns the arrays (cold curves, tables) the loaded materials point into. */
 std::vector<std::unique_ptr<planetary::MaterialStorage>> storages;
+/* Requested materials that could not be built (allow_partial): the reason. */
+std::vector<std::pair<int, std::string>> failures;
 
 std::set<int> requested_materials(const Parameters &params, const eos_init_options &options) {
   std::set<int> ids;
@@ -105,9 +107,19 @@ void init(const Parameters &params, const UnitSystem &units, const eos_init_opti
     }
   }
   for (long k = 0; k < n; ++k)
-    if (failed[k]) std::rethrow_exception(failed[k]);
+    if (failed[k] && !options.allow_partial) std::rethrow_exception(failed[k]);
   int slot = 0;
   for (long k = 0; k < n; ++k) {
+    if (failed[k]) { /* allow_partial: keep the reason, load the rest */
+      try {
+        std::rethrow_exception(failed[k]);
+      } catch (const std::exception &e) {
+        failures.emplace_back(list[k], e.what());
+      } catch (...) {
+        failures.emplace_back(list[k], "an unknown failure");
+      }
+      continue;
+    }
     ++slot;
     eos.material[slot] = built[k];
     eos.slot[list[k]] = (unsigned char)slot;
@@ -146,6 +158,7 @@ void print(std::ostream &out) {
 void clean() {
   eos = eos_parameters{};
   storages.clear();
+  failures.clear();
 }
 
 MaterialDescription describe(int mat_id) {
@@ -164,6 +177,8 @@ std::vector<MaterialInfo> materials() {
       info.rho_ref_si = d.rho_ref * f_rho;
       info.u_ref_si = d.u_ref * f_u;
     }
+    for (const auto &f : failures)
+      if (f.first == e.id) info.error = f.second;
     out.push_back(info);
   }
   return out;
