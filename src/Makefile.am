@@ -23,7 +23,12 @@ libeoskit_la_SOURCES += equation_of_state/planetary/init.cpp \
   equation_of_state/planetary/tillotson_params.cpp \
   equation_of_state/planetary/tillotson_cold_curve.cpp \
   equation_of_state/planetary/tillotson_isentropes.cpp \
-  equation_of_state/planetary/table_build.cpp
+  equation_of_state/planetary/table_repair.cpp \
+  equation_of_state/planetary/sesame_build.cpp \
+  equation_of_state/planetary/hm80_build.cpp \
+  equation_of_state/planetary/sesame_index.cpp \
+  equation_of_state/planetary/sesame_resample.cpp \
+  equation_of_state/planetary/table_build_cache.cpp
 endif
 EXTRA_libeoskit_la_SOURCES = \
   equation_of_state/ideal_gas/init.cpp equation_of_state/isothermal/init.cpp \
@@ -32,7 +37,12 @@ EXTRA_libeoskit_la_SOURCES = \
   equation_of_state/planetary/tillotson_params.cpp \
   equation_of_state/planetary/tillotson_cold_curve.cpp \
   equation_of_state/planetary/tillotson_isentropes.cpp \
-  equation_of_state/planetary/table_build.cpp
+  equation_of_state/planetary/table_repair.cpp \
+  equation_of_state/planetary/sesame_build.cpp \
+  equation_of_state/planetary/hm80_build.cpp \
+  equation_of_state/planetary/sesame_index.cpp \
+  equation_of_state/planetary/sesame_resample.cpp \
+  equation_of_state/planetary/table_build_cache.cpp
 libeoskit_la_LIBADD = $(YAML_CPP_LIBS) $(GSL_LIBS) $(HDF5_LIBS)
 libeoskit_la_LDFLAGS = -version-info 0:0:0 $(OPENMP_CXXFLAGS)
 
@@ -55,7 +65,7 @@ noinst_HEADERS = \
   eos/parameters.hpp eos/functions.hpp eos/ideal_gas_thermal.hpp tables/table_reader.hpp \
   tables/table_cache.hpp tables/cache_schema.hpp \
   equation_of_state/planetary/registry.hpp equation_of_state/planetary/builders.hpp \
-  equation_of_state/planetary/tillotson_build.hpp \
+  equation_of_state/planetary/tillotson_build.hpp equation_of_state/planetary/table_build.hpp \
   io/hdf5_schema.hpp io/hdf5_util.hpp io/particles.hpp io/ic_reader.hpp io/snapshot_writer.hpp \
   sph/kernel.hpp sph/neighbours.hpp sph/hydro.hpp sph/driver.hpp sph/scenes.hpp \
   cli/commands.hpp cli/probe.hpp cli/sph_command.hpp cli/stress_command.hpp stress/stress.hpp

@@ -1,5 +1,5 @@
 /* eoskit tests: the HM80 and SESAME-style table families of the planetary
- * EoS (hm80.h, sesame.h, table_build.cpp).
+ * EoS (hm80.h, sesame.h, sesame_build.cpp, hm80_build.cpp).
  *
  *  - synthetic ideal-gas tables in both formats, where every answer is
  *    known, for the HM80 IDs, AQUA, ANEOS and the custom IDs;

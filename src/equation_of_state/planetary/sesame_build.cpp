@@ -1,0 +1,234 @@
+/* eoskit: the builder of the SESAME-style table family (SESAME, ANEOS,
+ * SS08, AQUA, CMS19, CD21, custom tables): read (tables::read_sesame_table),
+ * detect defects (tables::inspect_sesame_table), repair with one documented
+ * policy per defect, apply SWIFT's preparation, convert to internal units
+ * and precompute what the kernels of sesame.h need.  See
+ * doc/table_families.md. */
+#include <algorithm>
+#include <cfloat>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "eos/parameters.hpp"
+#include "eos/units.hpp"
+#include "table_build.hpp"
+
+namespace eoskit::planetary {
+
+namespace tab {
+
+std::unique_ptr<SesameStorage> sesame_from_text(const BuildContext &ctx, const std::string &path,
+                                                SESAME_params &out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  tables::SesameTable t =
+      read_named<tables::SesameTable>(ctx, path, tables::read_sesame_table);
+  const double t_read = seconds_since(t0);
+  const tables::TableDefects defects = tables::inspect_sesame_table(t);
+  const int nr = t.num_rho, nT = t.num_T;
+  const size_t N = (size_t)nr * nT;
+  RepairLog log;
+
+  /* 1. Non-finite entries and implausible pressures: interpolated along T
+   *    from the nearest good neighbours of the same row. */
+  {
+    std::vector<char> bad(nT);
+    long n_u = 0, n_P = 0, n_c = 0, n_s = 0;
+    for (int i = 0; i < nr; ++i) {
+      const size_t r = (size_t)i * nT;
+      auto fix = [&](std::vector<double> &col, bool use_log, bool pressure) {
+        for (int j = 0; j < nT; ++j) {
+          const double v = col[r + j];
+          bool b = !std::isfinite(v);
+          if (pressure && !b) {
+            b = v > tables::kImplausiblePressure;
+            if (!b && j > 0 && j + 1 < nT)
+              b = isolated_jump(col[r + j - 1], v, col[r + j + 1]);
+          }
+          bad[j] = b;
+        }
+        return fill_row(col.data() + r, bad.data(),
+                        t.T.data(), nT, use_log);
+      };
+      n_u += fix(t.u, true, false);
+      n_P += fix(t.P, true, true);
+      n_c += fix(t.c, true, false);
+      n_s += fix(t.s, false, false);
+    }
+    log.add("non-finite u interpolated", n_u);
+    log.add("non-finite/implausible P interpolated", n_P);
+    log.add("non-finite c interpolated", n_c);
+    log.add("non-finite s interpolated", n_s);
+  }
+
+  /* 2. SWIFT's preparation, in float as SWIFT does it. */
+  std::vector<float> rho(nr), T(nT), u(N), P(N), c(N);
+  for (int i = 0; i < nr; ++i) rho[i] = (float)t.rho[i];
+  for (int j = 0; j < nT; ++j) T[j] = (float)t.T[j];
+  long n_c_big = 0;
+  for (size_t k = 0; k < N; ++k) {
+    u[k] = (float)t.u[k];
+    P[k] = (float)t.P[k];
+    /* A sound speed beyond the float range (CMS19 H has 1.6e40 m/s) would
+     * be +inf, and log c with it: clamped, so every prepared value is
+     * finite (the HDF5 cache rejects non-finite arrays). */
+    c[k] = (float)std::min(t.c[k], (double)FLT_MAX);
+    n_c_big += t.c[k] > (double)FLT_MAX;
+  }
+  log.add("c beyond the float range clamped to FLT_MAX", n_c_big);
+  if (rho[0] == 0) rho[0] = (float)(rho[1] * 1e-5);
+  if (T[0] == 0) T[0] = (float)(T[1] * 1e-5);
+  float u_tiny = FLT_MAX, P_tiny = FLT_MAX, c_tiny = FLT_MAX;
+  long n_u_mono = 0;
+  for (int i = 0; i < nr; ++i) {
+    for (int j = nT - 1; j > 0; --j) {
+      const size_t k = (size_t)i * nT + j;
+      if (u[k] < u[k - 1]) {
+        u[k - 1] = u[k];
+        ++n_u_mono;
+      }
+      if (u[k] < u_tiny && u[k] > 0) u_tiny = u[k];
+      if (P[k] < P_tiny && P[k] > 0) P_tiny = P[k];
+      if (c[k] < c_tiny && c[k] > 0) c_tiny = c[k];
+    }
+  }
+  log.add("u lowered to force monotone u(T) (SWIFT)", n_u_mono);
+  const bool no_positive_P = P_tiny == FLT_MAX, no_positive_c = c_tiny == FLT_MAX;
+  u_tiny *= 1e-3f;
+  P_tiny *= 1e-3f;
+  c_tiny *= 1e-3f;
+  long n_u_floor = 0, n_P_floor = 0;
+  for (size_t k = 0; k < N; ++k) {
+    if (u[k] <= 0) {
+      u[k] = u_tiny;
+      ++n_u_floor;
+    }
+    if (P[k] <= 0) {
+      P[k] = no_positive_P ? 1e-3f : P_tiny;
+      ++n_P_floor;
+    }
+  }
+  log.add("u <= 0 set to 1e-3 x smallest positive (SWIFT)", n_u_floor);
+  log.add("P <= 0 set to 1e-3 x smallest positive (SWIFT)", n_P_floor);
+
+  /* 3. Entropy.  A column with no information (all entries equal, e.g. the
+   *    all-zero column of SESAME 2140) is derived: s = 0 at the lowest T
+   *    (third law) and ds = du/T at constant rho on the monotone u rows.
+   *    Otherwise the table's s, forced non-decreasing along T the way SWIFT
+   *    forces u (scan from high T down). */
+  std::vector<double> s(N);
+  {
+    const auto mm = std::minmax_element(t.s.begin(), t.s.end());
+    const bool undefined = *mm.first == *mm.second;
+    if (undefined) {
+      for (int i = 0; i < nr; ++i) {
+        const size_t r = (size_t)i * nT;
+        s[r] = 0;
+        for (int j = 1; j < nT; ++j) {
+          const double Ta = t.T[j - 1], Tb = t.T[j];
+          const double du = std::max(0.0, (double)u[r + j] - (double)u[r + j - 1]);
+          const double inv_T = (Ta > 0) ? std::log(Tb / Ta) / (Tb - Ta) : 2.0 / Tb;
+          s[r + j] = s[r + j - 1] + du * inv_T;
+        }
+      }
+      log.add("s column without information: derived from ds = du/T, entries", (long)N);
+    } else {
+      long n_s_mono = 0;
+      for (size_t k = 0; k < N; ++k) s[k] = t.s[k];
+      for (int i = 0; i < nr; ++i)
+        for (int j = nT - 1; j > 0; --j) {
+          const size_t k = (size_t)i * nT + j;
+          if (s[k] < s[k - 1]) {
+            s[k - 1] = s[k];
+            ++n_s_mono;
+          }
+        }
+      log.add("s lowered to force monotone s(T)", n_s_mono);
+    }
+  }
+
+  /* 4. Internal units (SWIFT adds logf of the factor to the logs). */
+  const UnitSystem &U = ctx.units;
+  const float dlog_rho = (float)std::log(U.from_si(eos_quantity_density));
+  const float dlog_T = (float)std::log(U.from_si(eos_quantity_temperature));
+  const float dlog_u = (float)std::log(U.from_si(eos_quantity_specific_energy));
+  const double fP = U.from_si(eos_quantity_pressure), fc = U.from_si(eos_quantity_velocity);
+  const double fs = U.from_si(eos_quantity_specific_entropy);
+
+  auto st = std::make_unique<SesameStorage>();
+  st->log_rho.resize(nr);
+  st->log_T.resize(nT);
+  st->log_u.resize(N);
+  st->P.resize(N);
+  st->log_P.resize(N);
+  st->c.resize(N);
+  st->s.resize(N);
+  for (int i = 0; i < nr; ++i) st->log_rho[i] = logf(rho[i]) + dlog_rho;
+  for (int j = 0; j < nT; ++j) st->log_T[j] = logf(T[j]) + dlog_T;
+  for (size_t k = 0; k < N; ++k) {
+    st->log_u[k] = logf(u[k]) + dlog_u;
+    st->P[k] = (float)(P[k] * fP);
+    st->log_P[k] = logf(st->P[k]);
+    st->c[k] = (float)std::min((double)c[k] * fc, (double)FLT_MAX);
+    st->s[k] = (float)(s[k] * fs);
+  }
+  for (int i = 1; i < nr; ++i)
+    if (!(st->log_rho[i] > st->log_rho[i - 1]))
+      throw Error(EOS_EPARSE, path + ": densities " + std::to_string(i - 1) + " and " +
+                                  std::to_string(i) + " are equal in single precision");
+
+  out = SESAME_params{};
+  out.num_rho = nr;
+  out.num_T = nT;
+  out.log_rho = st->log_rho.data();
+  out.log_T = st->log_T.data();
+  out.log_u = st->log_u.data();
+  out.P = st->P.data();
+  out.log_P = st->log_P.data();
+  out.c = st->c.data();
+  out.s = st->s.data();
+  out.P_tiny = (float)((no_positive_P ? 1e-3f : P_tiny) * fP);
+  out.c_tiny = (float)((no_positive_c ? 1e-3 : (double)c_tiny) * fc);
+  if (!(out.c_tiny > 0)) out.c_tiny = FLT_MIN;
+  const auto umm = std::minmax_element(st->log_u.begin(), st->log_u.end());
+  out.log_u_lo = std::max(*umm.first - 10.f, SESAME_LOG_MIN);
+  out.log_u_hi = std::min(*umm.second + 10.f, SESAME_LOG_MAX);
+  out.log_rho_lo = st->log_rho.front();
+  out.log_rho_hi = st->log_rho.back();
+  build_sesame_index(*st, out);
+  report(ctx, path, defects, log, t_read, seconds_since(t0));
+  return st;
+}
+
+}  // namespace tab
+
+std::unique_ptr<MaterialStorage> build_sesame(const BuildContext &ctx, SESAME_params &out) {
+  auto st = tab::cached_sesame(ctx, out);
+  const char *expected = "0 (off) or a power of 2 from 1 to 256";
+  const long cpo = ctx.params.get_int("EoS:table_resample_cells_per_octave", 0, expected);
+  if (cpo < 0 || cpo > 256 || (cpo & (cpo - 1)) != 0)
+    ctx.params.invalid("EoS:table_resample_cells_per_octave", "not allowed", expected);
+  if (cpo > 0) {
+    const auto t0 = std::chrono::steady_clock::now();
+    SesameResampled &rs = static_cast<tab::SesameStorage &>(*st).resampled;
+    if (!resample_sesame(out, (int)cpo, rs))
+      throw Error(EOS_EINVAL, ctx.params.where("EoS:table_resample_cells_per_octave") +
+                                  ": material " + std::to_string(ctx.entry.id) + " (" +
+                                  ctx.entry.name + ") would need " + std::to_string(rs.n_rho) +
+                                  " x " + std::to_string(rs.n_u) + " resampled nodes (at most " +
+                                  std::to_string(kResampleMaxNodes) +
+                                  "); use fewer cells per octave");
+    if (ctx.verbose)
+      std::fprintf(stderr,
+                   "eoskit: material %d (%s): resampled grid %zu x %zu nodes (%ld cells per "
+                   "octave, %.1f MB) in %.1f ms\n",
+                   ctx.entry.id, ctx.entry.name, rs.n_rho, rs.n_u, cpo,
+                   16e-6 * rs.n_rho * rs.n_u, 1e3 * tab::seconds_since(t0));
+  }
+  return st;
+}
+
+}  // namespace eoskit::planetary
