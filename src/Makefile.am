@@ -56,7 +56,7 @@ nobase_pkginclude_HEADERS = \
   equation_of_state/planetary/ideal_gas.h \
   equation_of_state/planetary/tillotson.h \
   equation_of_state/planetary/hm80.h equation_of_state/planetary/sesame.h \
-  equation_of_state/planetary/batch.h \
+  equation_of_state/planetary/scan_bisect.h equation_of_state/planetary/batch.h \
   equation_of_state/planetary/materials.def
 nodist_pkginclude_HEADERS = eoskit_config.h
 

@@ -23,6 +23,7 @@
 #include <math.h>
 
 #include "../../inline.h"
+#include "scan_bisect.h"
 
 struct HM80_params {
   int num_rho, num_u;
@@ -43,7 +44,6 @@ struct HM80_params {
 
 #define HM80_LOG_MAX 88.7f
 #define HM80_LOG_MIN -87.3f
-#define HM80_MAX_BISECT 64
 
 EOS_INLINE float hm80_exp(float x) {
   if (!(x > HM80_LOG_MIN)) return 0.f;
@@ -209,73 +209,42 @@ EOS_INLINE float HM80_internal_energy_from_entropy(float density, float entropy,
   }
 }
 
-/* Root finding.  kind selects g(x), F = g - target:
- *   0: log P(rho = e^a, u = e^x)    1: log T(rho = e^a, u = e^x)
- *   2: log P(rho = e^x, T = e^a)    3: log P(rho = e^x, u = e^a) */
-static inline float hm80_log_u_from_log_T(const struct HM80_params *m, float log_rho,
-                                       float log_T);
+/* Root finding (scan_bisect.h): the residuals F = g - target, x a log. */
+enum hm80_root_kind {
+  hm80_root_u_from_P = 0,  /* x = log u:   log P(rho = e^a, u = e^x) */
+  hm80_root_u_from_T,      /* x = log u:   log T(rho = e^a, u = e^x) */
+  hm80_root_rho_from_PT,   /* x = log rho: log P(rho = e^x, T = e^a) */
+  hm80_root_rho_from_Pu    /* x = log rho: log P(rho = e^x, u = e^a) */
+};
 
-static inline double hm80_F(int kind, float a, double x, float target,
-                         const struct HM80_params *m) {
+static inline float hm80_log_u_from_log_T(const struct HM80_params *m, float log_rho,
+                                          float log_T);
+
+static inline double hm80_F(int kind, float a, double x, float target, const void *params) {
+  const struct HM80_params *m = (const struct HM80_params *)params;
   /* The float argument a public kernel would see for e^x. */
   const float xf = logf((float)exp(x));
   switch (kind) {
-    case 0: return (double)hm80_log_P(m, a, xf) - target;
-    case 1: return (double)hm80_log_T(m, a, xf) - target;
-    case 2: return (double)hm80_log_P(m, xf, hm80_log_u_from_log_T(m, xf, a)) - target;
+    case hm80_root_u_from_P: return (double)hm80_log_P(m, a, xf) - target;
+    case hm80_root_u_from_T: return (double)hm80_log_T(m, a, xf) - target;
+    case hm80_root_rho_from_PT:
+      return (double)hm80_log_P(m, xf, hm80_log_u_from_log_T(m, xf, a)) - target;
     default: return (double)hm80_log_P(m, xf, a) - target;
   }
 }
 
-static inline double hm80_bisect(int kind, float a, float target, double lo, double hi,
-                              double F_lo, const struct HM80_params *m) {
-  int it;
-  for (it = 0; it < HM80_MAX_BISECT && hi - lo > 1e-9 * (1. + fabs(lo)); ++it) {
-    const double mid = 0.5 * (lo + hi);
-    const double F_mid = hm80_F(kind, a, mid, target, m);
-    if (F_mid == 0.) return mid;
-    if ((F_mid < 0.) == (F_lo < 0.)) {
-      lo = mid;
-      F_lo = F_mid;
-    } else {
-      hi = mid;
-    }
-  }
-  return 0.5 * (lo + hi);
-}
-
-/* First sign change scanning n intervals (from the top if from_top), then
- * bisection; with none, the end where |F| is smaller. */
-static inline double hm80_solve(int kind, float a, float target, double lo, double hi, int n,
-                             int from_top, const struct HM80_params *m) {
-  const double h = (hi - lo) / n;
-  double x0 = from_top ? hi : lo;
-  double F0 = hm80_F(kind, a, x0, target, m);
-  const double F_first = F0;
-  int k;
-  if (F0 == 0.) return x0;
-  for (k = 1; k <= n; ++k) {
-    const double x1 = from_top ? hi - k * h : lo + k * h;
-    const double F1 = hm80_F(kind, a, x1, target, m);
-    if (F1 == 0.) return x1;
-    if ((F1 < 0.) != (F0 < 0.))
-      return from_top ? hm80_bisect(kind, a, target, x1, x0, F1, m)
-                      : hm80_bisect(kind, a, target, x0, x1, F0, m);
-    x0 = x1;
-    F0 = F1;
-  }
-  return (fabs(F_first) <= fabs(F0)) ? (from_top ? hi : lo) : (from_top ? lo : hi);
+EOS_INLINE struct eos_root_problem hm80_problem(const struct HM80_params *m,
+                                                enum hm80_root_kind kind, float a,
+                                                float target) {
+  return eos_root_problem_make(hm80_F, kind, a, target, m);
 }
 
 /* log u(rho, T): T is non-decreasing in u on every row, so plain bisection
  * over the search range (clamped to it when T is not reached). */
 static inline float hm80_log_u_from_log_T(const struct HM80_params *m, float log_rho,
-                                       float log_T) {
-  const double lo = m->log_u_lo, hi = m->log_u_hi;
-  const double F_lo = hm80_F(1, log_rho, lo, log_T, m);
-  if (F_lo >= 0.) return (float)lo;
-  if (hm80_F(1, log_rho, hi, log_T, m) <= 0.) return (float)hi;
-  return (float)hm80_bisect(1, log_rho, log_T, lo, hi, F_lo, m);
+                                          float log_T) {
+  const struct eos_root_problem p = hm80_problem(m, hm80_root_u_from_T, log_rho, log_T);
+  return (float)eos_root_monotone(&p, m->log_u_lo, m->log_u_hi);
 }
 
 /* u(rho, P): the lowest u with P(rho, u) = P. */
@@ -283,8 +252,8 @@ EOS_INLINE float HM80_internal_energy_from_pressure(float density, float pressur
                                                     const struct HM80_params *m) {
   const float log_rho = hm80_log_input(density > 0.f ? density : FLT_MIN);
   const float log_P = (pressure > 0.f) ? hm80_log_input(pressure) : HM80_LOG_MIN;
-  return hm80_exp_d(hm80_solve(0, log_rho, log_P, m->log_u_lo, m->log_u_hi,
-                                    4 * m->num_u, 0, m));
+  const struct eos_root_problem p = hm80_problem(m, hm80_root_u_from_P, log_rho, log_P);
+  return hm80_exp_d(eos_root_scan(&p, m->log_u_lo, m->log_u_hi, 4 * m->num_u, 0));
 }
 
 EOS_INLINE float HM80_pressure_from_entropy(float density, float entropy,
@@ -328,8 +297,11 @@ EOS_INLINE float HM80_density_from_pressure_and_temperature(float P, float T,
                                                             const struct HM80_params *m) {
   /* No density gives P <= 0 (or a NaN): the low end of the clamp range. */
   if (!(P > 0.f) || !(T > 0.f)) return hm80_exp_d(m->log_rho_lo);
-  return hm80_exp_d(hm80_solve(2, hm80_log_input(T), hm80_log_input(P), m->log_rho_lo,
-                                    m->log_rho_hi, 2 * m->num_rho, 1, m));
+  {
+    const struct eos_root_problem p =
+        hm80_problem(m, hm80_root_rho_from_PT, hm80_log_input(T), hm80_log_input(P));
+    return hm80_exp_d(eos_root_scan(&p, m->log_rho_lo, m->log_rho_hi, 2 * m->num_rho, 1));
+  }
 }
 
 /* rho(P, u): SWIFT's semantics -- the root of P(rho, u) = P closest (in
@@ -340,33 +312,12 @@ EOS_INLINE float HM80_density_from_pressure_and_internal_energy(float P, float u
                                                                 const struct HM80_params *m) {
   if (!(u > 0.f) || !(P > 0.f) || !(rho_ref > 0.f)) return rho_sph;
   {
-    const float log_u = hm80_log_input(u), log_P = hm80_log_input(P);
-    const double x_ref = hm80_log_input(rho_ref);
-    const double range = 2.302585092994046; /* ln 10 */
-    const double h = 0.5 * m->log_rho_step;
-    const int steps = (int)ceil(range / h);
-    const double F_ref = hm80_F(3, log_u, x_ref, log_P, m);
-    double up_x0 = x_ref, up_F0 = F_ref, dn_x0 = x_ref, dn_F0 = F_ref;
-    int k;
-    if (F_ref == 0.) return rho_ref;
-    for (k = 1; k <= steps; ++k) {
-      const double d = (k < steps) ? k * h : range;
-      const double xu = x_ref + d, xd = x_ref - d;
-      const double Fu = hm80_F(3, log_u, xu, log_P, m);
-      const double Fd = hm80_F(3, log_u, xd, log_P, m);
-      if ((Fu < 0.) != (up_F0 < 0.) || Fu == 0.)
-        return hm80_exp_d((Fu == 0. ? xu
-                                          : hm80_bisect(3, log_u, log_P, up_x0, xu, up_F0,
-                                                        m)));
-      if ((Fd < 0.) != (dn_F0 < 0.) || Fd == 0.)
-        return hm80_exp_d((Fd == 0. ? xd
-                                          : hm80_bisect(3, log_u, log_P, xd, dn_x0, Fd, m)));
-      up_x0 = xu;
-      up_F0 = Fu;
-      dn_x0 = xd;
-      dn_F0 = Fd;
-    }
-    return rho_sph;
+    const struct eos_root_problem p =
+        hm80_problem(m, hm80_root_rho_from_Pu, hm80_log_input(u), hm80_log_input(P));
+    double x;
+    const int found = eos_root_nearest(&p, hm80_log_input(rho_ref), 2.302585092994046 /* ln 10 */,
+                                       0.5 * m->log_rho_step, &x);
+    return found == 2 ? rho_ref : found ? hm80_exp_d(x) : rho_sph;
   }
 }
 

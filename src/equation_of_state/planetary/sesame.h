@@ -31,6 +31,7 @@
 #include <string.h>
 
 #include "../../inline.h"
+#include "scan_bisect.h"
 
 /* Prepared SESAME-style table.  Arrays are owned by the C++ builder;
  * index [i_rho * num_T + i_T]. */
@@ -71,8 +72,6 @@ struct SESAME_params {
  * that still gives a normal float. */
 #define SESAME_LOG_MAX 88.7f
 #define SESAME_LOG_MIN -87.3f
-/* Bound on bisection steps of every inverse function. */
-#define SESAME_MAX_BISECT 64
 
 /* SWIFT's find_value_in_monot_incr_array: the index i with
  * a[i] <= x < a[i+1], -1 below a[0] and n at or above a[n-1]. */
@@ -163,24 +162,32 @@ EOS_INLINE float sesame_frac(float x, float a, float b) {
   return (b != a) ? (x - a) / (b - a) : 1.f; /* SWIFT's duplicate rule */
 }
 
+/* The rest of the cell once its indices are known: density index i
+ * (clamped), raw T indices j1, j2 of log u in rows i and i + 1. */
+EOS_INLINE void sesame_cell_at(const struct SESAME_params *m, int i, int j1, int j2,
+                               float log_rho, float log_u, struct sesame_cell *c) {
+  const int nT = m->num_T;
+  const float *row1 = m->log_u + i * nT;
+  const float *row2 = row1 + nT;
+  c->i_rho = i;
+  c->o1 = j1 < 0 ? -1 : (j1 >= nT ? 1 : 0);
+  c->o2 = j2 < 0 ? -1 : (j2 >= nT ? 1 : 0);
+  c->j1 = sesame_clamp_index(j1, nT);
+  c->j2 = sesame_clamp_index(j2, nT);
+  c->w = sesame_frac(log_rho, m->log_rho[i], m->log_rho[i + 1]);
+  c->f1 = sesame_frac(log_u, row1[c->j1], row1[c->j1 + 1]);
+  c->f2 = sesame_frac(log_u, row2[c->j2], row2[c->j2 + 1]);
+}
+
 /* The cell, located with SWIFT's three binary searches (the direct
  * method; kept as the reference of the O(1) maps). */
 EOS_INLINE void sesame_locate_direct(const struct SESAME_params *m, float log_rho, float log_u,
                                      struct sesame_cell *c) {
   const int nT = m->num_T;
-  int i = sesame_clamp_index(sesame_find(log_rho, m->log_rho, m->num_rho), m->num_rho);
+  const int i = sesame_clamp_index(sesame_find(log_rho, m->log_rho, m->num_rho), m->num_rho);
   const float *row1 = m->log_u + i * nT;
-  const float *row2 = row1 + nT;
-  c->i_rho = i;
-  c->j1 = sesame_find(log_u, row1, nT);
-  c->j2 = sesame_find(log_u, row2, nT);
-  c->o1 = c->j1 < 0 ? -1 : (c->j1 >= nT ? 1 : 0);
-  c->o2 = c->j2 < 0 ? -1 : (c->j2 >= nT ? 1 : 0);
-  c->j1 = sesame_clamp_index(c->j1, nT);
-  c->j2 = sesame_clamp_index(c->j2, nT);
-  c->w = sesame_frac(log_rho, m->log_rho[i], m->log_rho[i + 1]);
-  c->f1 = sesame_frac(log_u, row1[c->j1], row1[c->j1 + 1]);
-  c->f2 = sesame_frac(log_u, row2[c->j2], row2[c->j2 + 1]);
+  sesame_cell_at(m, i, sesame_find(log_u, row1, nT), sesame_find(log_u, row1 + nT, nT), log_rho,
+                 log_u, c);
 }
 
 /* The same cell through the O(1) density map (when the builder made it)
@@ -193,22 +200,13 @@ EOS_INLINE void sesame_locate(const struct SESAME_params *m, float log_rho, floa
     return;
   }
   {
-  const int i = sesame_clamp_index(sesame_find_map(log_rho, m->log_rho, m->num_rho, m->idx_rho,
-                                                   m->idx_n_rho, m->idx_rho_x0,
-                                                   m->idx_rho_inv),
-                                   m->num_rho);
-  const float *row1 = m->log_u + i * nT;
-  const float *row2 = row1 + nT;
-  c->i_rho = i;
-  c->j1 = sesame_find_branchless(log_u, row1, nT);
-  c->j2 = sesame_find_branchless(log_u, row2, nT);
-  c->o1 = c->j1 < 0 ? -1 : (c->j1 >= nT ? 1 : 0);
-  c->o2 = c->j2 < 0 ? -1 : (c->j2 >= nT ? 1 : 0);
-  c->j1 = sesame_clamp_index(c->j1, nT);
-  c->j2 = sesame_clamp_index(c->j2, nT);
-  c->w = sesame_frac(log_rho, m->log_rho[i], m->log_rho[i + 1]);
-  c->f1 = sesame_frac(log_u, row1[c->j1], row1[c->j1 + 1]);
-  c->f2 = sesame_frac(log_u, row2[c->j2], row2[c->j2 + 1]);
+    const int i = sesame_clamp_index(sesame_find_map(log_rho, m->log_rho, m->num_rho,
+                                                     m->idx_rho, m->idx_n_rho, m->idx_rho_x0,
+                                                     m->idx_rho_inv),
+                                     m->num_rho);
+    const float *row1 = m->log_u + i * nT;
+    sesame_cell_at(m, i, sesame_find_branchless(log_u, row1, nT),
+                   sesame_find_branchless(log_u, row1 + nT, nT), log_rho, log_u, c);
   }
 }
 
@@ -453,69 +451,35 @@ EOS_INLINE float sesame_s_log(const struct SESAME_params *m, float log_rho, floa
   }
 }
 
-/* Generic root finder of the inverse functions.  kind selects g(x):
- *   0: s(rho = e^a, u = e^x)         (x = log u, monotone)
- *   1: log P(rho = e^a, u = e^x)     (x = log u)
- *   2: log P(rho = e^x, T = e^a)     (x = log rho)
- *   3: log P(rho = e^x, u = e^a)     (x = log rho)
- * and F(x) = g(x) - target. */
+/* Root finding (scan_bisect.h): the residuals F = g - target, x a log. */
+enum sesame_root_kind {
+  sesame_root_u_from_s = 0, /* x = log u:   s(rho = e^a, u = e^x) (monotone) */
+  sesame_root_u_from_P,     /* x = log u:   log P(rho = e^a, u = e^x) */
+  sesame_root_rho_from_PT,  /* x = log rho: log P(rho = e^x, T = e^a) */
+  sesame_root_rho_from_Pu,  /* x = log rho: log P(rho = e^x, u = e^a) */
+  sesame_root_u_from_T      /* x = log u:   log T(rho = e^a, u = e^x) */
+};
+
 EOS_INLINE float sesame_log_P_rho_T(const struct SESAME_params *m, float log_rho,
                                     float log_T);
 
-static inline double sesame_F(int kind, float a, double x, float target,
-                           const struct SESAME_params *m) {
+static inline double sesame_F(int kind, float a, double x, float target, const void *params) {
+  const struct SESAME_params *m = (const struct SESAME_params *)params;
   /* The float argument a public kernel would see for e^x. */
   const float xf = logf((float)exp(x));
   switch (kind) {
-    case 0: return (double)sesame_s_log(m, a, xf) - target;
-    case 1: return (double)sesame_log_P_rho_u(m, a, xf) - target;
-    case 2: return (double)sesame_log_P_rho_T(m, xf, a) - target;
-    case 4: return (double)sesame_log_T_rho_u(m, a, xf) - target;
+    case sesame_root_u_from_s: return (double)sesame_s_log(m, a, xf) - target;
+    case sesame_root_u_from_P: return (double)sesame_log_P_rho_u(m, a, xf) - target;
+    case sesame_root_rho_from_PT: return (double)sesame_log_P_rho_T(m, xf, a) - target;
+    case sesame_root_u_from_T: return (double)sesame_log_T_rho_u(m, a, xf) - target;
     default: return (double)sesame_log_P_rho_u(m, xf, a) - target;
   }
 }
 
-/* Bisection of F on [lo, hi] where F(lo) and F(hi) differ in sign. */
-static inline double sesame_bisect(int kind, float a, float target, double lo, double hi,
-                                double F_lo, const struct SESAME_params *m) {
-  int it;
-  for (it = 0; it < SESAME_MAX_BISECT && hi - lo > 1e-9 * (1. + fabs(lo)); ++it) {
-    const double mid = 0.5 * (lo + hi);
-    const double F_mid = sesame_F(kind, a, mid, target, m);
-    if (F_mid == 0.) return mid;
-    if ((F_mid < 0.) == (F_lo < 0.)) {
-      lo = mid;
-      F_lo = F_mid;
-    } else {
-      hi = mid;
-    }
-  }
-  return 0.5 * (lo + hi);
-}
-
-/* Root of F on [lo, hi]: scans n intervals (from the low end, or from the
- * high end if from_top) for the first sign change and bisects it.  With no
- * sign change, returns the end where |F| is smaller (a clamp). */
-static inline double sesame_solve(int kind, float a, float target, double lo, double hi, int n,
-                               int from_top, const struct SESAME_params *m) {
-  const double h = (hi - lo) / n;
-  double x0 = from_top ? hi : lo;
-  double F0 = sesame_F(kind, a, x0, target, m);
-  const double F_first = F0;
-  int k;
-  if (F0 == 0.) return x0;
-  for (k = 1; k <= n; ++k) {
-    const double x1 = from_top ? hi - k * h : lo + k * h;
-    const double F1 = sesame_F(kind, a, x1, target, m);
-    if (F1 == 0.) return x1;
-    if ((F1 < 0.) != (F0 < 0.))
-      return from_top ? sesame_bisect(kind, a, target, x1, x0, F1, m)
-                      : sesame_bisect(kind, a, target, x0, x1, F0, m);
-    x0 = x1;
-    F0 = F1;
-  }
-  /* No root: clamp to the better end. */
-  return (fabs(F_first) <= fabs(F0)) ? (from_top ? hi : lo) : (from_top ? lo : hi);
+EOS_INLINE struct eos_root_problem sesame_problem(const struct SESAME_params *m,
+                                                  enum sesame_root_kind kind, float a,
+                                                  float target) {
+  return eos_root_problem_make(sesame_F, kind, a, target, m);
 }
 
 /* u(rho, s): inverts s(rho, u) (non-decreasing in u) by bisection in log u. */
@@ -523,12 +487,8 @@ EOS_INLINE float SESAME_internal_energy_from_entropy(float density, float entrop
                                                      const struct SESAME_params *m) {
   const float log_rho = sesame_log_input(density > 0.f ? density : FLT_MIN);
   const float s = (entropy == entropy) ? eos_minf(eos_maxf(entropy, -FLT_MAX), FLT_MAX) : 0.f;
-  const double lo = m->log_u_lo, hi = m->log_u_hi;
-  const double F_lo = sesame_F(0, log_rho, lo, s, m);
-  const double F_hi = sesame_F(0, log_rho, hi, s, m);
-  if (F_lo >= 0.) return sesame_exp_d(lo);
-  if (F_hi <= 0.) return sesame_exp_d(hi);
-  return sesame_exp_d(sesame_bisect(0, log_rho, s, lo, hi, F_lo, m));
+  const struct eos_root_problem p = sesame_problem(m, sesame_root_u_from_s, log_rho, s);
+  return sesame_exp_d(eos_root_monotone(&p, m->log_u_lo, m->log_u_hi));
 }
 
 /* s(rho, u); for u <= 0 the entropy at the lowest searched u. */
@@ -546,15 +506,15 @@ EOS_INLINE float SESAME_entropy_from_internal_energy(float density, float u,
 
 /* One step of the scan of sesame_u_from_P: F at x; on a sign change
  * against the previous point, *root is set and 1 returned. */
-static inline int sesame_scan_step(float log_rho, float log_P, double x, double *x0, double *F0,
-                                   double *root, const struct SESAME_params *m) {
-  const double F1 = sesame_F(1, log_rho, x, log_P, m);
+static inline int sesame_scan_step(const struct eos_root_problem *p, double x, double *x0,
+                                   double *F0, double *root) {
+  const double F1 = eos_root_F(p, x);
   if (F1 == 0.) {
     *root = x;
     return 1;
   }
   if ((F1 < 0.) != (*F0 < 0.)) {
-    *root = sesame_bisect(1, log_rho, log_P, *x0, x, *F0, m);
+    *root = eos_root_bisect(p, *x0, x, *F0);
     return 1;
   }
   *x0 = x;
@@ -576,7 +536,8 @@ EOS_INLINE float SESAME_internal_energy_from_pressure(float density, float press
   const int i = sesame_clamp_index(sesame_find(log_rho, m->log_rho, m->num_rho), m->num_rho);
   const float *r1 = m->log_u + i * nT, *r2 = r1 + nT;
   const double lo = m->log_u_lo, hi = m->log_u_hi;
-  double x0 = lo, F0 = sesame_F(1, log_rho, lo, log_P, m), root = lo;
+  const struct eos_root_problem p = sesame_problem(m, sesame_root_u_from_P, log_rho, log_P);
+  double x0 = lo, F0 = eos_root_F(&p, lo), root = lo;
   const double F_lo = F0;
   int a = 0, b = 0;
   if (F0 == 0.) return sesame_exp_d(lo);
@@ -587,12 +548,12 @@ EOS_INLINE float SESAME_internal_energy_from_pressure(float density, float press
     else
       k = r2[b++];
     if (!(k > x0) || !(k < hi)) continue;
-    if (sesame_scan_step(log_rho, log_P, 0.5 * (x0 + k), &x0, &F0, &root, m) ||
-        sesame_scan_step(log_rho, log_P, k, &x0, &F0, &root, m))
+    if (sesame_scan_step(&p, 0.5 * (x0 + k), &x0, &F0, &root) ||
+        sesame_scan_step(&p, k, &x0, &F0, &root))
       return sesame_exp_d(root);
   }
-  if (sesame_scan_step(log_rho, log_P, 0.5 * (x0 + hi), &x0, &F0, &root, m) ||
-      sesame_scan_step(log_rho, log_P, hi, &x0, &F0, &root, m))
+  if (sesame_scan_step(&p, 0.5 * (x0 + hi), &x0, &F0, &root) ||
+      sesame_scan_step(&p, hi, &x0, &F0, &root))
     return sesame_exp_d(root);
   return sesame_exp_d(fabs(F_lo) <= fabs(F0) ? lo : hi);
 }
@@ -628,7 +589,8 @@ EOS_INLINE float SESAME_soundspeed_from_pressure(float density, float pressure,
  * P(rho, T(rho, u)) != P(rho, u); this way the table is one surface. */
 EOS_INLINE float sesame_log_P_rho_T(const struct SESAME_params *m, float log_rho,
                                     float log_T) {
-  const double log_u = sesame_solve(4, log_rho, log_T, m->log_u_lo, m->log_u_hi, 1, 0, m);
+  const struct eos_root_problem p = sesame_problem(m, sesame_root_u_from_T, log_rho, log_T);
+  const double log_u = eos_root_scan(&p, m->log_u_lo, m->log_u_hi, 1, 0);
   return sesame_log_P_rho_u(m, log_rho, (float)log_u);
 }
 
@@ -671,23 +633,23 @@ EOS_INLINE float SESAME_density_from_pressure_and_temperature(float P, float T,
   if (!(P > 0.f) || !(T > 0.f)) return sesame_exp_d(m->log_rho_lo);
   {
     const float log_T = sesame_log_input(T), log_P = sesame_log_input(P);
+    const struct eos_root_problem p = sesame_problem(m, sesame_root_rho_from_PT, log_T, log_P);
     const int i = m->log_P ? sesame_rho_T_bracket(m, log_T, log_P) : -1;
     if (i >= 0) {
       const double x0 = m->log_rho[i], x1 = m->log_rho[i + 1];
-      const double F1 = sesame_F(2, log_T, x1, log_P, m);
+      const double F1 = eos_root_F(&p, x1);
       if (F1 == 0.) return sesame_exp_d(x1);
       {
-        const double F0 = sesame_F(2, log_T, x0, log_P, m);
+        const double F0 = eos_root_F(&p, x0);
         if (F0 == 0.) return sesame_exp_d(x0);
         if ((F0 < 0.) != (F1 < 0.)) {
           /* A sign change across a jump of P (not a root) goes to the scan. */
-          const double x = sesame_bisect(2, log_T, log_P, x0, x1, F0, m);
-          if (fabs(sesame_F(2, log_T, x, log_P, m)) < 1e-5) return sesame_exp_d(x);
+          const double x = eos_root_bisect(&p, x0, x1, F0);
+          if (fabs(eos_root_F(&p, x)) < 1e-5) return sesame_exp_d(x);
         }
       }
     }
-    return sesame_exp_d(sesame_solve(2, log_T, log_P, m->log_rho_lo, m->log_rho_hi,
-                                     2 * m->num_rho, 1, m));
+    return sesame_exp_d(eos_root_scan(&p, m->log_rho_lo, m->log_rho_hi, 2 * m->num_rho, 1));
   }
 }
 
@@ -698,35 +660,13 @@ EOS_INLINE float SESAME_density_from_pressure_and_internal_energy(
     float P, float u, float rho_ref, float rho_sph, const struct SESAME_params *m) {
   if (!(u > 0.f) || !(P > 0.f) || !(rho_ref > 0.f)) return rho_sph;
   {
-    const float log_u = sesame_log_input(u), log_P = sesame_log_input(P);
-    const double x_ref = sesame_log_input(rho_ref);
-    const double range = 2.302585092994046; /* ln 10 */
-    const int n = 2 * m->num_rho;
-    const double h = (m->log_rho_hi - m->log_rho_lo) / n;
-    const int steps = (int)ceil(range / h);
-    const double F_ref = sesame_F(3, log_u, x_ref, log_P, m);
-    double up_x0 = x_ref, up_F0 = F_ref, dn_x0 = x_ref, dn_F0 = F_ref;
-    int k;
-    if (F_ref == 0.) return rho_ref;
-    for (k = 1; k <= steps; ++k) {
-      const double d = (k < steps) ? k * h : range;
-      const double xu = x_ref + d, xd = x_ref - d;
-      const double Fu = sesame_F(3, log_u, xu, log_P, m);
-      const double Fd = sesame_F(3, log_u, xd, log_P, m);
-      if ((Fu < 0.) != (up_F0 < 0.) || Fu == 0.)
-        return sesame_exp_d((Fu == 0. ? xu
-                                            : sesame_bisect(3, log_u, log_P, up_x0, xu,
-                                                            up_F0, m)));
-      if ((Fd < 0.) != (dn_F0 < 0.) || Fd == 0.)
-        return sesame_exp_d((Fd == 0. ? xd
-                                            : sesame_bisect(3, log_u, log_P, xd, dn_x0, Fd,
-                                                            m)));
-      up_x0 = xu;
-      up_F0 = Fu;
-      dn_x0 = xd;
-      dn_F0 = Fd;
-    }
-    return rho_sph;
+    const struct eos_root_problem p =
+        sesame_problem(m, sesame_root_rho_from_Pu, sesame_log_input(u), sesame_log_input(P));
+    double x;
+    const int found =
+        eos_root_nearest(&p, sesame_log_input(rho_ref), 2.302585092994046 /* ln 10 */,
+                         (m->log_rho_hi - m->log_rho_lo) / (2 * m->num_rho), &x);
+    return found == 2 ? rho_ref : found ? sesame_exp_d(x) : rho_sph;
   }
 }
 
