@@ -413,14 +413,29 @@ class Parser {
   int header_lines_ = 0;
 };
 
-void check_expected_version(const char *format, const std::string &path,
-                            long expected) {
+/* format, once expected is known to be 0 or a YYYYMMDD date. */
+const char *checked_format(const char *format, const std::string &path, long expected) {
   if (expected != 0 && (expected < 10000101L || expected > 99991231L))
     throw Error(EOS_EINVAL, std::string("reading ") + format + " table '" +
                                 path + "': expected_version_date " +
                                 std::to_string(expected) +
                                 " is neither 0 nor a YYYYMMDD date");
+  return format;
 }
+
+/* What both formats start with: the file, its '#' header lines and the
+ * version_date after them. */
+struct TableText {
+  TableText(const char *format, const std::string &path, int header_lines, long expected)
+      : buf(checked_format(format, path, expected), path), in(format, path, buf) {
+    in.set_header_lines(header_lines);
+    in.skip_header(header_lines);
+    version_date = in.read_version_date(expected);
+  }
+  const FileText buf;
+  Parser in;
+  long version_date = 0;
+};
 
 /* The contract is that only eoskit::Error leaves this file: an allocation
  * failure (or any library exception) becomes one with the file's name. */
@@ -442,16 +457,11 @@ auto guarded(const char *what, const char *format, const std::string &path,
 }
 
 Hm80Table parse_hm80(const std::string &path, long expected_version_date) {
-  const char *fmt = "HM80";
-  check_expected_version(fmt, path, expected_version_date);
-  const FileText buf(fmt, path);
-  Parser in(fmt, path, buf);
-  in.set_header_lines(kHm80HeaderLines);
-
+  TableText text("HM80", path, kHm80HeaderLines, expected_version_date);
+  Parser &in = text.in;
   Hm80Table t;
   t.path = path;
-  in.skip_header(kHm80HeaderLines);
-  t.version_date = in.read_version_date(expected_version_date);
+  t.version_date = text.version_date;
 
   long line_rho = 0, line_u = 0, unused = 0;
   t.log_rho_min = in.read_finite("log_rho_min", unused);
@@ -508,16 +518,11 @@ Hm80Table parse_hm80(const std::string &path, long expected_version_date) {
 
 SesameTable parse_sesame(const std::string &path,
                          long expected_version_date) {
-  const char *fmt = "SESAME";
-  check_expected_version(fmt, path, expected_version_date);
-  const FileText buf(fmt, path);
-  Parser in(fmt, path, buf);
-  in.set_header_lines(kSesameHeaderLines);
-
+  TableText text("SESAME", path, kSesameHeaderLines, expected_version_date);
+  Parser &in = text.in;
   SesameTable t;
   t.path = path;
-  in.skip_header(kSesameHeaderLines);
-  t.version_date = in.read_version_date(expected_version_date);
+  t.version_date = text.version_date;
   t.num_rho = in.read_count("num_rho");
   t.num_T = in.read_count("num_T");
   const std::string counts = "num_rho = " + std::to_string(t.num_rho) +
