@@ -34,25 +34,12 @@
 namespace {
 
 using eoskit::test::mirror_dir;
+using eoskit::test::TempDir;
 
 bool have_mirror() {
   struct stat st;
   return stat((mirror_dir() + "/SESAME_iron_2140.txt").c_str(), &st) == 0;
 }
-
-class TempDir {
- public:
-  TempDir() {
-    char tmpl[] = "/tmp/eoskit-speed-XXXXXX";
-    if (!mkdtemp(tmpl)) std::abort();
-    path_ = tmpl;
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string file(const std::string &n) const { return path_ + "/" + n; }
-
- private:
-  std::string path_;
-};
 
 bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 

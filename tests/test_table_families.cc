@@ -15,6 +15,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <chrono>
 #include <cmath>
@@ -41,27 +42,12 @@ namespace {
 /* ---------------------------------------------------------------- setup -- */
 
 using eoskit::test::mirror_dir;
+using eoskit::test::TempDir;
 
 bool is_dir(const std::string &p) {
   struct stat st;
   return stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
 }
-
-/* A temporary directory, removed with everything in it. */
-class TempDir {
- public:
-  TempDir() {
-    char tmpl[] = "/tmp/eoskit-families-XXXXXX";
-    if (!mkdtemp(tmpl)) std::abort();
-    path_ = tmpl;
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string file(const std::string &name) const { return path_ + "/" + name; }
-  const std::string &path() const { return path_; }
-
- private:
-  std::string path_;
-};
 
 /* Initialises the planetary EoS with `ids`, a YAML text and a table folder. */
 int init(const std::string &yaml, std::vector<int> ids, const std::string &dir = "",
@@ -148,23 +134,9 @@ constexpr double kHmRhoLo = -6.9, kHmRhoHi = 9.2, kHmULo = 9.2, kHmUHi = 20.7;
 constexpr int kHmN = 60;
 
 std::string hm80_text(long version) {
-  std::ostringstream o;
-  o.precision(9);
-  o << std::scientific;
-  for (int k = 0; k < 11; ++k) o << "# synthetic ideal-gas HM80 table, line " << k << "\n";
-  o << version << "\n"
-    << kHmRhoLo << " " << kHmRhoHi << " " << kHmN << " " << kHmULo << " " << kHmUHi << " "
-    << kHmN << "\n";
-  for (int pass = 0; pass < 2; ++pass)
-    for (int i = 0; i < kHmN; ++i) {
-      for (int j = 0; j < kHmN; ++j) {
-        const double rho = std::exp(kHmRhoLo + (kHmRhoHi - kHmRhoLo) * i / (kHmN - 1));
-        const double u = std::exp(kHmULo + (kHmUHi - kHmULo) * j / (kHmN - 1));
-        o << (pass == 0 ? ig_P(rho, u) : u / kCv) << " ";
-      }
-      o << "\n";
-    }
-  return o.str();
+  return eoskit::test::hm80_table_text(
+      "synthetic ideal-gas HM80 table", version, kHmRhoLo, kHmRhoHi, kHmN, kHmULo, kHmUHi, kHmN,
+      [](double rho, double u) { return std::array<double, 2>{ig_P(rho, u), u / kCv}; });
 }
 
 void write_file(const std::string &path, const std::string &text) { std::ofstream(path) << text; }

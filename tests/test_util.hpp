@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <array>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -57,13 +58,37 @@ class TempFile {
   std::string path_;
 };
 
-/* Initialises the EoS from YAML text (plus material IDs for planetary). */
-inline int init_from_yaml(const std::string &yaml, const int *ids = nullptr, size_t n = 0) {
+/* A fresh folder, removed with everything in it when the object goes. */
+class TempDir {
+ public:
+  explicit TempDir(const std::string &prefix = "eoskit-test") {
+    std::string tmpl = "/tmp/" + prefix + "-XXXXXX";
+    if (!mkdtemp(&tmpl[0])) std::abort();
+    path_ = tmpl;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  TempDir(const TempDir &) = delete;
+  TempDir &operator=(const TempDir &) = delete;
+  std::string file(const std::string &name) const { return path_ + "/" + name; }
+  const std::string &path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+/* Initialises the EoS from YAML text (plus material IDs and a table folder
+ * for planetary). */
+inline int init_from_yaml(const std::string &yaml, const int *ids = nullptr, size_t n = 0,
+                          const char *table_directory = nullptr) {
   TempFile f(yaml);
   eos_init_options o{};
   o.parameter_file = f.c_str();
   o.material_ids = ids;
   o.num_material_ids = n;
+  o.table_directory = table_directory;
   return eos_init_with_options(&o);
 }
 
@@ -86,6 +111,33 @@ std::string sesame_table_text(const char *title, long version, const std::vector
     for (size_t i = 0; i < rho.size(); ++i) {
       const std::array<double, 4> v = row(i, j);
       o << v[0] << " " << v[1] << " " << v[2] << " " << v[3] << "\n";
+    }
+  return o.str();
+}
+
+/* The text of an HM80 table in SWIFT's format (11 '#' header lines,
+ * version_date, "log_rho_min log_rho_max num_rho log_u_min log_u_max
+ * num_u" (natural logs), then P for every (rho, u), u inner, one rho row a
+ * line, then T likewise); PT(rho, u) gives {P, T} (SI). */
+template <class PT>
+std::string hm80_table_text(const char *title, long version, double log_rho_min,
+                            double log_rho_max, int num_rho, double log_u_min, double log_u_max,
+                            int num_u, PT pt) {
+  std::ostringstream o;
+  o.precision(9);
+  o << std::scientific;
+  for (int k = 0; k < 11; ++k) o << "# " << title << ", line " << k << "\n";
+  o << version << "\n"
+    << log_rho_min << " " << log_rho_max << " " << num_rho << " " << log_u_min << " "
+    << log_u_max << " " << num_u << "\n";
+  for (int pass = 0; pass < 2; ++pass)
+    for (int i = 0; i < num_rho; ++i) {
+      for (int j = 0; j < num_u; ++j) {
+        const double rho = std::exp(log_rho_min + (log_rho_max - log_rho_min) * i / (num_rho - 1));
+        const double u = std::exp(log_u_min + (log_u_max - log_u_min) * j / (num_u - 1));
+        o << pt(rho, u)[pass] << " ";
+      }
+      o << "\n";
     }
   return o.str();
 }
