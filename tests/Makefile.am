@@ -18,13 +18,16 @@ test_hdf5_io_CPPFLAGS = $(AM_CPPFLAGS) $(HDF5_CFLAGS)
 test_hdf5_io_LDADD = $(LDADD) $(HDF5_LIBS)
 # Planetary-only tests.
 if EOS_IS_PLANETARY
-check_PROGRAMS += test_tillotson test_table_families test_speed_paths test_table_cache
+check_PROGRAMS += test_tillotson test_table_families test_speed_paths test_table_cache \
+  test_table_refusals
 endif
-EXTRA_PROGRAMS = test_tillotson test_table_families test_speed_paths test_table_cache
+EXTRA_PROGRAMS = test_tillotson test_table_families test_speed_paths test_table_cache \
+  test_table_refusals
 test_table_cache_SOURCES = test_table_cache.cc test_util.hpp
 test_speed_paths_SOURCES = test_speed_paths.cc test_util.hpp
 test_tillotson_SOURCES = test_tillotson.cc test_util.hpp
 test_table_families_SOURCES = test_table_families.cc test_util.hpp
+test_table_refusals_SOURCES = test_table_refusals.cc test_util.hpp
 
 dist_check_SCRIPTS = test_c_compat.sh test_eoskit_program.sh test_get_eos_tables.sh \
   test_configure_errors.sh test_hdf5_snapshot_h5py.sh test_examples.sh test_stress.sh

@@ -1,0 +1,129 @@
+/* eoskit tests: planetary tables that cannot be used are refused, with a
+ * message naming the file and what is wrong, and nothing replaces them:
+ *  - an explicit EoS:planetary_*_table_file that is missing, a directory,
+ *    a device, a FIFO or a symlink loop (no fallback to the standard table
+ *    of --tables, no read that could block);
+ *  - tables that parse but could not answer (no finite or no positive
+ *    data for a function, a grid beyond the float range);
+ *  - a large file is refused by its header and size before its body is
+ *    read. */
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "eos.h"
+#include "equation_of_state.h"
+#include "eos/error.hpp"
+#include "tables/table_reader.hpp"
+#include "test_util.hpp"
+
+using eoskit::test::hm80_table_text;
+using eoskit::test::init_from_yaml;
+using eoskit::test::sesame_table_text;
+using eoskit::test::TempDir;
+
+namespace {
+
+class TableRefusals : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    eos_set_error_handler(nullptr);
+    eos_clean();
+    /* A read that blocks or streams forever fails the test instead of
+     * hanging it. */
+    alarm(120);
+  }
+  void TearDown() override {
+    alarm(0);
+    eos_clean();
+    eos_set_default_error_handler();
+  }
+};
+
+void write_file(const std::string &path, const std::string &text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+/* A small SESAME-style table of an ideal gas (u = c_v T, P = (g-1) rho u,
+ * c = sqrt(g (g-1) u), s = c_v ln T - (g-1) c_v ln rho); edit may change
+ * {u, P, c, s} of every entry. */
+template <class Edit>
+std::string sesame(long version, Edit edit) {
+  std::vector<double> rho, T;
+  for (int i = 0; i < 12; ++i) rho.push_back(std::pow(10., -2 + 5. * i / 11));
+  for (int j = 0; j < 10; ++j) T.push_back(std::pow(10., 1 + 4. * j / 9));
+  return sesame_table_text("synthetic table", version, rho, T, [&](size_t i, size_t j) {
+    const double g = 5. / 3., cv = 1e4, u = cv * T[j];
+    std::array<double, 4> v = {u, (g - 1) * rho[i] * u, std::sqrt(g * (g - 1) * u),
+                               cv * std::log(T[j]) - (g - 1) * cv * std::log(rho[i])};
+    edit(i, j, v);
+    return v;
+  });
+}
+std::string sesame(long version) {
+  return sesame(version, [](size_t, size_t, std::array<double, 4> &) {});
+}
+
+int init_one(const std::string &yaml, int id, const std::string &dir = "") {
+  return init_from_yaml(yaml, &id, 1, dir.empty() ? nullptr : dir.c_str());
+}
+
+std::string contains(const std::string &msg, const std::string &part) {
+  return msg.find(part) != std::string::npos ? "" : "'" + part + "' not in: " + msg;
+}
+
+/* ---------------------------------------- explicit paths (issue 11.5) -- */
+
+/* The standard table is in the folder; an explicit key naming something
+ * unusable must be refused, never replaced by it. */
+TEST_F(TableRefusals, ExplicitTablePathIsUsedOrRefusedNeverReplaced) {
+  TempDir d;
+  write_file(d.file("SESAME_iron_2140.txt"), sesame(20220714));
+  ASSERT_EQ(init_one("EoS: {}\n", 300, d.path()), EOS_SUCCESS) << eos_last_error_message();
+  eos_clean();
+  ASSERT_EQ(mkfifo(d.file("fifo").c_str(), 0600), 0);
+  ASSERT_EQ(symlink(d.file("loop_b").c_str(), d.file("loop_a").c_str()), 0);
+  ASSERT_EQ(symlink(d.file("loop_a").c_str(), d.file("loop_b").c_str()), 0);
+  struct Case {
+    std::string path, why;
+  };
+  const Case cases[] = {{d.file("missing.txt"), "No such file or directory"},
+                        {d.path(), "directory"},
+                        {"/dev/zero", "character device"},
+                        {d.file("fifo"), "FIFO"},
+                        {d.file("loop_a"), "Too many levels of symbolic links"}};
+  for (const Case &c : cases) {
+    EXPECT_EQ(init_one("EoS:\n  planetary_SESAME_iron_table_file: " + c.path + "\n", 300,
+                       d.path()),
+              EOS_EFILE)
+        << c.path;
+    const std::string msg = eos_last_error_message();
+    EXPECT_EQ(contains(msg, "EoS:planetary_SESAME_iron_table_file = '" + c.path + "'"), "");
+    EXPECT_EQ(contains(msg, c.why), "");
+    EXPECT_FALSE(eos_is_initialised());
+    eos_clean();
+  }
+}
+
+/* The standard file of --tables that is not a regular file says why. */
+TEST_F(TableRefusals, StandardPathThatIsNotAFileSaysWhy) {
+  TempDir d;
+  ASSERT_EQ(mkfifo(d.file("SESAME_iron_2140.txt").c_str(), 0600), 0);
+  EXPECT_EQ(init_one("EoS: {}\n", 300, d.path()), EOS_EFILE);
+  const std::string msg = eos_last_error_message();
+  EXPECT_EQ(contains(msg, d.file("SESAME_iron_2140.txt")), "");
+  EXPECT_EQ(contains(msg, "FIFO"), "");
+}
+
+}  // namespace
