@@ -126,4 +126,61 @@ TEST_F(TableRefusals, StandardPathThatIsNotAFileSaysWhy) {
   EXPECT_EQ(contains(msg, "FIFO"), "");
 }
 
+/* --------------------------------------- large files (issue 11.12) ---- */
+
+long peak_rss_kb() {
+  struct rusage r;
+  getrusage(RUSAGE_SELF, &r);
+  return r.ru_maxrss;
+}
+
+/* A valid header for a 12 x 10 table followed by 300 MB (sparse, so the
+ * test writes nothing): refused by its size before the body is read, so
+ * the process does not grow by the file's size. */
+TEST_F(TableRefusals, LargeFileIsRefusedBeforeItsBodyIsRead) {
+  TempDir d;
+  const std::string path = d.file("big.txt");
+  write_file(path, sesame(20240101));
+  ASSERT_EQ(truncate(path.c_str(), 300L << 20), 0);
+  const long rss0 = peak_rss_kb();
+  try {
+    eoskit::tables::read_sesame_table(path, 0);
+    ADD_FAILURE() << "a 300 MB file was accepted";
+  } catch (const eoskit::Error &e) {
+    EXPECT_EQ(e.status(), EOS_EPARSE);
+    EXPECT_EQ(contains(e.what(), path), "");
+    EXPECT_EQ(contains(e.what(), "314572800 bytes"), "");
+    EXPECT_EQ(contains(e.what(), "num_rho = 12 and num_T = 10"), "");
+  }
+  EXPECT_LT(peak_rss_kb() - rss0, 64 * 1024) << "kB of peak RSS added";
+  /* No header at all: refused from the first bytes (here a 300 MB file of
+   * NUL bytes, and /dev/zero, which never ends). */
+  write_file(path, "");
+  ASSERT_EQ(truncate(path.c_str(), 300L << 20), 0);
+  for (const std::string &p : {path, std::string("/dev/zero")}) {
+    try {
+      eoskit::tables::read_hm80_table(p, 0);
+      ADD_FAILURE() << p << " was accepted";
+    } catch (const eoskit::Error &e) {
+      EXPECT_EQ(e.status(), EOS_EPARSE) << e.what();
+      EXPECT_EQ(contains(e.what(), "'#'"), "") << p;
+    }
+  }
+  EXPECT_LT(peak_rss_kb() - rss0, 64 * 1024) << "kB of peak RSS added";
+}
+
+/* A header whose grid needs more than the first MiB is refused as such. */
+TEST_F(TableRefusals, HeaderBeyondTheFirstMegabyteIsRefused) {
+  TempDir d;
+  const std::string path = d.file("long.txt");
+  write_file(path, "# " + std::string(3 << 20, 'x') + "\n" + sesame(20240101));
+  try {
+    eoskit::tables::read_sesame_table(path, 0);
+    ADD_FAILURE() << "accepted";
+  } catch (const eoskit::Error &e) {
+    EXPECT_EQ(e.status(), EOS_EPARSE);
+    EXPECT_EQ(contains(e.what(), "no complete header in the first 1048576 bytes"), "");
+  }
+}
+
 }  // namespace

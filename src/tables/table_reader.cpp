@@ -94,42 +94,39 @@ double out_of_range_value(const char *b, const char *e) {
   return negative ? -0.0 : 0.0;
 }
 
-/* The whole file in one buffer, read() straight into uninitialised memory
- * (a std::string would zero it first, and fread() copies through its own
- * buffer): the size of a regular file is known, other files (pipes) are
- * read to their end in growing steps. */
+/* The file in one buffer, read() straight into uninitialised memory (a
+ * std::string would zero it first, and fread() copies through its own
+ * buffer), in two steps so that a file that is not a table is refused
+ * before its body is read: the constructor reads the first kProbeBytes
+ * (header, version_date and grid sizes are there), read_rest() the rest, at
+ * most max_bytes in all (a limit the grid sizes set).  Pipes, whose size is
+ * not known, are read in growing steps up to the same limit. */
 class FileText {
  public:
-  FileText(const char *format, const std::string &path) {
+  FileText(const char *format, const std::string &path) : format_(format), path_(path) {
     errno = 0;
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) fail(format, path, "open", errno);
-    struct Closer {
-      int fd;
-      ~Closer() { ::close(fd); }
-    } closer{fd};
+    fd_.fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd_.fd < 0) fail("open", errno);
     struct stat st;
-    if (::fstat(fd, &st) != 0) fail(format, path, "read", errno);
-    if (S_ISDIR(st.st_mode)) fail(format, path, "read", EISDIR);
-    /* The size is only a first guess (capped, as a file may change). */
-    size_t cap = S_ISREG(st.st_mode) && st.st_size > 0 && st.st_size < (1L << 30)
-                     ? static_cast<size_t>(st.st_size) + 1
-                     : size_t(1) << 16;
-    buf_.reset(new char[cap]);
-    for (;;) {
-      if (size_ == cap) {
-        std::unique_ptr<char[]> b(new char[2 * cap]);
-        std::memcpy(b.get(), buf_.get(), size_);
-        buf_ = std::move(b);
-        cap *= 2;
-      }
-      const ssize_t got = ::read(fd, buf_.get() + size_, cap - size_);
-      if (got < 0) {
-        if (errno == EINTR) continue;
-        fail(format, path, "read", errno);
-      }
-      if (got == 0) break;
-      size_ += static_cast<size_t>(got);
+    if (::fstat(fd_.fd, &st) != 0) fail("read", errno);
+    if (S_ISDIR(st.st_mode)) fail("read", EISDIR);
+    if (S_ISREG(st.st_mode)) file_size_ = static_cast<std::uint64_t>(st.st_size);
+    read_upto(kProbeBytes);
+  }
+
+  /* The whole file is in the buffer. */
+  bool complete() const { return eof_; }
+
+  /* Reads the rest of the file; throws EOS_EPARSE if it holds more than
+   * max_bytes in all (what names the grid sizes that set the limit). */
+  void read_rest(std::uint64_t max_bytes, const std::string &what) {
+    const std::uint64_t known = file_size_ > size_ ? file_size_ : size_;
+    if (known > max_bytes) too_large(known, max_bytes, what);
+    if (file_size_ > size_) reserve(static_cast<size_t>(file_size_) + 1);
+    while (!eof_) {
+      read_upto(file_size_ > size_ ? static_cast<size_t>(file_size_) + 1
+                                   : size_ + (size_t(1) << 20));
+      if (size_ > max_bytes) too_large(size_, max_bytes, what);
     }
   }
 
@@ -137,13 +134,62 @@ class FileText {
   size_t size() const { return size_; }
 
  private:
-  [[noreturn]] static void fail(const char *format, const std::string &path, const char *what,
-                                int err) {
-    throw Error(EOS_EFILE, std::string("cannot ") + what + " " + format + " table '" + path +
+  struct Fd {
+    int fd = -1;
+    ~Fd() {
+      if (fd >= 0) ::close(fd);
+    }
+  };
+
+  [[noreturn]] void fail(const char *what, int err) const {
+    throw Error(EOS_EFILE, std::string("cannot ") + what + " " + format_ + " table '" + path_ +
                                "': " + (err ? std::strerror(err) : "unknown error"));
   }
+
+  [[noreturn]] void too_large(std::uint64_t have, std::uint64_t max_bytes,
+                              const std::string &what) const {
+    throw Error(EOS_EPARSE, std::string(format_) + " table '" + path_ + "': the file has " +
+                                (file_size_ ? "" : "at least ") + std::to_string(have) +
+                                " bytes, more than the " + std::to_string(max_bytes) +
+                                " that its header and " + what + " (at most " +
+                                std::to_string(kMaxBytesPerValue) +
+                                " bytes each) can take; expected a table whose size matches "
+                                "its grid sizes (not read further)");
+  }
+
+  void reserve(size_t cap) {
+    if (cap <= cap_) return;
+    std::unique_ptr<char[]> b(new char[cap]);
+    if (size_) std::memcpy(b.get(), buf_.get(), size_);
+    buf_ = std::move(b);
+    cap_ = cap;
+  }
+
+  /* Reads until the buffer holds at least limit bytes or the file ends. */
+  void read_upto(size_t limit) {
+    while (!eof_ && size_ < limit) {
+      if (size_ == cap_)
+        reserve(cap_ ? 2 * cap_
+                     : (file_size_ ? static_cast<size_t>(std::min<std::uint64_t>(
+                                         file_size_ + 1, limit))
+                                   : size_t(1) << 16));
+      const ssize_t got = ::read(fd_.fd, buf_.get() + size_, std::min(cap_, limit) - size_);
+      if (got < 0) {
+        if (errno == EINTR) continue;
+        fail("read", errno);
+      }
+      if (got == 0) eof_ = true;
+      size_ += static_cast<size_t>(got);
+    }
+  }
+
+  const char *format_;
+  const std::string &path_;
+  Fd fd_;
   std::unique_ptr<char[]> buf_;
-  size_t size_ = 0;
+  size_t size_ = 0, cap_ = 0;
+  std::uint64_t file_size_ = 0; /* 0: not a regular file (or empty) */
+  bool eof_ = false;
 };
 
 struct Token {
@@ -177,10 +223,38 @@ class Parser {
   }
 
   [[noreturn]] void fail_eof(const std::string &what) const {
+    if (partial_)
+      throw Error(EOS_EPARSE, std::string(format_) + " table '" + path_ +
+                                  "': no complete header in the first " +
+                                  std::to_string(kProbeBytes) + " bytes (expected " +
+                                  std::to_string(header_lines_) +
+                                  " '#' header lines, the version_date and the grid sizes " +
+                                  "there; " + what + ")");
     throw Error(EOS_EPARSE, std::string(format_) + " table '" + path_ +
                                 "', line " + std::to_string(last_line()) +
                                 " (end of file): " + what);
   }
+
+  /* While only the start of the file is read: parse up to its last full
+   * line (no token is cut), and report an end there as a header that does
+   * not fit. */
+  void limit_to_lines() {
+    const char *q = end_;
+    while (q > p_ && q[-1] != '\n') --q;
+    if (q > p_) end_ = q;
+    partial_ = true;
+  }
+
+  /* After the buffer was read to its end (and may have moved). */
+  void rebase(const FileText &buf) {
+    const std::ptrdiff_t off = p_ - begin_;
+    begin_ = buf.data();
+    p_ = begin_ + off;
+    end_ = begin_ + buf.size();
+    partial_ = false;
+  }
+
+  std::uint64_t offset() const { return static_cast<std::uint64_t>(p_ - begin_); }
 
   void skip_header(int n) {
     if (end_ - p_ >= 3 && std::memcmp(p_, "\xEF\xBB\xBF", 3) == 0) p_ += 3;
@@ -411,6 +485,7 @@ class Parser {
   const char *end_;
   long line_ = 1;
   int header_lines_ = 0;
+  bool partial_ = false;
 };
 
 /* format, once expected is known to be 0 or a YYYYMMDD date. */
@@ -429,10 +504,21 @@ struct TableText {
   TableText(const char *format, const std::string &path, int header_lines, long expected)
       : buf(checked_format(format, path, expected), path), in(format, path, buf) {
     in.set_header_lines(header_lines);
+    if (!buf.complete()) in.limit_to_lines();
     in.skip_header(header_lines);
     version_date = in.read_version_date(expected);
   }
-  const FileText buf;
+
+  /* Once the grid sizes are known: the rest of the file, refused if it is
+   * larger than `values` numbers can take (counts describes the sizes). */
+  void read_body(std::uint64_t values, const std::string &counts) {
+    if (buf.complete()) return;
+    const std::uint64_t max_bytes = in.offset() + values * kMaxBytesPerValue;
+    buf.read_rest(max_bytes, counts + " (" + std::to_string(values) + " values)");
+    in.rebase(buf);
+  }
+
+  FileText buf;
   Parser in;
   long version_date = 0;
 };
@@ -489,6 +575,7 @@ Hm80Table parse_hm80(const std::string &path, long expected_version_date) {
   const std::uint64_t total = 2 * cells;
   const std::string counts = "num_rho = " + std::to_string(t.num_rho) +
                              " and num_u = " + std::to_string(t.num_u);
+  text.read_body(total, counts);
   /* Only allocate what the file can possibly fill; a truncated file with a
    * huge count is still parsed to the end to say how much it holds. */
   const bool store = total <= in.max_tokens_left();
@@ -527,6 +614,9 @@ SesameTable parse_sesame(const std::string &path,
   t.num_T = in.read_count("num_T");
   const std::string counts = "num_rho = " + std::to_string(t.num_rho) +
                              " and num_T = " + std::to_string(t.num_T);
+  text.read_body(static_cast<std::uint64_t>(t.num_rho) + t.num_T +
+                     4 * static_cast<std::uint64_t>(t.num_rho) * t.num_T,
+                 counts);
 
   /* Axes are at most kMaxAxisPoints long, so allocating them is safe. */
   t.rho = in.read_axis("rho", "kg/m^3", t.num_rho, "num_rho");

@@ -23,6 +23,14 @@ namespace tables {
 constexpr int kHm80HeaderLines = 11;
 constexpr int kSesameHeaderLines = 12;
 
+/* A table's header, version_date and grid sizes must lie in its first
+ * kProbeBytes, and the whole file may hold at most kMaxBytesPerValue bytes
+ * per value the grid sizes call for (the real tables take 15-16): both are
+ * checked before the body is read, so that a file that is not this table
+ * is refused without reading it. */
+constexpr unsigned long kProbeBytes = 1UL << 20;
+constexpr unsigned long kMaxBytesPerValue = 64;
+
 /* Largest accepted number of grid points along one axis.  The real tables
  * have at most a few hundred; anything beyond this is a corrupt count. */
 constexpr long kMaxAxisPoints = 100000;
