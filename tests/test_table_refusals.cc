@@ -126,6 +126,83 @@ TEST_F(TableRefusals, StandardPathThatIsNotAFileSaysWhy) {
   EXPECT_EQ(contains(msg, "FIFO"), "");
 }
 
+/* -------------------------- tables that load but cannot answer (11.6) -- */
+
+struct Unanswerable {
+  const char *what;
+  std::string text;
+  const char *expected; /* part of the message */
+};
+
+TEST_F(TableRefusals, SesameTablesWithoutUsableDataAreRefused) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const Unanswerable cases[] = {
+      {"all u inf", sesame(20240101, [&](size_t, size_t, std::array<double, 4> &v) { v[0] = inf; }),
+       "no finite u"},
+      {"all u 0", sesame(20240101, [](size_t, size_t, std::array<double, 4> &v) { v[0] = 0; }),
+       "no positive u"},
+      {"one row of u inf",
+       sesame(20240101, [&](size_t i, size_t, std::array<double, 4> &v) { v[0] = i == 3 ? inf : v[0]; }),
+       "no finite u"},
+      {"all P NaN", sesame(20240101, [&](size_t, size_t, std::array<double, 4> &v) { v[1] = nan; }),
+       "no finite P"},
+      {"all P <= 0", sesame(20240101, [](size_t, size_t, std::array<double, 4> &v) { v[1] = -v[1]; }),
+       "no positive P"},
+      {"all c 0", sesame(20240101, [](size_t, size_t, std::array<double, 4> &v) { v[2] = 0; }),
+       "no positive c"},
+      {"all s NaN", sesame(20240101, [&](size_t, size_t, std::array<double, 4> &v) { v[3] = nan; }),
+       "no finite s"},
+  };
+  TempDir d;
+  for (const Unanswerable &c : cases) {
+    write_file(d.file("t.txt"), c.text);
+    EXPECT_EQ(init_one("EoS:\n  planetary_custom_0_table_file: " + d.file("t.txt") + "\n", 900),
+              EOS_EPARSE)
+        << c.what;
+    const std::string msg = eos_last_error_message();
+    EXPECT_EQ(contains(msg, d.file("t.txt")), "") << c.what;
+    EXPECT_EQ(contains(msg, c.expected), "") << c.what;
+    eos_clean();
+  }
+  /* The same table with usable data loads and answers. */
+  write_file(d.file("t.txt"), sesame(20240101));
+  ASSERT_EQ(init_one("EoS:\n  planetary_custom_0_table_file: " + d.file("t.txt") + "\n", 900),
+            EOS_SUCCESS)
+      << eos_last_error_message();
+  const float s = gas_entropy_from_internal_energy(1.f, 1e6f, eos_planetary_id_custom_0);
+  EXPECT_TRUE(std::isfinite(s));
+  EXPECT_GT(gas_temperature_from_internal_energy(1.f, 1e6f, eos_planetary_id_custom_0), 0.f);
+}
+
+/* P and T finite and rising with u and rho even where e^log overflows (as
+ * a real table's values with an edited header would be). */
+std::string hm80(double log_rho_min, double log_rho_max, double log_u_min, double log_u_max) {
+  return hm80_table_text("synthetic HM80 table", 20230710, log_rho_min, log_rho_max, 20, log_u_min,
+                         log_u_max, 20, [](double rho, double u) {
+                           const double a = 2 + std::atan(std::log(u)), b = 2 + std::atan(std::log(rho));
+                           return std::array<double, 2>{1e5 * a * b, 1e3 * a};
+                         });
+}
+
+TEST_F(TableRefusals, Hm80GridBeyondTheFloatRangeIsRefused) {
+  TempDir d;
+  const std::string yaml = "EoS:\n  planetary_HM80_rock_table_file: " + d.file("h.txt") + "\n";
+  const std::string cases[] = {hm80(-800, 800, 9, 20), hm80(-5, 5, 9, 800),
+                               hm80(-800, -700, 9, 20)};
+  for (const std::string &text : cases) {
+    write_file(d.file("h.txt"), text);
+    EXPECT_EQ(init_one(yaml, 202), EOS_EPARSE);
+    const std::string msg = eos_last_error_message();
+    EXPECT_EQ(contains(msg, d.file("h.txt")), "");
+    EXPECT_EQ(contains(msg, "float range"), "");
+    eos_clean();
+  }
+  write_file(d.file("h.txt"), hm80(-5, 5, 9, 20));
+  ASSERT_EQ(init_one(yaml, 202), EOS_SUCCESS) << eos_last_error_message();
+  EXPECT_TRUE(std::isfinite(gas_entropy_from_internal_energy(1.f, 1e6f, eos_planetary_id_HM80_rock)));
+}
+
 /* --------------------------------------- large files (issue 11.12) ---- */
 
 long peak_rss_kb() {

@@ -147,6 +147,29 @@ std::unique_ptr<Hm80Storage> hm80_from_text(const BuildContext &ctx, const std::
   out.inv_log_u_step = 1.f / out.log_u_step;
   out.log_rho_min = lr_min + dlog_rho;
   out.log_u_min = lu_min + dlog_u;
+  /* The grid must lie in the normal float range (ln x in [-87.3, 88.7]),
+   * where the kernels' exp and log are exact inverses. */
+  {
+    const struct {
+      const char *name;
+      double lo, hi;
+    } axes[] = {{"density", lr_min + (double)dlog_rho, lr_max + (double)dlog_rho},
+                {"internal energy", lu_min + (double)dlog_u, lu_max + (double)dlog_u}};
+    for (const auto &a : axes)
+      if (!(a.lo >= HM80_LOG_MIN && a.hi <= HM80_LOG_MAX)) {
+        char b[160];
+        std::snprintf(b, sizeof b, "e^%.9g .. e^%.9g", a.lo, a.hi);
+        throw Error(EOS_EPARSE, path + ": the " + a.name + " grid " + b +
+                                    " (internal units) leaves the float range; expected natural "
+                                    "logs in [" + std::to_string(HM80_LOG_MIN) + ", " +
+                                    std::to_string(HM80_LOG_MAX) + "]");
+      }
+    for (size_t k = 0; k < N; ++k)
+      if (!std::isfinite(st->log_P[k]) || !std::isfinite(st->log_T[k]))
+        throw Error(EOS_EPARSE, path + ": P or T outside the float range at density row " +
+                                    std::to_string(k / nu) + ", u index " +
+                                    std::to_string(k % nu) + " (internal units)");
+  }
   /* hm80_locate scales log inputs clamped to +-1e4 into cell indices, which
    * must stay far inside the int range. */
   if ((1e4f + std::fabs(out.log_rho_min)) * out.inv_log_rho_step > 1e9f ||
@@ -284,6 +307,12 @@ std::unique_ptr<Hm80Storage> hm80_from_text(const BuildContext &ctx, const std::
       }
     log.add("isentrope labels made strictly increasing", n_label);
     log.add("isentrope crossings separated", n_cross);
+    for (size_t k = 0; k < st->isen_log_u.size(); ++k)
+      if (!std::isfinite(st->isen_log_u[k]) || !std::isfinite(st->isen_s[k / nr]))
+        throw Error(EOS_EPARSE, path + ": the isentrope from log u = " +
+                                    std::to_string(start[k / nr]) +
+                                    " at the lowest density leaves the float range; the table "
+                                    "cannot give s(rho, u)");
     out.num_s = ns;
     out.isen_log_u = st->isen_log_u.data();
     out.isen_s = st->isen_s.data();

@@ -21,6 +21,32 @@ namespace eoskit::planetary {
 
 namespace tab {
 
+namespace {
+
+/* A table that cannot answer is refused at load: throws EOS_EPARSE naming
+ * the file, the column and the first density row (rho outer, n_T entries a
+ * row) with an entry that ok() rejects. */
+template <class Value, class Ok>
+void require_rows(const std::string &path, const tables::SesameTable &t, const Value *col,
+                  const char *missing, Ok ok) {
+  for (int i = 0; i < t.num_rho; ++i)
+    for (int j = 0; j < t.num_T; ++j)
+      if (!ok(col[(size_t)i * t.num_T + j])) {
+        char rho[32];
+        std::snprintf(rho, sizeof rho, "%.9g", t.rho[i]);
+        throw Error(EOS_EPARSE, path + ": " + missing + " at density rho[" + std::to_string(i) +
+                                    "] = " + rho + " kg/m^3 (row " + std::to_string(i + 1) +
+                                    " of " + std::to_string(t.num_rho) + ", T index " +
+                                    std::to_string(j) +
+                                    "): the table cannot answer there; expected at least one "
+                                    "finite entry of every column in every density row");
+      }
+}
+
+bool finite(double v) { return std::isfinite(v); }
+
+}  // namespace
+
 std::unique_ptr<SesameStorage> sesame_from_text(const BuildContext &ctx, const std::string &path,
                                                 SESAME_params &out) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -63,6 +89,13 @@ std::unique_ptr<SesameStorage> sesame_from_text(const BuildContext &ctx, const s
     log.add("non-finite c interpolated", n_c);
     log.add("non-finite s interpolated", n_s);
   }
+  /* What is left had no good entry in its row to be repaired from. */
+  require_rows(path, t, t.u.data(), "no finite u (every u of the row is NaN or inf)", finite);
+  require_rows(path, t, t.P.data(),
+               "no finite P (every P of the row is NaN, inf or above 1e30 Pa)",
+               [](double v) { return std::isfinite(v) && v <= tables::kImplausiblePressure; });
+  require_rows(path, t, t.c.data(), "no finite c (every c of the row is NaN or inf)", finite);
+  require_rows(path, t, t.s.data(), "no finite s (every s of the row is NaN or inf)", finite);
 
   /* 2. SWIFT's preparation, in float as SWIFT does it. */
   std::vector<float> rho(nr), T(nT), u(N), P(N), c(N);
@@ -96,7 +129,14 @@ std::unique_ptr<SesameStorage> sesame_from_text(const BuildContext &ctx, const s
     }
   }
   log.add("u lowered to force monotone u(T) (SWIFT)", n_u_mono);
-  const bool no_positive_P = P_tiny == FLT_MAX, no_positive_c = c_tiny == FLT_MAX;
+  /* SWIFT's floors are 1e-3 of the smallest positive value: without one, u,
+   * P and c have no scale (SWIFT would answer NaN or 0). */
+  for (const auto &q : {std::make_pair(u_tiny, "u"), std::make_pair(P_tiny, "P"),
+                        std::make_pair(c_tiny, "c")})
+    if (q.first == FLT_MAX)
+      throw Error(EOS_EPARSE, path + ": no positive " + q.second + " anywhere in the table (" +
+                                  std::to_string(N) + " entries); expected positive " +
+                                  q.second + " at least at some (rho, T) above the first T");
   u_tiny *= 1e-3f;
   P_tiny *= 1e-3f;
   c_tiny *= 1e-3f;
@@ -107,7 +147,7 @@ std::unique_ptr<SesameStorage> sesame_from_text(const BuildContext &ctx, const s
       ++n_u_floor;
     }
     if (P[k] <= 0) {
-      P[k] = no_positive_P ? 1e-3f : P_tiny;
+      P[k] = P_tiny;
       ++n_P_floor;
     }
   }
@@ -179,6 +219,26 @@ std::unique_ptr<SesameStorage> sesame_from_text(const BuildContext &ctx, const s
     if (!(st->log_rho[i] > st->log_rho[i - 1]))
       throw Error(EOS_EPARSE, path + ": densities " + std::to_string(i - 1) + " and " +
                                   std::to_string(i) + " are equal in single precision");
+  /* Every prepared value finite, P > 0, and u / T at the row ends (the
+   * slope of s beyond a row) far from overflow: else the internal units or
+   * the table's range leave the float range. */
+  require_rows(path, t, st->log_u.data(), "u outside the float range", finite);
+  require_rows(path, t, st->P.data(), "P outside the float range",
+               [](float v) { return v > 0.f && std::isfinite(v); });
+  require_rows(path, t, st->log_P.data(), "P outside the float range", finite);
+  require_rows(path, t, st->s.data(), "s outside the float range", finite);
+  for (float v : st->log_T)
+    if (!std::isfinite(v)) throw Error(EOS_EPARSE, path + ": T outside the float range");
+  for (int i = 0; i < nr; ++i)
+    for (int j : {0, nT - 1})
+      if (!(st->log_u[(size_t)i * nT + j] - st->log_T[j] < 60.f))
+        throw Error(EOS_EPARSE, path + ": u / T = " +
+                                    std::to_string(std::exp((double)st->log_u[(size_t)i * nT + j] -
+                                                            st->log_T[j])) +
+                                    " (internal units) at the end of density row " +
+                                    std::to_string(i) +
+                                    " is too large for the entropy beyond the row; expected "
+                                    "u / T below 1e26");
 
   out = SESAME_params{};
   out.num_rho = nr;
@@ -190,8 +250,8 @@ std::unique_ptr<SesameStorage> sesame_from_text(const BuildContext &ctx, const s
   out.log_P = st->log_P.data();
   out.c = st->c.data();
   out.s = st->s.data();
-  out.P_tiny = (float)((no_positive_P ? 1e-3f : P_tiny) * fP);
-  out.c_tiny = (float)((no_positive_c ? 1e-3 : (double)c_tiny) * fc);
+  out.P_tiny = (float)(P_tiny * fP);
+  out.c_tiny = (float)((double)c_tiny * fc);
   if (!(out.c_tiny > 0)) out.c_tiny = FLT_MIN;
   const auto umm = std::minmax_element(st->log_u.begin(), st->log_u.end());
   out.log_u_lo = std::max(*umm.first - 10.f, SESAME_LOG_MIN);
