@@ -60,7 +60,17 @@ struct eos_init_options {
 };
 
 /* Initialises the configured equation of state from a parameter file (NULL
- * for the defaults).  Returns EOS_SUCCESS or an error code. */
+ * for the defaults).  Returns EOS_SUCCESS or an error code; EOS_ESTATE if
+ * the EoS is already initialised.
+ *
+ * Threads: eos_init*() and eos_clean() are serialised.  Of several
+ * concurrent eos_init*() calls exactly one succeeds; the others wait for it
+ * and return EOS_ESTATE (or, if it failed, the next one tries).  The gas_*()
+ * kernels read the global `eos` without any lock or atomic (the hot path
+ * stays free of them), so they may run on any number of threads at once,
+ * but not while eos_init*() or eos_clean() runs: eos_clean() frees the
+ * tables a kernel may be reading.  Initialise before the threads start
+ * evaluating and clean after they have stopped, as SWIFT does. */
 int eos_init(const char *parameter_file);
 
 /* As eos_init(), with the options above. */
@@ -73,7 +83,8 @@ int eos_is_initialised(void);
 void eos_print(FILE *stream);
 
 /* Frees everything eos_init*() allocated; the EoS may then be initialised
- * again. */
+ * again.  Waits for an eos_init*() in progress; must not run while another
+ * thread may call a gas_*() kernel (see eos_init). */
 void eos_clean(void);
 
 /* The internal unit system in use (SI until eos_init*() sets it). */

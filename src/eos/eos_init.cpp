@@ -1,4 +1,5 @@
 /* eoskit: the C entry points of eos.h. */
+#include <mutex>
 #include <sstream>
 
 #include "eos.h"
@@ -16,7 +17,16 @@ LibraryState &state() {
   return s;
 }
 
+/* eos_init*() and eos_clean() run one at a time: a concurrent eos_init
+ * waits for the one in progress, then finds the EoS initialised
+ * (EOS_ESTATE), so exactly one succeeds. */
+std::mutex &init_mutex() {
+  static std::mutex m;
+  return m;
+}
+
 void init(const eos_init_options &options) {
+  const std::lock_guard<std::mutex> lock(init_mutex());
   LibraryState &s = state();
   if (s.initialised)
     throw Error(EOS_ESTATE, "eos_init: the equation of state is already initialised "
@@ -67,9 +77,9 @@ void eos_print(FILE *stream) {
 }
 
 void eos_clean(void) {
+  const std::lock_guard<std::mutex> lock(eoskit::init_mutex());
   eoskit::module::clean();
-  eoskit::LibraryState &s = eoskit::state();
-  s = eoskit::LibraryState();
+  eoskit::state().reset();
 }
 
 const struct eos_unit_system *eos_internal_units(void) { return &eoskit::state().base_units; }

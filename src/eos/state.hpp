@@ -2,6 +2,7 @@
 #ifndef EOSKIT_EOS_STATE_HPP
 #define EOSKIT_EOS_STATE_HPP
 
+#include <atomic>
 #include <string>
 
 #include "eos.h"
@@ -10,10 +11,18 @@
 namespace eoskit {
 
 struct LibraryState {
-  bool initialised = false;
+  /* Read without the lock by eos_is_initialised(). */
+  std::atomic<bool> initialised{false};
   UnitSystem units;
   eos_unit_system base_units = UnitSystem().base();
   std::string parameter_file = "(defaults)";
+  /* Back to the state before eos_init (eos_clean). */
+  void reset() {
+    initialised = false;
+    units = UnitSystem();
+    base_units = units.base();
+    parameter_file = "(defaults)";
+  }
 };
 
 LibraryState &state();
