@@ -3,6 +3,8 @@
 #ifndef EOSKIT_INLINE_H
 #define EOSKIT_INLINE_H
 
+#include <math.h>
+
 #if defined(__GNUC__) || defined(__clang__)
 #define EOS_INLINE __attribute__((always_inline)) static inline
 #else
@@ -35,6 +37,14 @@ EOS_INLINE float eos_maxf(float x, float bound) { return x > bound ? x : bound; 
 EOS_INLINE double eos_min(double x, double bound) { return x < bound ? x : bound; }
 EOS_INLINE double eos_max(double x, double bound) { return x > bound ? x : bound; }
 #endif
+
+/* NaN inputs: every kernel returns NaN for a NaN input (doc/stress.md,
+ * "NaN inputs").  eos_nan_or(a, b, v) is v, or NaN if a or b is NaN: the
+ * value of a guard branch that NaN takes anyway (!(x > 0) holds for NaN),
+ * so that valid inputs pay nothing.  eos_nan_pass(x, v) is v, or x if x is
+ * NaN: for an input a formula does not use. */
+EOS_INLINE float eos_nan_or(float a, float b, float v) { return isunordered(a, b) ? a + b : v; }
+EOS_INLINE float eos_nan_pass(float x, float v) { return x == x ? v : x; }
 
 /* floor of a float known to lie well inside the int range, as an int:
  * (int)floor(x) without a libm call where SSE4.1 is not enabled. */

@@ -184,6 +184,12 @@ void check_sesame_material(int id, long *n_checked) {
 #if defined(__FMA__) || defined(__ARM_FEATURE_FMA)
       /* Far beyond the table the edge cell's fractions reach 1e5 or more
        * and multiply any FMA rounding difference: only the policy. */
+      if (std::isnan(a) || std::isnan(b)) {
+        ASSERT_TRUE(std::isnan(P_fast) && std::isnan(P_direct) && std::isnan(c_fast) &&
+                    std::isnan(c_direct))
+            << a << " " << b;
+        continue;
+      }
       ASSERT_TRUE(std::isfinite(P_fast) && std::isfinite(P_direct) && P_fast >= 0.f)
           << a << " " << b;
       ASSERT_TRUE(std::isfinite(c_fast) && c_fast > 0.f && c_direct > 0.f) << a << " " << b;

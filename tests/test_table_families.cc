@@ -164,7 +164,8 @@ const Named kFunctions[] = {
     {"density_from_pressure_and_temperature", gas_density_from_pressure_and_temperature, false},
 };
 
-/* Every function finite (c_s > 0) on a sweep of inputs including extremes. */
+/* Every function finite (c_s > 0) on a sweep of inputs including extremes;
+ * NaN where an input is NaN. */
 void expect_finite_sweep(enum eos_planetary_material_id id) {
   const float vals[] = {0.f,   -1.f,   1e-45f, FLT_MIN, 1e-30f, 1e-10f, 1e-3f,  0.5f,
                         1.f,   10.f,   1e3f,   1e5f,    1e7f,   1e10f,  1e15f,  1e20f,
@@ -174,7 +175,8 @@ void expect_finite_sweep(enum eos_planetary_material_id id) {
     for (float a : vals)
       for (float b : vals) {
         const float r = f.fn(a, b, id);
-        if (!std::isfinite(r) || (f.soundspeed && !(r > 0))) {
+        if (std::isnan(a) || std::isnan(b) ? !std::isnan(r)
+                                           : !std::isfinite(r) || (f.soundspeed && !(r > 0))) {
           if (bad++ < 10)
             ADD_FAILURE() << "material " << id << ": " << f.name << "(" << a << ", " << b
                           << ") = " << r;
@@ -183,7 +185,7 @@ void expect_finite_sweep(enum eos_planetary_material_id id) {
   for (float a : vals)
     for (float b : vals) {
       const float r = gas_density_from_pressure_and_internal_energy(a, b, 1e3f, 7.f, id);
-      if (!std::isfinite(r) && bad++ < 10)
+      if ((std::isnan(a) || std::isnan(b) ? !std::isnan(r) : !std::isfinite(r)) && bad++ < 10)
         ADD_FAILURE() << "material " << id << ": density_from_pressure_and_internal_energy(" << a
                       << ", " << b << ") = " << r;
     }

@@ -28,9 +28,9 @@
 #include "tables/table_reader.hpp"
 #include "test_util.hpp"
 
-using eoskit::test::hm80_table_text;
+using eoskit::test::ideal_gas_sesame_text;
 using eoskit::test::init_from_yaml;
-using eoskit::test::sesame_table_text;
+using eoskit::test::smooth_hm80_text;
 using eoskit::test::TempDir;
 
 namespace {
@@ -55,26 +55,6 @@ void write_file(const std::string &path, const std::string &text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
-/* A small SESAME-style table of an ideal gas (u = c_v T, P = (g-1) rho u,
- * c = sqrt(g (g-1) u), s = c_v ln T - (g-1) c_v ln rho); edit may change
- * {u, P, c, s} of every entry. */
-template <class Edit>
-std::string sesame(long version, Edit edit) {
-  std::vector<double> rho, T;
-  for (int i = 0; i < 12; ++i) rho.push_back(std::pow(10., -2 + 5. * i / 11));
-  for (int j = 0; j < 10; ++j) T.push_back(std::pow(10., 1 + 4. * j / 9));
-  return sesame_table_text("synthetic table", version, rho, T, [&](size_t i, size_t j) {
-    const double g = 5. / 3., cv = 1e4, u = cv * T[j];
-    std::array<double, 4> v = {u, (g - 1) * rho[i] * u, std::sqrt(g * (g - 1) * u),
-                               cv * std::log(T[j]) - (g - 1) * cv * std::log(rho[i])};
-    edit(i, j, v);
-    return v;
-  });
-}
-std::string sesame(long version) {
-  return sesame(version, [](size_t, size_t, std::array<double, 4> &) {});
-}
-
 int init_one(const std::string &yaml, int id, const std::string &dir = "") {
   return init_from_yaml(yaml, &id, 1, dir.empty() ? nullptr : dir.c_str());
 }
@@ -89,7 +69,7 @@ std::string contains(const std::string &msg, const std::string &part) {
  * unusable must be refused, never replaced by it. */
 TEST_F(TableRefusals, ExplicitTablePathIsUsedOrRefusedNeverReplaced) {
   TempDir d;
-  write_file(d.file("SESAME_iron_2140.txt"), sesame(20220714));
+  write_file(d.file("SESAME_iron_2140.txt"), ideal_gas_sesame_text(20220714));
   ASSERT_EQ(init_one("EoS: {}\n", 300, d.path()), EOS_SUCCESS) << eos_last_error_message();
   eos_clean();
   ASSERT_EQ(mkfifo(d.file("fifo").c_str(), 0600), 0);
@@ -137,22 +117,17 @@ struct Unanswerable {
 TEST_F(TableRefusals, SesameTablesWithoutUsableDataAreRefused) {
   const double inf = std::numeric_limits<double>::infinity();
   const double nan = std::numeric_limits<double>::quiet_NaN();
+  using Entry = std::array<double, 4>; /* u, P, c, s */
+  auto table = [](auto edit) { return ideal_gas_sesame_text(20240101, edit); };
   const Unanswerable cases[] = {
-      {"all u inf", sesame(20240101, [&](size_t, size_t, std::array<double, 4> &v) { v[0] = inf; }),
+      {"all u inf", table([&](size_t, size_t, Entry &v) { v[0] = inf; }), "no finite u"},
+      {"all u 0", table([](size_t, size_t, Entry &v) { v[0] = 0; }), "no positive u"},
+      {"one row of u inf", table([&](size_t i, size_t, Entry &v) { v[0] = i == 3 ? inf : v[0]; }),
        "no finite u"},
-      {"all u 0", sesame(20240101, [](size_t, size_t, std::array<double, 4> &v) { v[0] = 0; }),
-       "no positive u"},
-      {"one row of u inf",
-       sesame(20240101, [&](size_t i, size_t, std::array<double, 4> &v) { v[0] = i == 3 ? inf : v[0]; }),
-       "no finite u"},
-      {"all P NaN", sesame(20240101, [&](size_t, size_t, std::array<double, 4> &v) { v[1] = nan; }),
-       "no finite P"},
-      {"all P <= 0", sesame(20240101, [](size_t, size_t, std::array<double, 4> &v) { v[1] = -v[1]; }),
-       "no positive P"},
-      {"all c 0", sesame(20240101, [](size_t, size_t, std::array<double, 4> &v) { v[2] = 0; }),
-       "no positive c"},
-      {"all s NaN", sesame(20240101, [&](size_t, size_t, std::array<double, 4> &v) { v[3] = nan; }),
-       "no finite s"},
+      {"all P NaN", table([&](size_t, size_t, Entry &v) { v[1] = nan; }), "no finite P"},
+      {"all P <= 0", table([](size_t, size_t, Entry &v) { v[1] = -v[1]; }), "no positive P"},
+      {"all c 0", table([](size_t, size_t, Entry &v) { v[2] = 0; }), "no positive c"},
+      {"all s NaN", table([&](size_t, size_t, Entry &v) { v[3] = nan; }), "no finite s"},
   };
   TempDir d;
   for (const Unanswerable &c : cases) {
@@ -166,7 +141,7 @@ TEST_F(TableRefusals, SesameTablesWithoutUsableDataAreRefused) {
     eos_clean();
   }
   /* The same table with usable data loads and answers. */
-  write_file(d.file("t.txt"), sesame(20240101));
+  write_file(d.file("t.txt"), ideal_gas_sesame_text(20240101));
   ASSERT_EQ(init_one("EoS:\n  planetary_custom_0_table_file: " + d.file("t.txt") + "\n", 900),
             EOS_SUCCESS)
       << eos_last_error_message();
@@ -175,21 +150,12 @@ TEST_F(TableRefusals, SesameTablesWithoutUsableDataAreRefused) {
   EXPECT_GT(gas_temperature_from_internal_energy(1.f, 1e6f, eos_planetary_id_custom_0), 0.f);
 }
 
-/* P and T finite and rising with u and rho even where e^log overflows (as
- * a real table's values with an edited header would be). */
-std::string hm80(double log_rho_min, double log_rho_max, double log_u_min, double log_u_max) {
-  return hm80_table_text("synthetic HM80 table", 20230710, log_rho_min, log_rho_max, 20, log_u_min,
-                         log_u_max, 20, [](double rho, double u) {
-                           const double a = 2 + std::atan(std::log(u)), b = 2 + std::atan(std::log(rho));
-                           return std::array<double, 2>{1e5 * a * b, 1e3 * a};
-                         });
-}
-
 TEST_F(TableRefusals, Hm80GridBeyondTheFloatRangeIsRefused) {
   TempDir d;
   const std::string yaml = "EoS:\n  planetary_HM80_rock_table_file: " + d.file("h.txt") + "\n";
-  const std::string cases[] = {hm80(-800, 800, 9, 20), hm80(-5, 5, 9, 800),
-                               hm80(-800, -700, 9, 20)};
+  const std::string cases[] = {smooth_hm80_text(20230710, -800, 800, 9, 20),
+                               smooth_hm80_text(20230710, -5, 5, 9, 800),
+                               smooth_hm80_text(20230710, -800, -700, 9, 20)};
   for (const std::string &text : cases) {
     write_file(d.file("h.txt"), text);
     EXPECT_EQ(init_one(yaml, 202), EOS_EPARSE);
@@ -198,7 +164,7 @@ TEST_F(TableRefusals, Hm80GridBeyondTheFloatRangeIsRefused) {
     EXPECT_EQ(contains(msg, "float range"), "");
     eos_clean();
   }
-  write_file(d.file("h.txt"), hm80(-5, 5, 9, 20));
+  write_file(d.file("h.txt"), smooth_hm80_text(20230710, -5, 5, 9, 20));
   ASSERT_EQ(init_one(yaml, 202), EOS_SUCCESS) << eos_last_error_message();
   EXPECT_TRUE(std::isfinite(gas_entropy_from_internal_energy(1.f, 1e6f, eos_planetary_id_HM80_rock)));
 }
@@ -217,7 +183,7 @@ long peak_rss_kb() {
 TEST_F(TableRefusals, LargeFileIsRefusedBeforeItsBodyIsRead) {
   TempDir d;
   const std::string path = d.file("big.txt");
-  write_file(path, sesame(20240101));
+  write_file(path, ideal_gas_sesame_text(20240101));
   ASSERT_EQ(truncate(path.c_str(), 300L << 20), 0);
   const long rss0 = peak_rss_kb();
   try {
@@ -250,7 +216,7 @@ TEST_F(TableRefusals, LargeFileIsRefusedBeforeItsBodyIsRead) {
 TEST_F(TableRefusals, HeaderBeyondTheFirstMegabyteIsRefused) {
   TempDir d;
   const std::string path = d.file("long.txt");
-  write_file(path, "# " + std::string(3 << 20, 'x') + "\n" + sesame(20240101));
+  write_file(path, "# " + std::string(3 << 20, 'x') + "\n" + ideal_gas_sesame_text(20240101));
   try {
     eoskit::tables::read_sesame_table(path, 0);
     ADD_FAILURE() << "accepted";

@@ -142,6 +142,42 @@ std::string hm80_table_text(const char *title, long version, double log_rho_min,
   return o.str();
 }
 
+/* A small SESAME-style table (12 x 10) of an ideal gas (gamma 5/3, c_v =
+ * 1e4 J/K/kg): u = c_v T, P = (gamma-1) rho u, c = sqrt(gamma (gamma-1) u),
+ * s = c_v ln T - (gamma-1) c_v ln rho; edit(i_rho, i_T, {u, P, c, s}) may
+ * change any entry. */
+template <class Edit>
+std::string ideal_gas_sesame_text(long version, Edit edit) {
+  std::vector<double> rho, T;
+  for (int i = 0; i < 12; ++i) rho.push_back(std::pow(10., -2 + 5. * i / 11));
+  for (int j = 0; j < 10; ++j) T.push_back(std::pow(10., 1 + 4. * j / 9));
+  return sesame_table_text("synthetic ideal-gas table", version, rho, T,
+                           [&](size_t i, size_t j) {
+                             const double g = 5. / 3., cv = 1e4, u = cv * T[j];
+                             std::array<double, 4> v = {
+                                 u, (g - 1) * rho[i] * u, std::sqrt(g * (g - 1) * u),
+                                 cv * std::log(T[j]) - (g - 1) * cv * std::log(rho[i])};
+                             edit(i, j, v);
+                             return v;
+                           });
+}
+inline std::string ideal_gas_sesame_text(long version) {
+  return ideal_gas_sesame_text(version, [](size_t, size_t, std::array<double, 4> &) {});
+}
+
+/* A 20 x 20 HM80 table on the given grid (natural logs) whose P and T rise
+ * with u and rho and stay finite even where e^log overflows (as a real
+ * table's values under an edited header would). */
+inline std::string smooth_hm80_text(long version, double log_rho_min, double log_rho_max,
+                                    double log_u_min, double log_u_max) {
+  return hm80_table_text("synthetic HM80 table", version, log_rho_min, log_rho_max, 20,
+                         log_u_min, log_u_max, 20, [](double rho, double u) {
+                           const double a = 2 + std::atan(std::log(u));
+                           const double b = 2 + std::atan(std::log(rho));
+                           return std::array<double, 2>{1e5 * a * b, 1e3 * a};
+                         });
+}
+
 }  // namespace eoskit::test
 
 #endif /* EOSKIT_TEST_UTIL_HPP */

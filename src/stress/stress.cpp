@@ -36,22 +36,20 @@ constexpr long kLongRoundTrips = 100000;
 /* ---- what each family documents ------------------------------------- */
 
 struct Policy {
-  /* The family's doc promises a finite output (and c_s > 0) for every float
-   * input, NaN and +-inf included (HM80, SESAME-style: doc/table_families.md
-   * "Never NaN").  Otherwise only finite inputs are covered by the policy
-   * (Tillotson: doc/tillotson.md "Finite output").  The ideal gas
-   * (ideal_gas_kernels.h, "Domain policy") clamps +-inf inputs into its
-   * domain, so it promises a finite output for every non-NaN input, and
-   * propagates NaN. */
-  bool finite_for_every_input;
+  /* The family's doc promises a finite output (and c_s > 0) for every
+   * non-NaN float input, +-inf included (HM80, SESAME-style:
+   * doc/table_families.md "Never NaN for a number"; the ideal gas,
+   * ideal_gas_kernels.h "Domain policy", clamps +-inf into its domain).
+   * Otherwise only finite inputs are covered by the policy (Tillotson:
+   * doc/tillotson.md "Finite output").  Every family gives NaN for a NaN
+   * input (doc/stress.md "NaN inputs"); anything else is a violation. */
   bool finite_for_every_non_nan_input;
-  bool nan_propagates;
 };
 
 Policy policy_of(const std::string &family) {
   const bool tables = family == "HM80" || family == "SESAME";
   const bool idg = family == "idg" || family == "ideal gas" || family == "isothermal";
-  return Policy{tables, idg, idg};
+  return Policy{tables || idg};
 }
 
 /* ---- the material's domain ------------------------------------------ */
@@ -203,11 +201,13 @@ float eval(const Ctx &ctx, int fi, float a, float b, float hint, Counter &c) {
                          (f.inputs != Inputs::P_u || std::isfinite(hint));
   const bool nan_in = std::isnan(a) || std::isnan(b) ||
                       (f.inputs == Inputs::P_u && std::isnan(hint));
-  /* A documented NaN propagation is not a violation. */
-  if (nan_in && ctx.policy.nan_propagates && std::isnan(out)) return out;
-  const bool covered = finite_in || ctx.policy.finite_for_every_input ||
-                       (!nan_in && ctx.policy.finite_for_every_non_nan_input);
   const float h = f.inputs == Inputs::P_u ? hint : 1.f;
+  /* NaN in, NaN out: the policy of every family. */
+  if (nan_in) {
+    if (!std::isnan(out)) c.add(k_nan_lost, a, b, out, h);
+    return out;
+  }
+  const bool covered = finite_in || ctx.policy.finite_for_every_non_nan_input;
   /* rho(P, u) returns rho_sph unchanged where it has no root (documented). */
   if (f.inputs == Inputs::P_u && (out == hint || (std::isnan(out) && std::isnan(hint))))
     return out;
@@ -839,8 +839,9 @@ void stress_material(const Options &opt, const MaterialInfo &m, long n_random, u
 }  // namespace
 
 const char *kind_name(int kind) {
-  static const char *names[k_num_kinds] = {"NaN",   "inf",  "c<=0", "P<0",   "T<0", "rho<=0",
-                                           "clamp", "mono", "undoc", "oot", "mono-ok", "mono-oot"};
+  static const char *names[k_num_kinds] = {"NaN",   "inf",    "c<=0",  "P<0", "T<0",
+                                           "rho<=0", "clamp", "mono", "NaN-in", "undoc",
+                                           "oot",   "mono-ok", "mono-oot"};
   return kind >= 0 && kind < k_num_kinds ? names[kind] : "?";
 }
 
@@ -982,7 +983,8 @@ void print(const Report &r, std::ostream &out) {
   }
   out << "Columns: violations NaN, inf (non-finite output where the family documents a finite "
          "one), c<=0, P<0, T<0, rho<=0, clamp (inverse outside its documented range), mono "
-         "(decrease where physics demands monotonicity: T and s in u, u in s); not violations: "
+         "(decrease where physics demands monotonicity: T and s in u, u in s), NaN-in (a NaN "
+         "input gave a number: every function must give NaN); not violations: "
          "undoc (non-finite output from a non-finite input, behaviour undocumented), oot "
          "(finite probes outside the table), mono-ok (decreases physics allows: P in u, P in T, "
          "P in rho at fixed s), mono-oot (demanded monotonicity broken only outside the table, where the documented extrapolation applies).\n\n";

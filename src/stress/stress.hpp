@@ -49,6 +49,7 @@ enum Kind {
   k_rho_nonpos,  /* density output <= 0 */
   k_clamp,       /* inverse outside its documented clamp range */
   k_mono,        /* decrease where physics demands monotonicity */
+  k_nan_lost,    /* a NaN input gave a number (every function must give NaN) */
   k_num_violation_kinds,
   /* Not violations: */
   k_undocumented = k_num_violation_kinds, /* non-finite output from a non-finite

@@ -12,8 +12,9 @@
  * pressure or temperature to [0, FLT_MAX]; results are clamped to the finite
  * float range, sound speeds are at least sqrt(FLT_MIN) ~ 1e-19 and densities
  * at least FLT_MIN.  So a finite input always gives a finite output and
- * c_s > 0; a NaN input propagates (it is the caller's to report).  Inside the
- * domain the formulas are SWIFT's, unchanged. */
+ * c_s > 0; a NaN input gives NaN, also where the formula does not use that
+ * input (it is the caller's to report).  Inside the domain the formulas are
+ * SWIFT's, unchanged. */
 #ifndef EOSKIT_IDEAL_GAS_KERNELS_H
 #define EOSKIT_IDEAL_GAS_KERNELS_H
 
@@ -100,8 +101,8 @@ EOS_INLINE float ideal_gas_internal_energy_from_pressure(float density, float pr
 
 /* c_s = sqrt(gamma (gamma-1) u). */
 EOS_INLINE float ideal_gas_soundspeed_from_internal_energy(float density, float u) {
-  (void)density;
-  return ideal_gas_soundspeed(ideal_gas_nonnegative(u) * hydro_gamma * hydro_gamma_minus_one);
+  return ideal_gas_soundspeed(eos_nan_pass(density, ideal_gas_nonnegative(u)) * hydro_gamma *
+                              hydro_gamma_minus_one);
 }
 
 /* c_s = sqrt(gamma P / rho). */
@@ -113,16 +114,15 @@ EOS_INLINE float ideal_gas_soundspeed_from_pressure(float density, float pressur
 /* T = (gamma-1) mu m_p u / k_B. */
 EOS_INLINE float ideal_gas_temperature_from_internal_energy(
     float density, float u, const struct ideal_gas_thermal_params *p) {
-  (void)density;
-  return ideal_gas_finite(p->temperature_per_internal_energy * ideal_gas_nonnegative(u));
+  return ideal_gas_finite(p->temperature_per_internal_energy *
+                          eos_nan_pass(density, ideal_gas_nonnegative(u)));
 }
 
 /* u = c_v T. */
 EOS_INLINE float ideal_gas_internal_energy_from_temperature(
     float density, float temperature, const struct ideal_gas_thermal_params *p) {
-  (void)density;
   return ideal_gas_finite(p->internal_energy_per_temperature *
-                          ideal_gas_nonnegative(temperature));
+                          eos_nan_pass(density, ideal_gas_nonnegative(temperature)));
 }
 
 /* P = (gamma-1) rho c_v T = rho k_B T / (mu m_p). */

@@ -4,7 +4,8 @@
  * As in SWIFT, the internal energy is fixed, u = u_iso
  * (EoS:isothermal_internal_energy, internal units), whatever u, A or P is
  * passed in; pressures and sound speeds follow from the ideal-gas relations
- * at u_iso, and temperature is T(u_iso) for every density. */
+ * at u_iso, and temperature is T(u_iso) for every density.  A NaN input
+ * still gives NaN (the caller's bug to see), through eos_isothermal_u_or_nan(). */
 #ifndef EOSKIT_ISOTHERMAL_EQUATION_OF_STATE_H
 #define EOSKIT_ISOTHERMAL_EQUATION_OF_STATE_H
 
@@ -27,89 +28,77 @@ extern struct eos_parameters eos;
 }
 #endif
 
+/* u_iso, or x if x (the u, A, P or T passed in) is NaN. */
+EOS_INLINE float eos_isothermal_u_or_nan(float x) {
+  return eos_nan_pass(x, eos.isothermal_internal_energy);
+}
+
 /* u = u_iso. */
 EOS_INLINE float gas_internal_energy_from_entropy(float density, float entropy) {
-  (void)density;
-  (void)entropy;
-  return eos.isothermal_internal_energy;
+  return eos_nan_or(density, entropy, eos.isothermal_internal_energy);
 }
 
 /* P = (gamma-1) u_iso rho. */
 EOS_INLINE float gas_pressure_from_entropy(float density, float entropy) {
-  (void)entropy;
-  return ideal_gas_pressure_from_internal_energy(density, eos.isothermal_internal_energy);
+  return ideal_gas_pressure_from_internal_energy(density, eos_isothermal_u_or_nan(entropy));
 }
 
 /* A = (gamma-1) u_iso rho^(1-gamma). */
 EOS_INLINE float gas_entropy_from_pressure(float density, float pressure) {
-  (void)pressure;
-  return ideal_gas_entropy_from_internal_energy(density, eos.isothermal_internal_energy);
+  return ideal_gas_entropy_from_internal_energy(density, eos_isothermal_u_or_nan(pressure));
 }
 
 /* c_s = sqrt(gamma (gamma-1) u_iso). */
 EOS_INLINE float gas_soundspeed_from_entropy(float density, float entropy) {
-  (void)entropy;
-  return ideal_gas_soundspeed_from_internal_energy(density, eos.isothermal_internal_energy);
+  return ideal_gas_soundspeed_from_internal_energy(density, eos_isothermal_u_or_nan(entropy));
 }
 
 /* A = (gamma-1) u_iso rho^(1-gamma). */
 EOS_INLINE float gas_entropy_from_internal_energy(float density, float u) {
-  (void)u;
-  return ideal_gas_entropy_from_internal_energy(density, eos.isothermal_internal_energy);
+  return ideal_gas_entropy_from_internal_energy(density, eos_isothermal_u_or_nan(u));
 }
 
 /* P = (gamma-1) u_iso rho. */
 EOS_INLINE float gas_pressure_from_internal_energy(float density, float u) {
-  (void)u;
-  return ideal_gas_pressure_from_internal_energy(density, eos.isothermal_internal_energy);
+  return ideal_gas_pressure_from_internal_energy(density, eos_isothermal_u_or_nan(u));
 }
 
 /* u = u_iso. */
 EOS_INLINE float gas_internal_energy_from_pressure(float density, float pressure) {
-  (void)density;
-  (void)pressure;
-  return eos.isothermal_internal_energy;
+  return eos_nan_or(density, pressure, eos.isothermal_internal_energy);
 }
 
 /* c_s = sqrt(gamma (gamma-1) u_iso). */
 EOS_INLINE float gas_soundspeed_from_internal_energy(float density, float u) {
-  (void)u;
-  return ideal_gas_soundspeed_from_internal_energy(density, eos.isothermal_internal_energy);
+  return ideal_gas_soundspeed_from_internal_energy(density, eos_isothermal_u_or_nan(u));
 }
 
 /* c_s = sqrt(gamma (gamma-1) u_iso). */
 EOS_INLINE float gas_soundspeed_from_pressure(float density, float pressure) {
-  (void)pressure;
-  return ideal_gas_soundspeed_from_internal_energy(density, eos.isothermal_internal_energy);
+  return ideal_gas_soundspeed_from_internal_energy(density, eos_isothermal_u_or_nan(pressure));
 }
 
 /* T = (gamma-1) mu m_p u_iso / k_B. */
 EOS_INLINE float gas_temperature_from_internal_energy(float density, float u) {
-  (void)u;
-  return ideal_gas_temperature_from_internal_energy(density, eos.isothermal_internal_energy,
-                                              &eos.idg);
+  return ideal_gas_temperature_from_internal_energy(density, eos_isothermal_u_or_nan(u), &eos.idg);
 }
 
 /* P = (gamma-1) u_iso rho: the gas is at T(u_iso) whatever T is asked. */
 EOS_INLINE float gas_pressure_from_density_and_temperature(float density,
                                                            float temperature) {
-  (void)temperature;
-  return ideal_gas_pressure_from_internal_energy(density, eos.isothermal_internal_energy);
+  return ideal_gas_pressure_from_internal_energy(density, eos_isothermal_u_or_nan(temperature));
 }
 
 /* rho = P / ((gamma-1) u_iso), the inverse of the pressure above. */
 EOS_INLINE float gas_density_from_pressure_and_temperature(float pressure,
                                                            float temperature) {
-  (void)temperature;
   return ideal_gas_positive(ideal_gas_nonnegative(pressure) * hydro_one_over_gamma_minus_one /
-                            eos.isothermal_internal_energy);
+                            eos_isothermal_u_or_nan(temperature));
 }
 
 /* s = c_v [ln(T(u_iso) / 1 K) - (gamma-1) ln(rho / 1 kg m^-3)]. */
 EOS_INLINE float gas_specific_entropy_from_internal_energy(float density, float u) {
-  (void)u;
-  return ideal_gas_specific_entropy_from_internal_energy(
-      density, eos.isothermal_internal_energy, &eos.idg);
+  return ideal_gas_specific_entropy_from_internal_energy(density, eos_isothermal_u_or_nan(u), &eos.idg);
 }
 
 #endif /* EOSKIT_ISOTHERMAL_EQUATION_OF_STATE_H */

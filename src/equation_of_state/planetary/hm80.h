@@ -15,7 +15,8 @@
  *    (rho_min, u_min)); s(rho, u) and u(rho, s) use the same piecewise-linear
  *    map, so u(rho, s(rho, u)) = u.
  *  - every other function inverts these by bracketed bisection.
- * Every kernel returns a finite number for any input; sound speeds are > 0. */
+ * Every kernel returns a finite number for any non-NaN input (sound speeds
+ * > 0) and NaN for a NaN input. */
 #ifndef EOSKIT_PLANETARY_HM80_H
 #define EOSKIT_PLANETARY_HM80_H
 
@@ -106,14 +107,14 @@ EOS_INLINE float hm80_log_T(const struct HM80_params *m, float log_rho, float lo
 /* P(rho, u): SWIFT's method; 0 for u <= 0 (as SWIFT) or rho <= 0. */
 EOS_INLINE float HM80_pressure_from_internal_energy(float density, float u,
                                                     const struct HM80_params *m) {
-  if (!(u > 0.f) || !(density > 0.f)) return 0.f;
+  if (!(u > 0.f) || !(density > 0.f)) return eos_nan_or(density, u, 0.f);
   return hm80_exp(hm80_log_P(m, hm80_log_input(density), hm80_log_input(u)));
 }
 
 /* T(rho, u) from the T block; 0 for u <= 0 or rho <= 0. */
 EOS_INLINE float HM80_temperature_from_internal_energy(float density, float u,
                                                        const struct HM80_params *m) {
-  if (!(u > 0.f) || !(density > 0.f)) return 0.f;
+  if (!(u > 0.f) || !(density > 0.f)) return eos_nan_or(density, u, 0.f);
   return hm80_exp(hm80_log_T(m, hm80_log_input(density), hm80_log_input(u)));
 }
 
@@ -121,7 +122,7 @@ EOS_INLINE float HM80_temperature_from_internal_energy(float density, float u,
  * at least sqrt(P/rho) and c_min. */
 EOS_INLINE float HM80_soundspeed_from_internal_energy(float density, float u,
                                                       const struct HM80_params *m) {
-  if (!(u > 0.f) || !(density > 0.f)) return m->c_min;
+  if (!(u > 0.f) || !(density > 0.f)) return eos_nan_or(density, u, m->c_min);
   {
     const float rho = eos_minf(density, FLT_MAX), uu = eos_minf(u, FLT_MAX);
     struct hm80_cell c;
@@ -180,32 +181,38 @@ EOS_INLINE float hm80_s_log(const struct HM80_params *m, float log_rho, float lo
 
 EOS_INLINE float HM80_entropy_from_internal_energy(float density, float u,
                                                    const struct HM80_params *m) {
-  const float log_rho = hm80_log_input(density > 0.f ? density : FLT_MIN);
-  const float log_u = (u > 0.f) ? eos_maxf(hm80_log_input(u), m->log_u_lo) : m->log_u_lo;
-  return hm80_s_log(m, log_rho, eos_minf(log_u, m->log_u_hi));
+  if (isunordered(density, u)) return density + u;
+  {
+    const float log_rho = hm80_log_input(density > 0.f ? density : FLT_MIN);
+    const float log_u = (u > 0.f) ? eos_maxf(hm80_log_input(u), m->log_u_lo) : m->log_u_lo;
+    return hm80_s_log(m, log_rho, eos_minf(log_u, m->log_u_hi));
+  }
 }
 
 /* u(rho, s): the inverse of the same map. */
 EOS_INLINE float HM80_internal_energy_from_entropy(float density, float entropy,
                                                    const struct HM80_params *m) {
-  const float log_rho = hm80_log_input(density > 0.f ? density : FLT_MIN);
-  const float s = (entropy == entropy) ? eos_minf(eos_maxf(entropy, -FLT_MAX), FLT_MAX) : 0.f;
-  int i, lo = 0, hi = m->num_s - 1;
-  float w;
-  hm80_isen_row(m, log_rho, &i, &w);
-  while (hi - lo > 1) {
-    const int mid = (lo + hi) / 2;
-    if (m->isen_s[mid] <= s)
-      lo = mid;
-    else
-      hi = mid;
-  }
+  if (isunordered(density, entropy)) return density + entropy;
   {
-    const float s0 = m->isen_s[lo], s1 = m->isen_s[lo + 1];
-    const double f = ((double)s - s0) / ((double)s1 - s0);
-    const double v0 = hm80_isen_v(m, lo, i, w), v1 = hm80_isen_v(m, lo + 1, i, w);
-    const double lu = v0 + f * (v1 - v0);
-    return hm80_exp_d(eos_min(eos_max(lu, (double)m->log_u_lo), (double)m->log_u_hi));
+    const float log_rho = hm80_log_input(density > 0.f ? density : FLT_MIN);
+    const float s = eos_minf(eos_maxf(entropy, -FLT_MAX), FLT_MAX);
+    int i, lo = 0, hi = m->num_s - 1;
+    float w;
+    hm80_isen_row(m, log_rho, &i, &w);
+    while (hi - lo > 1) {
+      const int mid = (lo + hi) / 2;
+      if (m->isen_s[mid] <= s)
+        lo = mid;
+      else
+        hi = mid;
+    }
+    {
+      const float s0 = m->isen_s[lo], s1 = m->isen_s[lo + 1];
+      const double f = ((double)s - s0) / ((double)s1 - s0);
+      const double v0 = hm80_isen_v(m, lo, i, w), v1 = hm80_isen_v(m, lo + 1, i, w);
+      const double lu = v0 + f * (v1 - v0);
+      return hm80_exp_d(eos_min(eos_max(lu, (double)m->log_u_lo), (double)m->log_u_hi));
+    }
   }
 }
 
@@ -250,10 +257,13 @@ static inline float hm80_log_u_from_log_T(const struct HM80_params *m, float log
 /* u(rho, P): the lowest u with P(rho, u) = P. */
 EOS_INLINE float HM80_internal_energy_from_pressure(float density, float pressure,
                                                     const struct HM80_params *m) {
-  const float log_rho = hm80_log_input(density > 0.f ? density : FLT_MIN);
-  const float log_P = (pressure > 0.f) ? hm80_log_input(pressure) : HM80_LOG_MIN;
-  const struct eos_root_problem p = hm80_problem(m, hm80_root_u_from_P, log_rho, log_P);
-  return hm80_exp_d(eos_root_scan(&p, m->log_u_lo, m->log_u_hi, 4 * m->num_u, 0));
+  if (isunordered(density, pressure)) return density + pressure;
+  {
+    const float log_rho = hm80_log_input(density > 0.f ? density : FLT_MIN);
+    const float log_P = (pressure > 0.f) ? hm80_log_input(pressure) : HM80_LOG_MIN;
+    const struct eos_root_problem p = hm80_problem(m, hm80_root_u_from_P, log_rho, log_P);
+    return hm80_exp_d(eos_root_scan(&p, m->log_u_lo, m->log_u_hi, 4 * m->num_u, 0));
+  }
 }
 
 EOS_INLINE float HM80_pressure_from_entropy(float density, float entropy,
@@ -283,7 +293,7 @@ EOS_INLINE float HM80_soundspeed_from_pressure(float density, float pressure,
 /* P(rho, T) = P(rho, u(rho, T)); 0 for rho <= 0 or T <= 0. */
 EOS_INLINE float HM80_pressure_from_density_and_temperature(float density, float T,
                                                             const struct HM80_params *m) {
-  if (!(density > 0.f) || !(T > 0.f)) return 0.f;
+  if (!(density > 0.f) || !(T > 0.f)) return eos_nan_or(density, T, 0.f);
   {
     const float log_rho = hm80_log_input(density);
     return hm80_exp(hm80_log_P(m, log_rho, hm80_log_u_from_log_T(m, log_rho,
@@ -292,11 +302,12 @@ EOS_INLINE float HM80_pressure_from_density_and_temperature(float density, float
 }
 
 /* rho(P, T): the highest density in the table range with P(rho, T) = P;
- * clamped to the range if P is not reached; 0 for P <= 0 or T <= 0. */
+ * clamped to the range if P is not reached; the low end of the range for
+ * P <= 0 or T <= 0; NaN for a NaN input. */
 EOS_INLINE float HM80_density_from_pressure_and_temperature(float P, float T,
                                                             const struct HM80_params *m) {
-  /* No density gives P <= 0 (or a NaN): the low end of the clamp range. */
-  if (!(P > 0.f) || !(T > 0.f)) return hm80_exp_d(m->log_rho_lo);
+  /* No density gives P <= 0: the low end of the clamp range. */
+  if (!(P > 0.f) || !(T > 0.f)) return eos_nan_or(P, T, hm80_exp_d(m->log_rho_lo));
   {
     const struct eos_root_problem p =
         hm80_problem(m, hm80_root_rho_from_PT, hm80_log_input(T), hm80_log_input(P));
@@ -306,11 +317,12 @@ EOS_INLINE float HM80_density_from_pressure_and_temperature(float P, float T,
 
 /* rho(P, u): SWIFT's semantics -- the root of P(rho, u) = P closest (in
  * log rho) to rho_ref within a factor 10 either side; rho_sph if none, or if
- * u <= 0, P <= 0 or rho_ref <= 0. */
+ * u <= 0, P <= 0 or rho_ref <= 0; NaN if any input is NaN. */
 EOS_INLINE float HM80_density_from_pressure_and_internal_energy(float P, float u,
                                                                 float rho_ref, float rho_sph,
                                                                 const struct HM80_params *m) {
-  if (!(u > 0.f) || !(P > 0.f) || !(rho_ref > 0.f)) return rho_sph;
+  if (!(u > 0.f) || !(P > 0.f) || !(rho_ref > 0.f) || rho_sph != rho_sph)
+    return eos_nan_or(P, u, eos_nan_or(rho_ref, rho_sph, rho_sph));
   {
     const struct eos_root_problem p =
         hm80_problem(m, hm80_root_rho_from_Pu, hm80_log_input(u), hm80_log_input(P));

@@ -103,14 +103,14 @@ EOS_INLINE float idg_density_from_pressure_and_temperature(
                                                          &p->thermal);
 }
 
-/* rho = P / ((gamma-1) u): unique, so rho_ref and rho_sph are not needed. */
+/* rho = P / ((gamma-1) u): unique, so rho_ref and rho_sph are not needed
+ * (but a NaN among them gives NaN). */
 EOS_INLINE float idg_density_from_pressure_and_internal_energy(
     float pressure, float u, float rho_ref, float rho_sph, const struct idg_params *p) {
-  (void)rho_ref;
-  (void)rho_sph;
   (void)p;
-  return ideal_gas_positive(ideal_gas_nonnegative(pressure) / ideal_gas_positive(u) *
-                            hydro_one_over_gamma_minus_one);
+  return eos_nan_or(rho_ref, rho_sph,
+                    ideal_gas_positive(ideal_gas_nonnegative(pressure) / ideal_gas_positive(u) *
+                                       hydro_one_over_gamma_minus_one));
 }
 
 #endif /* EOSKIT_PLANETARY_IDEAL_GAS_H */

@@ -20,8 +20,9 @@
  *  - Optional resampled mode (off by default): P, c_s, T and s(rho, u)
  *    bilinear in (rho, u) on a grid uniform in the inputs' float bits,
  *    filled from the kernels above; no search, log or exp.
- * Every kernel returns a finite number for any input; sound speeds are > 0.
- * See doc/table_families.md for the policies. */
+ * Every kernel returns a finite number for any non-NaN input (sound speeds
+ * > 0) and NaN for a NaN input.  See doc/table_families.md for the
+ * policies. */
 #ifndef EOSKIT_PLANETARY_SESAME_H
 #define EOSKIT_PLANETARY_SESAME_H
 
@@ -309,7 +310,7 @@ EOS_INLINE float SESAME_pressure_from_internal_energy(float density, float u,
   int k;
   float tr, tu;
   if (sesame_rs_cell(m, density, u, &k, &tr, &tu)) return sesame_rs_value(m, m->rs_P, k, tr, tu);
-  if (!(u > 0.f) || !(density > 0.f)) return 0.f;
+  if (!(u > 0.f) || !(density > 0.f)) return eos_nan_or(density, u, 0.f);
   return sesame_exp(sesame_log_P_rho_u(m, sesame_log_input(density), sesame_log_input(u)));
 }
 
@@ -363,7 +364,7 @@ EOS_INLINE float SESAME_soundspeed_from_internal_energy(float density, float u,
   int k;
   float tr, tu;
   if (sesame_rs_cell(m, density, u, &k, &tr, &tu)) return sesame_rs_value(m, m->rs_c, k, tr, tu);
-  if (!(u > 0.f) || !(density > 0.f)) return m->c_tiny;
+  if (!(u > 0.f) || !(density > 0.f)) return eos_nan_or(density, u, m->c_tiny);
   {
     struct sesame_cell c;
     sesame_locate(m, sesame_log_input(density), sesame_log_input(u), &c);
@@ -376,7 +377,7 @@ EOS_INLINE float SESAME_soundspeed_from_internal_energy(float density, float u,
  * speed benchmark.  Same results. */
 EOS_INLINE float SESAME_pressure_from_internal_energy_direct(float density, float u,
                                                              const struct SESAME_params *m) {
-  if (!(u > 0.f) || !(density > 0.f)) return 0.f;
+  if (!(u > 0.f) || !(density > 0.f)) return eos_nan_or(density, u, 0.f);
   {
     struct sesame_cell c;
     sesame_locate_direct(m, sesame_log_input(density), sesame_log_input(u), &c);
@@ -386,7 +387,7 @@ EOS_INLINE float SESAME_pressure_from_internal_energy_direct(float density, floa
 
 EOS_INLINE float SESAME_soundspeed_from_internal_energy_direct(float density, float u,
                                                                const struct SESAME_params *m) {
-  if (!(u > 0.f) || !(density > 0.f)) return m->c_tiny;
+  if (!(u > 0.f) || !(density > 0.f)) return eos_nan_or(density, u, m->c_tiny);
   {
     struct sesame_cell c;
     sesame_locate_direct(m, sesame_log_input(density), sesame_log_input(u), &c);
@@ -434,7 +435,7 @@ EOS_INLINE float SESAME_temperature_from_internal_energy(float density, float u,
   int k;
   float tr, tu;
   if (sesame_rs_cell(m, density, u, &k, &tr, &tu)) return sesame_rs_value(m, m->rs_T, k, tr, tu);
-  if (!(u > 0.f) || !(density > 0.f)) return 0.f;
+  if (!(u > 0.f) || !(density > 0.f)) return eos_nan_or(density, u, 0.f);
   return sesame_exp(sesame_log_T_rho_u(m, sesame_log_input(density), sesame_log_input(u)));
 }
 
@@ -485,10 +486,13 @@ EOS_INLINE struct eos_root_problem sesame_problem(const struct SESAME_params *m,
 /* u(rho, s): inverts s(rho, u) (non-decreasing in u) by bisection in log u. */
 EOS_INLINE float SESAME_internal_energy_from_entropy(float density, float entropy,
                                                      const struct SESAME_params *m) {
-  const float log_rho = sesame_log_input(density > 0.f ? density : FLT_MIN);
-  const float s = (entropy == entropy) ? eos_minf(eos_maxf(entropy, -FLT_MAX), FLT_MAX) : 0.f;
-  const struct eos_root_problem p = sesame_problem(m, sesame_root_u_from_s, log_rho, s);
-  return sesame_exp_d(eos_root_monotone(&p, m->log_u_lo, m->log_u_hi));
+  if (isunordered(density, entropy)) return density + entropy;
+  {
+    const float log_rho = sesame_log_input(density > 0.f ? density : FLT_MIN);
+    const float s = eos_minf(eos_maxf(entropy, -FLT_MAX), FLT_MAX);
+    const struct eos_root_problem p = sesame_problem(m, sesame_root_u_from_s, log_rho, s);
+    return sesame_exp_d(eos_root_monotone(&p, m->log_u_lo, m->log_u_hi));
+  }
 }
 
 /* s(rho, u); for u <= 0 the entropy at the lowest searched u. */
@@ -497,10 +501,11 @@ EOS_INLINE float SESAME_entropy_from_internal_energy(float density, float u,
   int k;
   float tr, tu;
   if (sesame_rs_cell(m, density, u, &k, &tr, &tu)) return sesame_rs_value(m, m->rs_s, k, tr, tu);
+  if (isunordered(density, u)) return density + u;
   {
-  const float log_rho = sesame_log_input(density > 0.f ? density : FLT_MIN);
-  const float log_u = (u > 0.f) ? eos_maxf(sesame_log_input(u), m->log_u_lo) : m->log_u_lo;
-  return sesame_s_log(m, log_rho, eos_minf(log_u, m->log_u_hi));
+    const float log_rho = sesame_log_input(density > 0.f ? density : FLT_MIN);
+    const float log_u = (u > 0.f) ? eos_maxf(sesame_log_input(u), m->log_u_lo) : m->log_u_lo;
+    return sesame_s_log(m, log_rho, eos_minf(log_u, m->log_u_hi));
   }
 }
 
@@ -528,10 +533,8 @@ static inline int sesame_scan_step(const struct eos_root_problem *p, double x, d
  * knot of both rows and the midpoints between them (at most 4 num_T + 2
  * evaluations), then bisects the first sign change (<= 64 steps).  If P is
  * never reached, the end of the search range where |F| is smaller. */
-EOS_INLINE float SESAME_internal_energy_from_pressure(float density, float pressure,
-                                                      const struct SESAME_params *m) {
-  const float log_rho = sesame_log_input(density > 0.f ? density : FLT_MIN);
-  const float log_P = (pressure > 0.f) ? sesame_log_input(pressure) : SESAME_LOG_MIN;
+static inline float sesame_u_from_log_P(const struct SESAME_params *m, float log_rho,
+                                        float log_P) {
   const int nT = m->num_T;
   const int i = sesame_clamp_index(sesame_find(log_rho, m->log_rho, m->num_rho), m->num_rho);
   const float *r1 = m->log_u + i * nT, *r2 = r1 + nT;
@@ -556,6 +559,13 @@ EOS_INLINE float SESAME_internal_energy_from_pressure(float density, float press
       sesame_scan_step(&p, hi, &x0, &F0, &root))
     return sesame_exp_d(root);
   return sesame_exp_d(fabs(F_lo) <= fabs(F0) ? lo : hi);
+}
+
+EOS_INLINE float SESAME_internal_energy_from_pressure(float density, float pressure,
+                                                      const struct SESAME_params *m) {
+  if (isunordered(density, pressure)) return density + pressure;
+  return sesame_u_from_log_P(m, sesame_log_input(density > 0.f ? density : FLT_MIN),
+                             (pressure > 0.f) ? sesame_log_input(pressure) : SESAME_LOG_MIN);
 }
 
 EOS_INLINE float SESAME_pressure_from_entropy(float density, float entropy,
@@ -597,7 +607,7 @@ EOS_INLINE float sesame_log_P_rho_T(const struct SESAME_params *m, float log_rho
 /* P(rho, T); 0 for rho <= 0 or T <= 0. */
 EOS_INLINE float SESAME_pressure_from_density_and_temperature(float density, float T,
                                                               const struct SESAME_params *m) {
-  if (!(density > 0.f) || !(T > 0.f)) return 0.f;
+  if (!(density > 0.f) || !(T > 0.f)) return eos_nan_or(density, T, 0.f);
   return sesame_exp(sesame_log_P_rho_T(m, sesame_log_input(density), sesame_log_input(T)));
 }
 
@@ -622,15 +632,15 @@ EOS_INLINE int sesame_rho_T_bracket(const struct SESAME_params *m, float log_T, 
 
 /* rho(P, T): the highest density in the table range with P(rho, T) = P,
  * clamped to the table's density range if P is not reached, and the low end
- * of that range for P <= 0, T <= 0 or NaN (no density gives such a
- * pressure).  The bracket is first guessed on the table's density nodes
+ * of that range for P <= 0 or T <= 0 (no density gives such a pressure);
+ * NaN for a NaN input.  The bracket is first guessed on the table's density nodes
  * (sesame_rho_T_bracket); if the exact P(rho, T) has a root there (a sign
  * change and a residual below 1e-5 in ln P after bisection: about 40
  * evaluations), that root, else the full scan from the top at 2 num_rho
  * points and bisection (up to 20x more; doc/benchmarks-speed.md). */
 EOS_INLINE float SESAME_density_from_pressure_and_temperature(float P, float T,
                                                               const struct SESAME_params *m) {
-  if (!(P > 0.f) || !(T > 0.f)) return sesame_exp_d(m->log_rho_lo);
+  if (!(P > 0.f) || !(T > 0.f)) return eos_nan_or(P, T, sesame_exp_d(m->log_rho_lo));
   {
     const float log_T = sesame_log_input(T), log_P = sesame_log_input(P);
     const struct eos_root_problem p = sesame_problem(m, sesame_root_rho_from_PT, log_T, log_P);
@@ -655,10 +665,11 @@ EOS_INLINE float SESAME_density_from_pressure_and_temperature(float P, float T,
 
 /* rho(P, u): SWIFT's semantics -- the root of P(rho, u) = P closest (in
  * log rho) to rho_ref within a factor 10 either side; rho_sph if there is
- * none, or if u <= 0, P <= 0 or rho_ref <= 0. */
+ * none, or if u <= 0, P <= 0 or rho_ref <= 0; NaN if any input is NaN. */
 EOS_INLINE float SESAME_density_from_pressure_and_internal_energy(
     float P, float u, float rho_ref, float rho_sph, const struct SESAME_params *m) {
-  if (!(u > 0.f) || !(P > 0.f) || !(rho_ref > 0.f)) return rho_sph;
+  if (!(u > 0.f) || !(P > 0.f) || !(rho_ref > 0.f) || rho_sph != rho_sph)
+    return eos_nan_or(P, u, eos_nan_or(rho_ref, rho_sph, rho_sph));
   {
     const struct eos_root_problem p =
         sesame_problem(m, sesame_root_rho_from_Pu, sesame_log_input(u), sesame_log_input(P));

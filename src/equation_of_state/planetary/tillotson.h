@@ -15,10 +15,11 @@
  * (tillotson_build.cpp) and interpolated here with cubic / bicubic Hermite
  * interpolation using the exact derivatives at the nodes.
  *
- * Input policy (every kernel returns a finite value for finite input):
- * rho <= 0 is read as a tiny positive density, u < 0 as u = 0 in P(rho, u)
- * and its derivatives (the formula has a pole at u = -u_0 eta^2), results
- * are clamped to +-FLT_MAX.  No allocation, no I/O, no abort. */
+ * Input policy (every kernel returns a finite value for finite input, and
+ * NaN for a NaN input): rho <= 0 is read as a tiny positive density, u < 0
+ * as u = 0 in P(rho, u) and its derivatives (the formula has a pole at
+ * u = -u_0 eta^2), results are clamped to +-FLT_MAX.  No allocation, no
+ * I/O, no abort. */
 #ifndef EOSKIT_PLANETARY_TILLOTSON_H
 #define EOSKIT_PLANETARY_TILLOTSON_H
 
@@ -577,6 +578,7 @@ static inline double til_density_from_pressure_and_internal_energy_d(
  * at extreme input) is recomputed in double and clamped to FLT_MAX. */
 EOS_INLINE float Til_pressure_from_internal_energy(float density, float u,
                                                    const struct Til_params *mat) {
+  if (isunordered(density, u)) return density + u;
   if (!(u > 0.f)) u = 0.f;
   if (!(density > 0.f)) density = FLT_MIN;
   {
@@ -624,18 +626,21 @@ EOS_INLINE float Til_pressure_from_internal_energy(float density, float u,
 /* c_s(rho, u): the thermodynamic sound speed, in double, >= c_s_min. */
 EOS_INLINE float Til_soundspeed_from_internal_energy(float density, float u,
                                                      const struct Til_params *mat) {
+  if (isunordered(density, u)) return density + u;
   return til_to_float(til_soundspeed_d(mat, density, u));
 }
 
 /* T(rho, u) = (u - u_cold(rho)) / C_V, >= 0. */
 EOS_INLINE float Til_temperature_from_internal_energy(float density, float u,
                                                       const struct Til_params *mat) {
+  if (isunordered(density, u)) return density + u;
   return til_to_float(til_temperature_d(mat, density, u));
 }
 
 /* P(rho, T) = P(rho, u_cold(rho) + C_V T), T < 0 read as 0. */
 EOS_INLINE float Til_pressure_from_density_and_temperature(float density, float T,
                                                            const struct Til_params *mat) {
+  if (isunordered(density, T)) return density + T;
   const double t = T > 0.f ? (double)T : 0.;
   return Til_pressure_from_internal_energy(
       density, til_to_float(til_u_cold_d(mat, density) + (double)mat->C_V * t), mat);
@@ -644,24 +649,28 @@ EOS_INLINE float Til_pressure_from_density_and_temperature(float density, float 
 /* rho(P, T), see til_density_from_pressure_and_temperature_d. */
 EOS_INLINE float Til_density_from_pressure_and_temperature(float P, float T,
                                                            const struct Til_params *mat) {
+  if (isunordered(P, T)) return P + T;
   return til_to_float(til_density_from_pressure_and_temperature_d(mat, P, T));
 }
 
 /* s(rho, u). */
 EOS_INLINE float Til_entropy_from_internal_energy(float density, float u,
                                                   const struct Til_params *mat) {
+  if (isunordered(density, u)) return density + u;
   return til_to_float(til_entropy_d(mat, density, u));
 }
 
 /* u(rho, s). */
 EOS_INLINE float Til_internal_energy_from_entropy(float density, float entropy,
                                                   const struct Til_params *mat) {
+  if (isunordered(density, entropy)) return density + entropy;
   return til_to_float(til_internal_energy_from_entropy_d(mat, density, entropy));
 }
 
 /* P(rho, s). */
 EOS_INLINE float Til_pressure_from_entropy(float density, float entropy,
                                            const struct Til_params *mat) {
+  if (isunordered(density, entropy)) return density + entropy;
   return til_to_float(
       til_P_d(mat, density, til_internal_energy_from_entropy_d(mat, density, entropy), NULL,
               NULL));
@@ -670,6 +679,7 @@ EOS_INLINE float Til_pressure_from_entropy(float density, float entropy,
 /* c_s(rho, s). */
 EOS_INLINE float Til_soundspeed_from_entropy(float density, float entropy,
                                              const struct Til_params *mat) {
+  if (isunordered(density, entropy)) return density + entropy;
   return til_to_float(
       til_soundspeed_d(mat, density, til_internal_energy_from_entropy_d(mat, density, entropy)));
 }
@@ -677,12 +687,14 @@ EOS_INLINE float Til_soundspeed_from_entropy(float density, float entropy,
 /* u(rho, P). */
 EOS_INLINE float Til_internal_energy_from_pressure(float density, float P,
                                                    const struct Til_params *mat) {
+  if (isunordered(density, P)) return density + P;
   return til_to_float(til_internal_energy_from_pressure_d(mat, density, P));
 }
 
 /* s(rho, P) = s(rho, u(rho, P)). */
 EOS_INLINE float Til_entropy_from_pressure(float density, float P,
                                            const struct Til_params *mat) {
+  if (isunordered(density, P)) return density + P;
   return til_to_float(
       til_entropy_d(mat, density, til_internal_energy_from_pressure_d(mat, density, P)));
 }
@@ -690,6 +702,7 @@ EOS_INLINE float Til_entropy_from_pressure(float density, float P,
 /* c_s(rho, P) = c_s(rho, u(rho, P)). */
 EOS_INLINE float Til_soundspeed_from_pressure(float density, float P,
                                               const struct Til_params *mat) {
+  if (isunordered(density, P)) return density + P;
   return til_to_float(
       til_soundspeed_d(mat, density, til_internal_energy_from_pressure_d(mat, density, P)));
 }
@@ -698,6 +711,7 @@ EOS_INLINE float Til_soundspeed_from_pressure(float density, float P,
 EOS_INLINE float Til_density_from_pressure_and_internal_energy(float P, float u, float rho_ref,
                                                                float rho_sph,
                                                                const struct Til_params *mat) {
+  if (isunordered(P, u) || isunordered(rho_ref, rho_sph)) return P + u + rho_ref + rho_sph;
   return til_to_float(
       til_density_from_pressure_and_internal_energy_d(mat, P, u, rho_ref, rho_sph));
 }
