@@ -6,7 +6,7 @@ AM_CXXFLAGS = -Wall -Wextra $(OPENMP_CXXFLAGS)
 lib_LTLIBRARIES = libeoskit.la
 libeoskit_la_SOURCES = \
   eos/errors.cpp eos/units.cpp eos/parameters.cpp eos/eos_init.cpp \
-  eos/ideal_gas_thermal.cpp tables/table_reader.cpp tables/table_cache.cpp \
+  eos/ideal_gas_thermal.cpp eos/table_flags.cpp tables/table_reader.cpp tables/table_cache.cpp \
   io/ic_reader.cpp io/snapshot_writer.cpp \
   sph/neighbours.cpp sph/hydro.cpp sph/driver.cpp sph/scenes.cpp
 # Exactly one module's C++ side is built: the configured one.
@@ -62,7 +62,8 @@ nodist_pkginclude_HEADERS = eoskit_config.h
 
 noinst_HEADERS = \
   eos/error.hpp eos/report.hpp eos/module.hpp eos/state.hpp eos/units.hpp \
-  eos/parameters.hpp eos/functions.hpp eos/ideal_gas_thermal.hpp tables/table_reader.hpp \
+  eos/parameters.hpp eos/functions.hpp eos/ideal_gas_thermal.hpp eos/table_flags.hpp \
+  tables/table_reader.hpp \
   tables/table_cache.hpp tables/cache_schema.hpp \
   equation_of_state/planetary/registry.hpp equation_of_state/planetary/builders.hpp \
   equation_of_state/planetary/tillotson_build.hpp equation_of_state/planetary/table_build.hpp \

@@ -39,6 +39,19 @@ enum eos_quantity {
   eos_quantity_count
 };
 
+/* Where a state (rho, u) lies against the table of its material, as
+ * gas_out_of_table_from_internal_energy() returns it: 0 inside, else these
+ * bits.  The functions still answer outside (SWIFT's extrapolation); the
+ * flags let a caller count and report such states.  Always 0 in the
+ * ideal-gas and isothermal builds (no table). */
+enum eos_table_flag {
+  eos_table_density_low = 1,  /* rho below the table's density range */
+  eos_table_density_high = 2, /* rho above it */
+  eos_table_energy_low = 4,   /* u below the table's u range at that rho */
+  eos_table_energy_high = 8,  /* u above it */
+  eos_table_not_loaded = 16   /* planetary: the material is not loaded */
+};
+
 /* Options of eos_init_with_options(); zero-initialise, then set what you need. */
 struct eos_init_options {
   /* SWIFT-style YAML parameter file (EoS: and InternalUnitSystem: are read,

@@ -7,7 +7,7 @@ AM_LDFLAGS = $(OPENMP_CXXFLAGS)
 LDADD = $(top_builddir)/src/libeoskit_cli.la $(top_builddir)/src/libeoskit.la $(GTEST_LIBS)
 
 check_PROGRAMS = test_gas_eos test_parameters test_cli test_table_reader test_hdf5_io \
-  test_sph test_init_threads test_nan_inputs
+  test_sph test_init_threads test_nan_inputs test_out_of_table
 test_gas_eos_SOURCES = test_gas_eos.cc test_util.hpp
 test_parameters_SOURCES = test_parameters.cc test_util.hpp
 test_cli_SOURCES = test_cli.cc test_util.hpp
@@ -16,6 +16,7 @@ test_hdf5_io_SOURCES = test_hdf5_io.cc test_util.hpp
 test_sph_SOURCES = test_sph.cc test_util.hpp
 test_init_threads_SOURCES = test_init_threads.cc test_util.hpp
 test_nan_inputs_SOURCES = test_nan_inputs.cc test_util.hpp
+test_out_of_table_SOURCES = test_out_of_table.cc test_util.hpp
 test_hdf5_io_CPPFLAGS = $(AM_CPPFLAGS) $(HDF5_CFLAGS)
 test_hdf5_io_LDADD = $(LDADD) $(HDF5_LIBS)
 # Planetary-only tests.

@@ -14,7 +14,8 @@ except ImportError:
 UNITS = ["Unit mass in cgs (U_M)", "Unit length in cgs (U_L)", "Unit time in cgs (U_t)",
          "Unit current in cgs (U_I)", "Unit temperature in cgs (U_T)"]
 FIELDS = ["Coordinates", "Velocities", "Masses", "SmoothingLengths", "InternalEnergies",
-          "ParticleIDs", "Densities", "Pressures", "Entropies", "Temperatures", "MaterialIDs"]
+          "ParticleIDs", "Densities", "Pressures", "Entropies", "Temperatures", "MaterialIDs",
+          "OutOfTableFlags"]
 DATASET_ATTRS = ["U_M exponent", "U_L exponent", "U_t exponent", "U_I exponent",
                  "U_T exponent", "h-scale exponent", "a-scale exponent",
                  "Conversion factor to CGS (not including cosmological corrections)"]

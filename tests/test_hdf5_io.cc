@@ -232,6 +232,7 @@ ParticleSet sample_particles(size_t n) {
     p.P.push_back(1e9 + t);
     p.s.push_back(1e3 + t);
     p.T.push_back(300. + t);
+    p.table_flags.push_back(int(i % 32));
   }
   return p;
 }

@@ -667,3 +667,49 @@ TEST(SphCli, MissingParameterFileIsAnError) {
   EXPECT_NE(err.str().find("/nonexistent/params.yml"), std::string::npos) << err.str();
   ensure_eos();
 }
+
+/* Every snapshot carries each particle's out-of-table flags, and the run
+ * summary counts the states outside each material's table (granite below
+ * Tillotson's rho_min in the planetary build; none for a gas). */
+TEST(SphDriver, OutOfTableStatesAreFlaggedAndCounted) {
+  eos_clean();
+#if defined(EOS_PLANETARY)
+  const int ids[] = {0, 101};
+  ASSERT_EQ(test::init_from_yaml("EoS: {}\n", ids, 2), EOS_SUCCESS) << eos_last_error_message();
+  const int granite = 101;
+#else
+  ensure_eos();
+  const int granite = 0;
+#endif
+  io::SimHeader hd;
+  io::ParticleSet p = lattice(6, 1., 0.5, 1e6, 0., 1, hd); /* rho = 0.5: below 1 kg/m^3 */
+  for (size_t i = 0; i < p.size(); i += 2) p.mat_id[i] = granite;
+  RunConfig c = quiet_config(1e-7);
+  c.write_snapshots = true;
+  c.snapshot_delta = c.time_end;
+  std::vector<std::vector<int>> flags;
+  const RunSummary s = run(p, hd, c, std::cerr,
+                           [&](const std::string &, const io::ParticleSet &q,
+                               const io::SimHeader &) { flags.push_back(q.table_flags); });
+  ASSERT_EQ(flags.size(), 2u);
+  for (const auto &f : flags) {
+    ASSERT_EQ(f.size(), p.size());
+    for (size_t i = 0; i < p.size(); ++i)
+      EXPECT_EQ(f[i], p.mat_id[i] == 101 ? (int)eos_table_density_low : 0) << "particle " << i;
+  }
+  std::ostringstream out;
+  print_summary(out, s);
+#if defined(EOS_PLANETARY)
+  const long n = (long)p.size() / 2 * 3; /* 2 snapshots and the end */
+  EXPECT_EQ(s.out_of_table.outside(), n);
+  EXPECT_NE(out.str().find("material 101 (Tillotson granite): " + std::to_string(n) + " of " +
+                           std::to_string(n) + " states outside its table (density below " +
+                           std::to_string(n) + ", above 0; u below 0, above 0)"),
+            std::string::npos)
+      << out.str();
+#else
+  EXPECT_EQ(s.out_of_table.outside(), 0);
+  EXPECT_NE(out.str().find("outside the tables  : none"), std::string::npos) << out.str();
+#endif
+  eos_clean();
+}

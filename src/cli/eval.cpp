@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "eos/functions.hpp"
 #include "eos/module.hpp"
+#include "eos/table_flags.hpp"
 
 namespace eoskit::cli {
 
@@ -127,6 +128,7 @@ int run_eval(std::istream &in, std::ostream &out, std::ostream &err, const EvalO
   const double f_T = eos_internal_to_si(eos_quantity_temperature);
   const double f_s = eos_internal_to_si(eos_quantity_specific_entropy);
   char buf[256];
+  OutOfTableCounts outside;
   for (const auto &q : queries) {
     const float rho = float(q.rho / f_rho), u = float(q.u / f_u);
     const double P = EOSKIT_CALL(gas_pressure_from_internal_energy, rho, u, q.id) * f_P;
@@ -137,7 +139,9 @@ int run_eval(std::istream &in, std::ostream &out, std::ostream &err, const EvalO
     std::snprintf(buf, sizeof buf, "%d %.9g %.9g %.9g %.9g %.9g %.9g\n", q.id, q.rho, q.u, P,
                   c, T, s);
     out << buf;
+    outside.add(q.id, out_of_table(rho, u, q.id));
   }
+  err << outside.report("eoskit eval: ");
   eos_clean();
   return status;
 }

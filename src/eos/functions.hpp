@@ -73,6 +73,12 @@ inline const Function functions[] = {
 
 #undef EOSKIT_FN
 
+/* gas_out_of_table_from_internal_energy of material mat (internal units):
+ * eos_table_flag bits, always 0 in the ideal-gas and isothermal builds. */
+inline int out_of_table(float rho, float u, int mat) {
+  return EOSKIT_CALL(gas_out_of_table_from_internal_energy, rho, u, mat);
+}
+
 }  // namespace eoskit
 
 #endif /* EOSKIT_EOS_FUNCTIONS_HPP */

@@ -158,6 +158,13 @@ inline constexpr Field temperatures{"Temperatures", nullptr, 1, Kind::real,
 inline constexpr Field material_ids{"MaterialIDs", nullptr, 1, Kind::integer,
                                     {0., 0., 0., 0., 0.}, 0.,
                                     "Material IDs of the particles (SWIFT's planetary IDs)"};
+/* Written only: 0 inside the material's table, else bits 1, 2: density
+ * below, above; 4, 8: u below, above; 16: material not loaded. */
+inline constexpr Field out_of_table_flags{
+    "OutOfTableFlags", nullptr, 1, Kind::integer, {0., 0., 0., 0., 0.}, 0.,
+    "Where (density, u) lies against the material's table "
+    "(gas_out_of_table_from_internal_energy): 0 inside, else bits 1 density below, 2 density "
+    "above, 4 u below, 8 u above, 16 material not loaded"};
 }  // namespace field
 
 }  // namespace eoskit::io::schema

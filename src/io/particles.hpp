@@ -20,6 +20,7 @@ struct ParticleSet {                         // structure of arrays, INTERNAL un
   std::vector<int> mat_id;                   // MaterialIDs (all 0 if absent in a non-planetary build)
   // Filled by the driver before a snapshot is written (may be empty: then not written):
   std::vector<double> P, s, T;               // Pressures, Entropies, Temperatures
+  std::vector<int> table_flags;              // OutOfTableFlags (eos_table_flag bits)
   size_t size() const { return x.size(); }
 };
 

@@ -156,6 +156,16 @@ std::string format_seconds(double s) {
 
 }  // namespace
 
+void flag_out_of_table(io::ParticleSet &p, const std::vector<double> &rho,
+                       OutOfTableCounts &counts) {
+  const size_t N = p.size();
+  p.table_flags.resize(N);
+  for (size_t i = 0; i < N; ++i) {
+    p.table_flags[i] = out_of_table((float)rho[i], (float)p.u[i], p.mat_id[i]);
+    counts.add(p.mat_id[i], p.table_flags[i]);
+  }
+}
+
 RunSummary run(io::ParticleSet &p, io::SimHeader &header, const RunConfig &config,
                std::ostream &progress, const SnapshotWriter &writer) {
   const double wall0 = omp_get_wtime();
@@ -246,6 +256,7 @@ RunSummary run(io::ParticleSet &p, io::SimHeader &header, const RunConfig &confi
       p.s[i] = EOSKIT_CALL(gas_specific_entropy_from_internal_energy, rho, u, mat);
       p.T[i] = EOSKIT_CALL(gas_temperature_from_internal_energy, rho, u, mat);
     }
+    flag_out_of_table(p, f.rho, sum.out_of_table);
     char num[32];
     std::snprintf(num, sizeof num, "_%04d.hdf5", snap_number);
     const std::filesystem::path dir(config.snapshot_dir.empty() ? "." : config.snapshot_dir);
@@ -373,6 +384,7 @@ RunSummary run(io::ParticleSet &p, io::SimHeader &header, const RunConfig &confi
     p.s[i] = EOSKIT_CALL(gas_specific_entropy_from_internal_energy, rho, u, p.mat_id[i]);
     p.T[i] = EOSKIT_CALL(gas_temperature_from_internal_energy, rho, u, p.mat_id[i]);
   }
+  flag_out_of_table(p, f.rho, sum.out_of_table);
   header.time = t;
   return sum;
 }
@@ -394,6 +406,10 @@ void print_summary(std::ostream &out, const RunSummary &s) {
                 100. * s.eos_fraction, s.eos_seconds, s.snapshots_written, s.snapshot_seconds,
                 s.mean_neighbours, s.mean_h_iterations);
   out << buf;
+  const std::string outside = s.out_of_table.report("    ");
+  out << "  outside the tables  : "
+      << (outside.empty() ? "none (at every snapshot and at the end)\n"
+                          : "particle states at every snapshot and at the end:\n" + outside);
 }
 
 }  // namespace eoskit::sph

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "eos/parameters.hpp"
+#include "eos/table_flags.hpp"
 #include "eos/units.hpp"
 #include "hydro.hpp"
 #include "io/particles.hpp"
@@ -61,12 +62,21 @@ struct RunSummary {
   double mean_neighbours = 0.;
   double mean_h_iterations = 0.;
   int threads = 1;
+  /* Particle states outside their materials' tables, counted at every
+   * snapshot and at the end (flag_out_of_table). */
+  OutOfTableCounts out_of_table;
 };
 
 /* Called with the path and the particles (P, s, T, rho, h filled) for each
  * snapshot; the default writes an HDF5 snapshot with io::write_snapshot. */
 using SnapshotWriter = std::function<void(const std::string &path, const io::ParticleSet &,
                                           const io::SimHeader &)>;
+
+/* The out-of-table flags of every particle at density rho[i]
+ * (gas_out_of_table_from_internal_energy) into p.table_flags, each state
+ * counted into counts. */
+void flag_out_of_table(io::ParticleSet &p, const std::vector<double> &rho,
+                       OutOfTableCounts &counts);
 
 /* Runs the particles from config.time_begin to config.time_end.  On return
  * the particles hold the final state (x, v, u, h, rho; P, s, T).  Progress

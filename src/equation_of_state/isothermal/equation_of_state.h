@@ -101,4 +101,11 @@ EOS_INLINE float gas_specific_entropy_from_internal_energy(float density, float 
   return ideal_gas_specific_entropy_from_internal_energy(density, eos_isothermal_u_or_nan(u), &eos.idg);
 }
 
+/* No table: always 0 (eos_table_flag in eos.h). */
+EOS_INLINE int gas_out_of_table_from_internal_energy(float density, float u) {
+  (void)density;
+  (void)u;
+  return 0;
+}
+
 #endif /* EOSKIT_ISOTHERMAL_EQUATION_OF_STATE_H */

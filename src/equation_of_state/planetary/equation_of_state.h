@@ -207,6 +207,22 @@ EOS_INLINE float gas_specific_entropy_from_internal_energy(
   return gas_entropy_from_internal_energy(density, u, mat_id);
 }
 
+/* Where (rho, u) lies against the material's table: 0 inside, else
+ * eos_table_flag bits (eos_table_not_loaded for a material eos_init() did
+ * not load).  The dispatch of EOS_PLANETARY_DISPATCH for an int kernel. */
+EOS_INLINE int gas_out_of_table_from_internal_energy(float density, float u,
+                                                     enum eos_planetary_material_id mat_id) {
+  const struct eos_material *m_ = eos_planetary_material(mat_id);
+  switch (m_->family) {
+    case eos_family_idg: return idg_out_of_table_from_internal_energy(density, u, &m_->p.idg);
+    case eos_family_Til: return Til_out_of_table_from_internal_energy(density, u, &m_->p.Til);
+    case eos_family_HM80: return HM80_out_of_table_from_internal_energy(density, u, &m_->p.HM80);
+    case eos_family_SESAME:
+      return SESAME_out_of_table_from_internal_energy(density, u, &m_->p.SESAME);
+    default: return eos_table_not_loaded;
+  }
+}
+
 /* The batch (array) forms of the functions above. */
 #include "batch.h"
 

@@ -23,6 +23,7 @@
 #include <float.h>
 #include <math.h>
 
+#include "../../eos.h"
 #include "../../inline.h"
 #include "scan_bisect.h"
 
@@ -330,6 +331,23 @@ EOS_INLINE float HM80_density_from_pressure_and_internal_energy(float P, float u
     const int found = eos_root_nearest(&p, hm80_log_input(rho_ref), 2.302585092994046 /* ln 10 */,
                                        0.5 * m->log_rho_step, &x);
     return found == 2 ? rho_ref : found ? hm80_exp_d(x) : rho_sph;
+  }
+}
+
+/* Out-of-table flags (eos_table_flag): ln rho and ln u against the grid's
+ * ends (where P, c_s and T extrapolate from the edge cells); 0 for NaN. */
+EOS_INLINE int HM80_out_of_table_from_internal_energy(float density, float u,
+                                                      const struct HM80_params *m) {
+  if (isunordered(density, u)) return 0;
+  {
+    const float lr = density > 0.f ? hm80_log_input(density) : -HUGE_VALF;
+    const float lu = u > 0.f ? hm80_log_input(u) : -HUGE_VALF;
+    const float lr_hi = m->log_rho_min + (float)(m->num_rho - 1) * m->log_rho_step;
+    const float lu_hi = m->log_u_min + (float)(m->num_u - 1) * m->log_u_step;
+    return (lr < m->log_rho_min ? eos_table_density_low : 0) |
+           (lr > lr_hi ? eos_table_density_high : 0) |
+           (lu < m->log_u_min ? eos_table_energy_low : 0) |
+           (lu > lu_hi ? eos_table_energy_high : 0);
   }
 }
 

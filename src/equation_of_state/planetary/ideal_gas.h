@@ -113,4 +113,13 @@ EOS_INLINE float idg_density_from_pressure_and_internal_energy(
                                        hydro_one_over_gamma_minus_one));
 }
 
+/* No table: 0 (eos_table_flag). */
+EOS_INLINE int idg_out_of_table_from_internal_energy(float density, float u,
+                                                     const struct idg_params *p) {
+  (void)density;
+  (void)u;
+  (void)p;
+  return 0;
+}
+
 #endif /* EOSKIT_PLANETARY_IDEAL_GAS_H */

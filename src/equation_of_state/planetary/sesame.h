@@ -31,6 +31,7 @@
 #include <stdint.h>
 #include <string.h>
 
+#include "../../eos.h"
 #include "../../inline.h"
 #include "scan_bisect.h"
 
@@ -678,6 +679,26 @@ EOS_INLINE float SESAME_density_from_pressure_and_internal_energy(
         eos_root_nearest(&p, sesame_log_input(rho_ref), 2.302585092994046 /* ln 10 */,
                          (m->log_rho_hi - m->log_rho_lo) / (2 * m->num_rho), &x);
     return found == 2 ? rho_ref : found ? sesame_exp_d(x) : rho_sph;
+  }
+}
+
+/* Out-of-table flags (eos_table_flag): rho outside the density axis, u
+ * below or above the u range of either row of the cell (where the kernels
+ * extrapolate; rows often start at SWIFT's u_tiny floor); 0 for NaN. */
+EOS_INLINE int SESAME_out_of_table_from_internal_energy(float density, float u,
+                                                        const struct SESAME_params *m) {
+  if (isunordered(density, u)) return 0;
+  {
+    const float lr = density > 0.f ? sesame_log_input(density) : -HUGE_VALF;
+    const int flags = (lr < m->log_rho[0] ? eos_table_density_low : 0) |
+                      (lr > m->log_rho[m->num_rho - 1] ? eos_table_density_high : 0);
+    if (!(u > 0.f)) return flags | eos_table_energy_low;
+    {
+      struct sesame_cell c;
+      sesame_locate(m, eos_maxf(lr, -FLT_MAX), sesame_log_input(u), &c);
+      return flags | (c.o1 < 0 || c.o2 < 0 ? eos_table_energy_low : 0) |
+             (c.o1 > 0 || c.o2 > 0 ? eos_table_energy_high : 0);
+    }
   }
 }
 

@@ -27,6 +27,7 @@
 #include <stddef.h>
 #include <math.h>
 
+#include "../../eos.h"
 #include "../../inline.h"
 
 /* One Tillotson material, internal units.  The arrays belong to the library
@@ -714,6 +715,16 @@ EOS_INLINE float Til_density_from_pressure_and_internal_energy(float P, float u,
   if (isunordered(P, u) || isunordered(rho_ref, rho_sph)) return P + u + rho_ref + rho_sph;
   return til_to_float(
       til_density_from_pressure_and_internal_energy_d(mat, P, u, rho_ref, rho_sph));
+}
+
+/* Out-of-table flags (eos_table_flag): rho outside [rho_min, rho_max], the
+ * range of the isentrope table (P, c_s and T are analytic everywhere);
+ * 0 for NaN. */
+EOS_INLINE int Til_out_of_table_from_internal_energy(float density, float u,
+                                                     const struct Til_params *mat) {
+  (void)u;
+  return (density < mat->rho_min ? eos_table_density_low : 0) |
+         (density > mat->rho_max ? eos_table_density_high : 0);
 }
 
 #endif /* EOSKIT_PLANETARY_TILLOTSON_H */
