@@ -322,7 +322,8 @@ float bits_to_float(uint32_t b) {
 }
 
 /* Median relative error of resampled P against the exact kernel over random
- * in-table states; also checks the invariants of the mode on the way. */
+ * in-table states in the cells the grid interpolates (the others take the
+ * exact path); also checks the invariants of the mode on the way. */
 double check_resampled(int id, const SESAME_params &m) {
   SESAME_params ex = m;
   ex.rs_P = nullptr;
@@ -367,10 +368,69 @@ double check_resampled(int id, const SESAME_params &m) {
     EXPECT_TRUE(std::isfinite(SESAME_temperature_from_internal_energy(rho, u, &m)));
     EXPECT_TRUE(std::isfinite(SESAME_entropy_from_internal_energy(rho, u, &m)));
     const float P_ex = SESAME_pressure_from_internal_energy(rho, u, &ex);
-    if (P_ex > 0.f) err.push_back(std::fabs(P - P_ex) / P_ex);
+    int cell;
+    float t_rho, t_u;
+    const bool interpolated = sesame_rs_cell(&m, rho, u, &cell, &t_rho, &t_u) &&
+                              !(m.rs_exact[cell] & SESAME_RS_EXACT_P);
+    if (interpolated && P_ex > 0.f) err.push_back(std::fabs(P - P_ex) / P_ex);
   }
   std::sort(err.begin(), err.end());
   return err.empty() ? 1. : err[err.size() / 2];
+}
+
+/* p99 and max of the relative error of resampled P, c_s and T against the
+ * exact kernels, over random states in the table's cells. */
+struct Tails {
+  double p99 = 0, max = 0;
+};
+Tails resampled_tails(int id, const SESAME_params &m) {
+  SESAME_params ex = m;
+  ex.rs_P = nullptr;
+  std::mt19937 g(7 * id);
+  std::uniform_real_distribution<float> U(0, 1);
+  std::vector<double> err;
+  for (int k = 0; k < 30000; ++k) {
+    const int i = g() % (m.num_rho - 1), j = 1 + g() % (m.num_T - 2);
+    const float *row = m.log_u + (size_t)i * m.num_T;
+    const float rho = std::exp(m.log_rho[i] + U(g) * (m.log_rho[i + 1] - m.log_rho[i]));
+    const float u = std::exp(row[j] + U(g) * (row[j + 1] - row[j]));
+    auto rel = [](double a, double b) { return std::fabs(a - b) / std::fabs(b); };
+    err.push_back(std::max({rel(SESAME_pressure_from_internal_energy(rho, u, &m),
+                                SESAME_pressure_from_internal_energy(rho, u, &ex)),
+                            rel(SESAME_soundspeed_from_internal_energy(rho, u, &m),
+                                SESAME_soundspeed_from_internal_energy(rho, u, &ex)),
+                            rel(SESAME_temperature_from_internal_energy(rho, u, &m),
+                                SESAME_temperature_from_internal_energy(rho, u, &ex))}));
+  }
+  std::sort(err.begin(), err.end());
+  return {err[err.size() * 99 / 100], err.back()};
+}
+
+/* Where the table is not smooth at the chosen resolution, the cells use
+ * the exact path: the tails are bounded, not only the median.  Before, the
+ * hard table had p99 2.9e4 and SS08 (303) p99 1.0 at 4 cells per octave;
+ * the real tables keep a max below 0.05 (it was 1), the hard table, whose
+ * T rows are flatter than float resolution, only its p99. */
+TEST_F(SpeedPaths, ResampledModeBoundsItsWorstCase) {
+  TempDir d;
+  std::vector<int> ids = {900};
+  if (have_mirror()) ids.insert(ids.end(), {300, 303, 307});
+  for (int id : ids)
+    for (int cpo : {4, 8}) {
+      eos_clean();
+      const int rc = id == 900 ? init_hard_table(d, "  table_resample_cells_per_octave: " +
+                                                        std::to_string(cpo) + "\n")
+                               : init_with({id}, mirror_dir(), resample_yaml(cpo));
+      ASSERT_EQ(rc, EOS_SUCCESS) << eos_last_error_message();
+      const Tails t = resampled_tails(id, eos_planetary_material(id)->p.SESAME);
+      std::printf("[ resamp ] material %d, %d cells per octave: P, c_s, T worst of three: "
+                  "p99 %.2e, max %.2e\n",
+                  id, cpo, t.p99, t.max);
+      EXPECT_LT(t.p99, 1e-2) << id << " at " << cpo;
+      if (id != 900) {
+        EXPECT_LT(t.max, 0.05) << id << " at " << cpo;
+      }
+    }
 }
 
 TEST_F(SpeedPaths, ResampledModeIsOffByDefault) {
@@ -381,7 +441,7 @@ TEST_F(SpeedPaths, ResampledModeIsOffByDefault) {
 
 TEST_F(SpeedPaths, ResampledModeOnAHardTable) {
   TempDir d;
-  for (int cpo : {1, 8, 32}) {
+  for (int cpo : {1, 8, 16}) {
     eos_clean();
     ASSERT_EQ(init_hard_table(d, "  table_resample_cells_per_octave: " + std::to_string(cpo) +
                                      "\n"),

@@ -106,7 +106,7 @@ std::vector<double> time_all(const std::vector<Loop> &fs, const Inputs &in, int 
 
 struct Stats {
   long n = 0;
-  double med = NAN, p95 = NAN, max = NAN;
+  double med = NAN, p95 = NAN, p99 = NAN, max = NAN;
 };
 
 Stats stats_of(std::vector<double> e) {
@@ -116,6 +116,7 @@ Stats stats_of(std::vector<double> e) {
   std::sort(e.begin(), e.end());
   s.med = e[e.size() / 2];
   s.p95 = e[std::min(e.size() - 1, (size_t)(0.95 * e.size()))];
+  s.p99 = e[std::min(e.size() - 1, (size_t)(0.99 * e.size()))];
   s.max = e.back();
   return s;
 }
@@ -136,8 +137,9 @@ void add_row(const std::string &fam, const std::string &mat, int id, const std::
              const std::string &method, const std::string &ref, double ns, const Stats &e,
              long excluded) {
   g_rows.push_back({fam, mat, id, func, method, ref, ns, e, excluded});
-  std::printf("  %-4d %-10s %-4s %-24s %8.1f ns  n=%-7ld med %.2e  p95 %.2e  max %.2e  excl %ld\n",
-              id, mat.c_str(), func.c_str(), method.c_str(), ns, e.n, e.med, e.p95, e.max,
+  std::printf("  %-4d %-10s %-4s %-24s %8.1f ns  n=%-7ld med %.2e  p95 %.2e  p99 %.2e  max %.2e  "
+              "excl %ld\n",
+              id, mat.c_str(), func.c_str(), method.c_str(), ns, e.n, e.med, e.p95, e.p99, e.max,
               excluded);
 }
 
@@ -525,6 +527,49 @@ Inputs sesame_inputs(const SESAME_params &m, size_t n, unsigned seed) {
   return in;
 }
 
+/* The resampled mode against the exact kernels (O(1) path) of the same
+ * table, at 200000 random in-table states: its own error, tails included.
+ * "unbounded" interpolates every cell of the grid (tolerance inf: the mode
+ * before cells were checked); "bounded" is the library's default, which
+ * falls back to the exact path in the cells where the grid misses the exact
+ * kernels by more than kResampleTolerance at its test points.  s is compared
+ * relative to max(|s|, 1e-3 max |s| of the table) (s crosses 0). */
+void resampled_vs_exact(const SESAME_params *lib, const std::string &name, int id) {
+  const Inputs in = sesame_inputs(*lib, 200000, 1000 + id);
+  double s_scale = 0;
+  for (int k = 0; k < lib->num_rho * lib->num_T; ++k) s_scale = std::max(s_scale, std::fabs((double)lib->s[k]));
+  s_scale *= 1e-3;
+  for (int cpo : {4, 8, 16, 32})
+    for (const double tol : {(double)INFINITY, eoskit::planetary::kResampleTolerance}) {
+      eoskit::planetary::SesameResampled rs;
+      SESAME_params r = *lib;
+      if (!eoskit::planetary::resample_sesame(r, cpo, rs, tol)) {
+        std::printf("  resampled %d/octave: too many nodes, skipped\n", cpo);
+        break;
+      }
+      std::vector<double> e[4];
+      for (size_t k = 0; k < in.rho.size(); ++k) {
+        const float rho = in.rho[k], u = in.u[k];
+        e[0].push_back(rel(SESAME_pressure_from_internal_energy(rho, u, &r),
+                           SESAME_pressure_from_internal_energy(rho, u, lib)));
+        e[1].push_back(rel(SESAME_soundspeed_from_internal_energy(rho, u, &r),
+                           SESAME_soundspeed_from_internal_energy(rho, u, lib)));
+        e[2].push_back(rel(SESAME_temperature_from_internal_energy(rho, u, &r),
+                           SESAME_temperature_from_internal_energy(rho, u, lib)));
+        const double s0 = SESAME_entropy_from_internal_energy(rho, u, lib);
+        e[3].push_back(std::fabs(SESAME_entropy_from_internal_energy(rho, u, &r) - s0) /
+                       std::max(std::fabs(s0), s_scale));
+      }
+      const std::string method = "resampled " + std::to_string(cpo) + "/octave" +
+                                 (std::isinf(tol) ? ", unbounded" : ", bounded");
+      const char *fn[4] = {"P", "c_s", "T", "s"};
+      for (int q = 0; q < 4; ++q)
+        add_row("sesame", name, id, fn[q], method, "exact O(1) kernel", NAN, stats_of(e[q]), 0);
+      std::printf("  resampled %d/octave%s: %.2f %% of the cells use the exact path\n", cpo,
+                  std::isinf(tol) ? " unbounded" : " bounded", 100. * rs.exact_fraction);
+    }
+}
+
 void bench_sesame(int id, const std::string &dir, size_t n, int repeats) {
   const SESAME_params *lib = &eos_planetary_material(id)->p.SESAME;
   const auto raw = eoskit::tables::read_sesame_table(dir + "/" + table_file(id), 0);
@@ -698,6 +743,7 @@ void bench_sesame(int id, const std::string &dir, size_t n, int repeats) {
     std::printf("  resampled %d/octave: %zu x %zu nodes (%.1f MB)\n", cpo, rf.n_rho, rf.n_u,
                 16e-6 * rf.n_rho * rf.n_u);
   }
+  resampled_vs_exact(lib, name, id);
 }
 
 /* ------------------------------------------------------------------------ */
@@ -996,11 +1042,12 @@ int main(int argc, char **argv) {
     return 1;
   }
   std::fprintf(f, "family\tmaterial\tid\tfunction\tmethod\treference\tns_per_call\tn_err\t"
-                  "err_median\terr_p95\terr_max\texcluded\n");
+                  "err_median\terr_p95\terr_p99\terr_max\texcluded\n");
   for (const Row &r : g_rows)
-    std::fprintf(f, "%s\t%s\t%d\t%s\t%s\t%s\t%.3f\t%ld\t%.4g\t%.4g\t%.4g\t%ld\n",
+    std::fprintf(f, "%s\t%s\t%d\t%s\t%s\t%s\t%.3f\t%ld\t%.4g\t%.4g\t%.4g\t%.4g\t%ld\n",
                  r.family.c_str(), r.material.c_str(), r.id, r.func.c_str(), r.method.c_str(),
-                 r.reference.c_str(), r.ns, r.e.n, r.e.med, r.e.p95, r.e.max, r.excluded);
+                 r.reference.c_str(), r.ns, r.e.n, r.e.med, r.e.p95, r.e.p99, r.e.max,
+                 r.excluded);
   std::fclose(f);
   std::printf("\nTSV: %s (%zu rows)\n", tsv.c_str(), g_rows.size());
   return 0;

@@ -54,13 +54,20 @@ std::unique_ptr<MaterialStorage> build_sesame(const BuildContext &ctx, SESAME_pa
  * (EoS:table_resample_cells_per_octave, sesame_rs_cell): cpo cells per
  * octave, a power of 2 from 1 to 256.  Fills out and points p's rs_* fields
  * at it; false (p unchanged but rs_P = NULL) if it would need more than
- * kResampleMaxNodes nodes (out.n_rho x out.n_u say how many). */
+ * kResampleMaxNodes nodes (out.n_rho x out.n_u say how many).  A cell
+ * where the grid misses the exact kernel by more than `tolerance` at its
+ * test points takes the exact path for that function (rs_exact; INFINITY:
+ * every cell interpolated). */
 struct SesameResampled {
   std::vector<float> P, c, T, s;
+  std::vector<unsigned char> exact; /* per cell: SESAME_RS_EXACT_* bits */
   size_t n_rho = 0, n_u = 0;
+  double exact_fraction = 0; /* share of the cells with an exact-path bit */
 };
 constexpr size_t kResampleMaxNodes = size_t(1) << 22;
-bool resample_sesame(SESAME_params &p, int cpo, SesameResampled &out);
+constexpr double kResampleTolerance = 1e-2;
+bool resample_sesame(SESAME_params &p, int cpo, SesameResampled &out,
+                     double tolerance = kResampleTolerance);
 #endif
 
 }  // namespace eoskit::planetary

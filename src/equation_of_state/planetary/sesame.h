@@ -19,7 +19,8 @@
  *  - P(rho, T): log P bilinear in (log rho, log T).
  *  - Optional resampled mode (off by default): P, c_s, T and s(rho, u)
  *    bilinear in (rho, u) on a grid uniform in the inputs' float bits,
- *    filled from the kernels above; no search, log or exp.
+ *    filled from the kernels above; no search, log or exp; the cells where
+ *    the grid is not within 1e-2 of these kernels use them instead.
  * Every kernel returns a finite number for any non-NaN input (sound speeds
  * > 0) and NaN for a NaN input.  See doc/table_families.md for the
  * policies. */
@@ -68,6 +69,17 @@ struct SESAME_params {
   int rs_shift, rs_nu;
   float rs_inv; /* 2^-rs_shift */
   const float *rs_P, *rs_c, *rs_T, *rs_s;
+  /* Per cell (index of its first node): SESAME_RS_EXACT_* bits of the
+   * functions that take the exact path there (the grid is not accurate
+   * enough in that cell, see resample_sesame). */
+  const unsigned char *rs_exact;
+};
+
+enum {
+  SESAME_RS_EXACT_P = 1,
+  SESAME_RS_EXACT_C = 2,
+  SESAME_RS_EXACT_T = 4,
+  SESAME_RS_EXACT_S = 8
 };
 
 /* Largest argument of expf() with a finite result, and the smallest one
@@ -310,7 +322,8 @@ EOS_INLINE float SESAME_pressure_from_internal_energy(float density, float u,
                                                       const struct SESAME_params *m) {
   int k;
   float tr, tu;
-  if (sesame_rs_cell(m, density, u, &k, &tr, &tu)) return sesame_rs_value(m, m->rs_P, k, tr, tu);
+  if (sesame_rs_cell(m, density, u, &k, &tr, &tu) && !(m->rs_exact[k] & SESAME_RS_EXACT_P))
+    return sesame_rs_value(m, m->rs_P, k, tr, tu);
   if (!(u > 0.f) || !(density > 0.f)) return eos_nan_or(density, u, 0.f);
   return sesame_exp(sesame_log_P_rho_u(m, sesame_log_input(density), sesame_log_input(u)));
 }
@@ -364,7 +377,8 @@ EOS_INLINE float SESAME_soundspeed_from_internal_energy(float density, float u,
                                                         const struct SESAME_params *m) {
   int k;
   float tr, tu;
-  if (sesame_rs_cell(m, density, u, &k, &tr, &tu)) return sesame_rs_value(m, m->rs_c, k, tr, tu);
+  if (sesame_rs_cell(m, density, u, &k, &tr, &tu) && !(m->rs_exact[k] & SESAME_RS_EXACT_C))
+    return sesame_rs_value(m, m->rs_c, k, tr, tu);
   if (!(u > 0.f) || !(density > 0.f)) return eos_nan_or(density, u, m->c_tiny);
   {
     struct sesame_cell c;
@@ -435,7 +449,8 @@ EOS_INLINE float SESAME_temperature_from_internal_energy(float density, float u,
                                                          const struct SESAME_params *m) {
   int k;
   float tr, tu;
-  if (sesame_rs_cell(m, density, u, &k, &tr, &tu)) return sesame_rs_value(m, m->rs_T, k, tr, tu);
+  if (sesame_rs_cell(m, density, u, &k, &tr, &tu) && !(m->rs_exact[k] & SESAME_RS_EXACT_T))
+    return sesame_rs_value(m, m->rs_T, k, tr, tu);
   if (!(u > 0.f) || !(density > 0.f)) return eos_nan_or(density, u, 0.f);
   return sesame_exp(sesame_log_T_rho_u(m, sesame_log_input(density), sesame_log_input(u)));
 }
@@ -501,7 +516,8 @@ EOS_INLINE float SESAME_entropy_from_internal_energy(float density, float u,
                                                      const struct SESAME_params *m) {
   int k;
   float tr, tu;
-  if (sesame_rs_cell(m, density, u, &k, &tr, &tu)) return sesame_rs_value(m, m->rs_s, k, tr, tu);
+  if (sesame_rs_cell(m, density, u, &k, &tr, &tu) && !(m->rs_exact[k] & SESAME_RS_EXACT_S))
+    return sesame_rs_value(m, m->rs_s, k, tr, tu);
   if (isunordered(density, u)) return density + u;
   {
     const float log_rho = sesame_log_input(density > 0.f ? density : FLT_MIN);

@@ -284,9 +284,10 @@ std::unique_ptr<MaterialStorage> build_sesame(const BuildContext &ctx, SESAME_pa
     if (ctx.verbose)
       std::fprintf(stderr,
                    "eoskit: material %d (%s): resampled grid %zu x %zu nodes (%ld cells per "
-                   "octave, %.1f MB) in %.1f ms\n",
+                   "octave, %.1f MB) in %.1f ms; %.2f %% of the cells use the exact path\n",
                    ctx.entry.id, ctx.entry.name, rs.n_rho, rs.n_u, cpo,
-                   16e-6 * rs.n_rho * rs.n_u, 1e3 * tab::seconds_since(t0));
+                   17e-6 * rs.n_rho * rs.n_u, 1e3 * tab::seconds_since(t0),
+                   100. * rs.exact_fraction);
   }
   return st;
 }
