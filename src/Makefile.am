@@ -12,18 +12,27 @@ AM_CXXFLAGS = -Wall -Wextra $(OPENMP_CXXFLAGS) $(EOSKIT_WERROR)
 # The planetary families (families.def): kernel headers and builder files.
 planetary_family_headers = \
   equation_of_state/planetary/ideal_gas.h equation_of_state/planetary/tillotson.h \
-  equation_of_state/planetary/hm80.h equation_of_state/planetary/sesame.h
+  equation_of_state/planetary/hm80.h equation_of_state/planetary/sesame.h \
+  equation_of_state/planetary/scan_bisect.h
 planetary_family_sources = \
   equation_of_state/planetary/ideal_gas_build.cpp \
   equation_of_state/planetary/tillotson_build.cpp \
-  equation_of_state/planetary/table_build.cpp
+  equation_of_state/planetary/tillotson_params.cpp \
+  equation_of_state/planetary/tillotson_cold_curve.cpp \
+  equation_of_state/planetary/tillotson_isentropes.cpp \
+  equation_of_state/planetary/hm80_build.cpp \
+  equation_of_state/planetary/sesame_build.cpp \
+  equation_of_state/planetary/sesame_index.cpp \
+  equation_of_state/planetary/sesame_resample.cpp \
+  equation_of_state/planetary/table_repair.cpp \
+  equation_of_state/planetary/table_build_cache.cpp
 planetary_sources = equation_of_state/planetary/init.cpp \
   equation_of_state/planetary/locate_table.cpp $(planetary_family_sources)
 
 lib_LTLIBRARIES = libeoskit.la
 libeoskit_la_SOURCES = \
   eos/errors.cpp eos/units.cpp eos/parameters.cpp eos/eos_keys.cpp eos/eos_init.cpp \
-  eos/ideal_gas_thermal.cpp tables/table_reader.cpp tables/table_cache.cpp
+  eos/ideal_gas_thermal.cpp eos/table_flags.cpp tables/table_reader.cpp tables/table_cache.cpp
 # Exactly one module's C++ side is built: the configured one.
 if EOS_IS_IDEAL_GAS
 libeoskit_la_SOURCES += equation_of_state/ideal_gas/init.cpp
@@ -55,9 +64,11 @@ nodist_pkginclude_HEADERS = eoskit_config.h
 
 noinst_HEADERS = \
   eos/error.hpp eos/report.hpp eos/module.hpp eos/state.hpp eos/units.hpp \
-  eos/parameters.hpp eos/eos_keys.hpp eos/functions.hpp eos/ideal_gas_thermal.hpp tables/table_reader.hpp \
+  eos/parameters.hpp eos/eos_keys.hpp eos/functions.hpp eos/ideal_gas_thermal.hpp eos/table_flags.hpp \
+  tables/table_reader.hpp \
   tables/table_cache.hpp tables/cache_schema.hpp \
   equation_of_state/planetary/registry.hpp equation_of_state/planetary/builders.hpp \
+  equation_of_state/planetary/tillotson_build.hpp equation_of_state/planetary/table_build.hpp \
   io/hdf5_schema.hpp io/hdf5_util.hpp io/particles.hpp io/ic_reader.hpp io/snapshot_writer.hpp \
   sph/kernel.hpp sph/neighbours.hpp sph/hydro.hpp sph/driver.hpp sph/scenes.hpp \
   gravity/gravity.hpp gravity/plummer.hpp \

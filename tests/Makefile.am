@@ -9,9 +9,10 @@ LDADD = $(top_builddir)/src/libeoskit_cli.la $(top_builddir)/src/libeoskit_sph.l
 
 # The unit tests (GoogleTest); without GoogleTest one skipped test says why.
 unit_tests = test_gas_eos test_parameters test_cli test_table_reader test_hdf5_io test_sph \
-  test_sph_errors test_hdf5_ic_compat test_gravity
+  test_sph_errors test_hdf5_ic_compat test_gravity test_init_threads \
+  test_nan_inputs test_out_of_table
 planetary_unit_tests = test_tillotson test_table_families test_speed_paths test_table_cache \
-  test_planet
+  test_table_refusals test_planet
 check_PROGRAMS =
 if EOSKIT_HAVE_GTEST
 check_PROGRAMS += $(unit_tests)
@@ -46,10 +47,14 @@ test_hdf5_io_LDADD = $(LDADD) $(HDF5_LIBS)
 test_hdf5_ic_compat_SOURCES = test_hdf5_ic_compat.cc test_util.hpp sph_test_util.hpp
 test_hdf5_ic_compat_CPPFLAGS = $(AM_CPPFLAGS) $(HDF5_CFLAGS)
 test_hdf5_ic_compat_LDADD = $(LDADD) $(HDF5_LIBS)
+test_init_threads_SOURCES = test_init_threads.cc test_util.hpp
+test_nan_inputs_SOURCES = test_nan_inputs.cc test_util.hpp
+test_out_of_table_SOURCES = test_out_of_table.cc test_util.hpp
 test_table_cache_SOURCES = test_table_cache.cc test_util.hpp
 test_speed_paths_SOURCES = test_speed_paths.cc test_util.hpp
 test_tillotson_SOURCES = test_tillotson.cc test_util.hpp
 test_table_families_SOURCES = test_table_families.cc test_util.hpp
+test_table_refusals_SOURCES = test_table_refusals.cc test_util.hpp
 
 dist_check_SCRIPTS = test_c_compat.sh test_eoskit_program.sh test_get_eos_tables.sh \
   test_configure_errors.sh test_hdf5_snapshot_h5py.sh test_examples.sh test_stress.sh \

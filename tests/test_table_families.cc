@@ -1,5 +1,5 @@
 /* eoskit tests: the HM80 and SESAME-style table families of the planetary
- * EoS (hm80.h, sesame.h, table_build.cpp).
+ * EoS (hm80.h, sesame.h, sesame_build.cpp, hm80_build.cpp).
  *
  *  - synthetic ideal-gas tables in both formats, where every answer is
  *    known, for the HM80 IDs, AQUA, ANEOS and the custom IDs;
@@ -15,6 +15,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <chrono>
 #include <cmath>
@@ -41,22 +42,8 @@ namespace {
 /* ---------------------------------------------------------------- setup -- */
 
 using eoskit::test::table_dir;
+using eoskit::test::TempDir;
 
-/* A temporary directory, removed with everything in it. */
-class TempDir {
- public:
-  TempDir() {
-    char tmpl[] = "/tmp/eoskit-families-XXXXXX";
-    if (!mkdtemp(tmpl)) std::abort();
-    path_ = tmpl;
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string file(const std::string &name) const { return path_ + "/" + name; }
-  const std::string &path() const { return path_; }
-
- private:
-  std::string path_;
-};
 
 /* Initialises the planetary EoS with `ids`, a YAML text and a table folder. */
 int init(const std::string &yaml, std::vector<int> ids, const std::string &dir = "",
@@ -143,23 +130,9 @@ constexpr double kHmRhoLo = -6.9, kHmRhoHi = 9.2, kHmULo = 9.2, kHmUHi = 20.7;
 constexpr int kHmN = 60;
 
 std::string hm80_text(long version) {
-  std::ostringstream o;
-  o.precision(9);
-  o << std::scientific;
-  for (int k = 0; k < 11; ++k) o << "# synthetic ideal-gas HM80 table, line " << k << "\n";
-  o << version << "\n"
-    << kHmRhoLo << " " << kHmRhoHi << " " << kHmN << " " << kHmULo << " " << kHmUHi << " "
-    << kHmN << "\n";
-  for (int pass = 0; pass < 2; ++pass)
-    for (int i = 0; i < kHmN; ++i) {
-      for (int j = 0; j < kHmN; ++j) {
-        const double rho = std::exp(kHmRhoLo + (kHmRhoHi - kHmRhoLo) * i / (kHmN - 1));
-        const double u = std::exp(kHmULo + (kHmUHi - kHmULo) * j / (kHmN - 1));
-        o << (pass == 0 ? ig_P(rho, u) : u / kCv) << " ";
-      }
-      o << "\n";
-    }
-  return o.str();
+  return eoskit::test::hm80_table_text(
+      "synthetic ideal-gas HM80 table", version, kHmRhoLo, kHmRhoHi, kHmN, kHmULo, kHmUHi, kHmN,
+      [](double rho, double u) { return std::array<double, 2>{ig_P(rho, u), u / kCv}; });
 }
 
 void write_file(const std::string &path, const std::string &text) { std::ofstream(path) << text; }
@@ -187,7 +160,8 @@ const Named kFunctions[] = {
     {"density_from_pressure_and_temperature", gas_density_from_pressure_and_temperature, false},
 };
 
-/* Every function finite (c_s > 0) on a sweep of inputs including extremes. */
+/* Every function finite (c_s > 0) on a sweep of inputs including extremes;
+ * NaN where an input is NaN. */
 void expect_finite_sweep(enum eos_planetary_material_id id) {
   const float vals[] = {0.f,   -1.f,   1e-45f, FLT_MIN, 1e-30f, 1e-10f, 1e-3f,  0.5f,
                         1.f,   10.f,   1e3f,   1e5f,    1e7f,   1e10f,  1e15f,  1e20f,
@@ -197,7 +171,8 @@ void expect_finite_sweep(enum eos_planetary_material_id id) {
     for (float a : vals)
       for (float b : vals) {
         const float r = f.fn(a, b, id);
-        if (!std::isfinite(r) || (f.soundspeed && !(r > 0))) {
+        if (std::isnan(a) || std::isnan(b) ? !std::isnan(r)
+                                           : !std::isfinite(r) || (f.soundspeed && !(r > 0))) {
           if (bad++ < 10)
             ADD_FAILURE() << "material " << id << ": " << f.name << "(" << a << ", " << b
                           << ") = " << r;
@@ -206,7 +181,7 @@ void expect_finite_sweep(enum eos_planetary_material_id id) {
   for (float a : vals)
     for (float b : vals) {
       const float r = gas_density_from_pressure_and_internal_energy(a, b, 1e3f, 7.f, id);
-      if (!std::isfinite(r) && bad++ < 10)
+      if ((std::isnan(a) || std::isnan(b) ? !std::isnan(r) : !std::isfinite(r)) && bad++ < 10)
         ADD_FAILURE() << "material " << id << ": density_from_pressure_and_internal_energy(" << a
                       << ", " << b << ") = " << r;
     }

@@ -122,18 +122,20 @@ class TempFile {
   std::string path_;
 };
 
-/* A fresh folder, removed with its files when the object goes. */
+/* A fresh folder, removed with everything in it when the object goes. */
 class TempDir {
  public:
-  TempDir() {
-    char tmpl[] = "/tmp/eoskit-test-XXXXXX";
-    if (!mkdtemp(tmpl)) std::abort();
+  explicit TempDir(const std::string &prefix = "eoskit-test") {
+    std::string tmpl = "/tmp/" + prefix + "-XXXXXX";
+    if (!mkdtemp(&tmpl[0])) std::abort();
     path_ = tmpl;
   }
   ~TempDir() {
     std::error_code ec;
     std::filesystem::remove_all(path_, ec);
   }
+  TempDir(const TempDir &) = delete;
+  TempDir &operator=(const TempDir &) = delete;
   std::string file(const std::string &name) const { return path_ + "/" + name; }
   const std::string &path() const { return path_; }
 
@@ -141,13 +143,16 @@ class TempDir {
   std::string path_;
 };
 
-/* Initialises the EoS from YAML text (plus material IDs for planetary). */
-inline int init_from_yaml(const std::string &yaml, const int *ids = nullptr, size_t n = 0) {
+/* Initialises the EoS from YAML text (plus material IDs and a table folder
+ * for planetary). */
+inline int init_from_yaml(const std::string &yaml, const int *ids = nullptr, size_t n = 0,
+                          const char *table_directory = nullptr) {
   TempFile f(yaml);
   eos_init_options o{};
   o.parameter_file = f.c_str();
   o.material_ids = ids;
   o.num_material_ids = n;
+  o.table_directory = table_directory;
   return eos_init_with_options(&o);
 }
 
@@ -172,6 +177,69 @@ std::string sesame_table_text(const char *title, long version, const std::vector
       o << v[0] << " " << v[1] << " " << v[2] << " " << v[3] << "\n";
     }
   return o.str();
+}
+
+/* The text of an HM80 table in SWIFT's format (11 '#' header lines,
+ * version_date, "log_rho_min log_rho_max num_rho log_u_min log_u_max
+ * num_u" (natural logs), then P for every (rho, u), u inner, one rho row a
+ * line, then T likewise); PT(rho, u) gives {P, T} (SI). */
+template <class PT>
+std::string hm80_table_text(const char *title, long version, double log_rho_min,
+                            double log_rho_max, int num_rho, double log_u_min, double log_u_max,
+                            int num_u, PT pt) {
+  std::ostringstream o;
+  o.precision(9);
+  o << std::scientific;
+  for (int k = 0; k < 11; ++k) o << "# " << title << ", line " << k << "\n";
+  o << version << "\n"
+    << log_rho_min << " " << log_rho_max << " " << num_rho << " " << log_u_min << " "
+    << log_u_max << " " << num_u << "\n";
+  for (int pass = 0; pass < 2; ++pass)
+    for (int i = 0; i < num_rho; ++i) {
+      for (int j = 0; j < num_u; ++j) {
+        const double rho = std::exp(log_rho_min + (log_rho_max - log_rho_min) * i / (num_rho - 1));
+        const double u = std::exp(log_u_min + (log_u_max - log_u_min) * j / (num_u - 1));
+        o << pt(rho, u)[pass] << " ";
+      }
+      o << "\n";
+    }
+  return o.str();
+}
+
+/* A small SESAME-style table (12 x 10) of an ideal gas (gamma 5/3, c_v =
+ * 1e4 J/K/kg): u = c_v T, P = (gamma-1) rho u, c = sqrt(gamma (gamma-1) u),
+ * s = c_v ln T - (gamma-1) c_v ln rho; edit(i_rho, i_T, {u, P, c, s}) may
+ * change any entry. */
+template <class Edit>
+std::string ideal_gas_sesame_text(long version, Edit edit) {
+  std::vector<double> rho, T;
+  for (int i = 0; i < 12; ++i) rho.push_back(std::pow(10., -2 + 5. * i / 11));
+  for (int j = 0; j < 10; ++j) T.push_back(std::pow(10., 1 + 4. * j / 9));
+  return sesame_table_text("synthetic ideal-gas table", version, rho, T,
+                           [&](size_t i, size_t j) {
+                             const double g = 5. / 3., cv = 1e4, u = cv * T[j];
+                             std::array<double, 4> v = {
+                                 u, (g - 1) * rho[i] * u, std::sqrt(g * (g - 1) * u),
+                                 cv * std::log(T[j]) - (g - 1) * cv * std::log(rho[i])};
+                             edit(i, j, v);
+                             return v;
+                           });
+}
+inline std::string ideal_gas_sesame_text(long version) {
+  return ideal_gas_sesame_text(version, [](size_t, size_t, std::array<double, 4> &) {});
+}
+
+/* A 20 x 20 HM80 table on the given grid (natural logs) whose P and T rise
+ * with u and rho and stay finite even where e^log overflows (as a real
+ * table's values under an edited header would). */
+inline std::string smooth_hm80_text(long version, double log_rho_min, double log_rho_max,
+                                    double log_u_min, double log_u_max) {
+  return hm80_table_text("synthetic HM80 table", version, log_rho_min, log_rho_max, 20,
+                         log_u_min, log_u_max, 20, [](double rho, double u) {
+                           const double a = 2 + std::atan(std::log(u));
+                           const double b = 2 + std::atan(std::log(rho));
+                           return std::array<double, 2>{1e5 * a * b, 1e3 * a};
+                         });
 }
 
 }  // namespace eoskit::test

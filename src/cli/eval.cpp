@@ -22,6 +22,7 @@
 #include "commands.hpp"
 #include "eos/functions.hpp"
 #include "eos/module.hpp"
+#include "eos/table_flags.hpp"
 
 namespace eoskit::cli {
 
@@ -343,6 +344,7 @@ class Evaluator {
       if (lines > 0)
         err_ << "eoskit eval: " << lines << " line" << (lines == 1 ? "" : "s") << " of material "
              << id << " not answered (it could not be loaded)\n";
+    err_ << outside_.report("eoskit eval: ");
     return status_;
   }
 
@@ -358,6 +360,7 @@ class Evaluator {
     const double c = eos_call<gas_soundspeed_from_internal_energy>(rho, u, q.id) * f_c_;
     const double T = eos_call<gas_temperature_from_internal_energy>(rho, u, q.id) * f_T_;
     const double s = eos_call<gas_specific_entropy_from_internal_energy>(rho, u, q.id) * f_s_;
+    outside_.add(q.id, out_of_table(rho, u, q.id));
     out += std::to_string(q.id);
     for (double v : {q.rho, q.u, P, c, T, s}) {
       out += ' ';
@@ -370,6 +373,7 @@ class Evaluator {
   const EvalOptions &opt_;
   std::set<int> supported_, seen_, loaded_;
   std::map<int, long> failed_; /* material that could not be loaded -> lines skipped */
+  OutOfTableCounts outside_;   /* states outside their material's table */
   double f_rho_ = 1., f_u_ = 1., f_P_ = 1., f_c_ = 1., f_T_ = 1., f_s_ = 1.;
   int status_ = 0;
 };
