@@ -44,7 +44,6 @@ namespace {
 using eoskit::test::table_dir;
 using eoskit::test::TempDir;
 
-
 /* Initialises the planetary EoS with `ids`, a YAML text and a table folder. */
 int init(const std::string &yaml, std::vector<int> ids, const std::string &dir = "",
          int verbose = 0) {
