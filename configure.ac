@@ -81,6 +81,7 @@ AC_CONFIG_FILES([
   Makefile
   src/Makefile
   src/eoskit_config.h
+  src/swift/Makefile
   tests/Makefile
   examples/Makefile
   doc/Makefile

@@ -1,16 +1,16 @@
 # eoskit benchmarks: built and run only by `make bench` (never by `make all`
 # or `make check`).  The accuracy benchmark needs the planetary build and the
 # table mirror (EOSKIT_TABLE_MIRROR, default ../shared/eos_tables).
-AM_CPPFLAGS = -I$(top_builddir)/src -I$(top_srcdir)/src -I$(srcdir)
+AM_CPPFLAGS = -I$(top_builddir)/src -I$(top_srcdir)/src -I$(srcdir) -I$(top_srcdir)/tests
 AM_CXXFLAGS = -Wall -Wextra
 
 EXTRA_PROGRAMS = eoskit_bench_accuracy eoskit_speed_bench eoskit_error_bench
-eoskit_bench_accuracy_SOURCES = accuracy.cpp eval_counts.cpp eval_counts.hpp swift_reference.hpp
+eoskit_bench_accuracy_SOURCES = accuracy.cpp eval_counts.cpp eval_counts.hpp
 eoskit_bench_accuracy_LDADD = $(top_builddir)/src/libeoskit.la
 eoskit_bench_accuracy_LDFLAGS = -pthread
 eoskit_speed_bench_SOURCES = speed/speed_bench.cpp
 eoskit_speed_bench_LDADD = $(top_builddir)/src/libeoskit.la
-eoskit_error_bench_SOURCES = error/error_bench.cpp swift_reference.hpp
+eoskit_error_bench_SOURCES = error/error_bench.cpp
 eoskit_error_bench_LDADD = $(top_builddir)/src/libeoskit.la
 
 CLEANFILES = $(EXTRA_PROGRAMS) benchmarks-accuracy.tsv benchmarks-error.tsv \

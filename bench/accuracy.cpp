@@ -245,7 +245,7 @@ void section_soundspeed() {
   const char *rn[4] = {"cold", "hot", "hybrid", "taper"};
   for (int id : til_ids) {
     const Til_params &p = til(id);
-    const bench::TilNum m = bench::til_num(p);
+    const swiftref::TilNum m = swiftref::til_num(p);
     std::vector<double> etas, us;
     for (double le = std::log(0.3); le <= std::log(30.); le += 0.007) etas.push_back(std::exp(le));
     if (m.eta_min > m.eta_zero)
@@ -263,12 +263,12 @@ void section_soundspeed() {
         ++total;
         const float rf = (float)(e * m.rho_0), uf = (float)uu;
         const double rho = rf, u = uf;
-        if (bench::near_boundary(m, rho, u, 3e-4)) {
+        if (swiftref::near_boundary(m, rho, u, 3e-4)) {
           ++band;
           continue;
         }
         double scale;
-        const double c2 = bench::fd_c2(m, rho, u, &scale);
+        const double c2 = swiftref::fd_c2(m, rho, u, &scale);
         const double got = Til_soundspeed_from_internal_energy(rf, uf, &p);
         if (c2 <= c_min * c_min * 1.01) {
           ++floored;
@@ -280,10 +280,10 @@ void section_soundspeed() {
           continue;
         }
         const double want = std::sqrt(c2);
-        const int r = bench::til_region(m, rho, u);
+        const int r = swiftref::til_region(m, rho, u);
         ours[r].add(rel(got, want));
-        sw[r].add(rel(bench::swift_til_cs<float>(p, rf, uf), want));
-        swd[r].add(rel(bench::swift_til_cs<double>(p, rho, u), want));
+        sw[r].add(rel(swiftref::swift_til_cs<float>(p, rf, uf), want));
+        swd[r].add(rel(swiftref::swift_til_cs<double>(p, rho, u), want));
       }
     long compared = 0;
     for (int r = 0; r < 4; ++r) {
@@ -304,7 +304,7 @@ void section_soundspeed() {
 
 /* u_cold at each target density by RK4 in long double in x = ln rho from
  * (rho_0, 0), step h (the last step to each target shortened). */
-std::vector<long double> rk4_cold(const bench::TilNum &m, const std::vector<double> &rho,
+std::vector<long double> rk4_cold(const swiftref::TilNum &m, const std::vector<double> &rho,
                                   long double h) {
   using L = long double;
   std::vector<long double> out(rho.size());
@@ -313,7 +313,7 @@ std::vector<long double> rk4_cold(const bench::TilNum &m, const std::vector<doub
   std::sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return rho[a] < rho[b]; });
   auto f = [&](L x, L u) {
     const L r = std::exp(x);
-    return bench::ref_P<L>(m, r, u) / r;
+    return swiftref::ref_P<L>(m, r, u) / r;
   };
   const L x0 = std::log((L)m.rho_0);
   for (int dir = 1; dir >= -1; dir -= 2) {
@@ -344,7 +344,7 @@ std::vector<long double> rk4_cold(const bench::TilNum &m, const std::vector<doub
   return out;
 }
 
-std::map<int, bench::SwiftTil> swift_til; /* SWIFT's cold tables, built in section 2 */
+std::map<int, swiftref::SwiftTil> swift_til; /* SWIFT's cold tables, built in section 2 */
 std::map<int, double> load_ms;             /* eos_init of one material alone */
 
 void section_cold_curve() {
@@ -355,11 +355,11 @@ void section_cold_curve() {
            "SWIFT_nodes_max", "eoskit_max_|u|>=1e-3A/rho_0", "SWIFT_max_|u|>=1e-3A/rho_0",
            "ref_self_check", "eoskit_cold_ms", "eoskit_material_ms",
            "SWIFT_build_s"});
-  const std::vector<float> nodes = bench::SwiftTil::node_densities();
+  const std::vector<float> nodes = swiftref::SwiftTil::node_densities();
   for (int id : til_ids) {
     const Til_params &p = til(id);
-    const bench::TilNum m = bench::til_num(p);
-    bench::SwiftTil sw(p);
+    const swiftref::TilNum m = swiftref::til_num(p);
+    swiftref::SwiftTil sw(p);
     const auto t0 = Clock::now();
     sw.set_u_cold(); /* 10^4 nodes x 10^4 float Euler steps */
     const double swift_s = seconds_since(t0);
@@ -427,7 +427,7 @@ void section_inverses() {
             "f_other_root_%", "ns_per_call_f"});
   for (int id : til_ids) {
     const Til_params &p = til(id);
-    const bench::SwiftTil &sw = swift_til.at(id);
+    const swiftref::SwiftTil &sw = swift_til.at(id);
     std::mt19937_64 rng(1000 + id);
     std::uniform_real_distribution<double> U(0., 1.);
     std::vector<float> rs, Ts, us;
@@ -749,12 +749,12 @@ void section_tables(const std::string &dir) {
            "max_|dlnP|/budget"});
   for (int id : hm80_ids) {
     const auto tab = eoskit::tables::read_hm80_table(dir + "/" + table_file(id), 0);
-    const bench::SwiftHm80 ref(tab);
+    const swiftref::SwiftHm80 ref(tab);
     t.add(compare_table(id, ref, tab.log_rho_min, tab.log_rho_max, tab.log_u_min, tab.log_u_max));
   }
   for (int id : sesame_ids) {
     const auto tab = eoskit::tables::read_sesame_table(dir + "/" + table_file(id), 0);
-    const bench::SwiftSesame ref(tab);
+    const swiftref::SwiftSesame ref(tab);
     double lu_lo = 1e300, lu_hi = -1e300;
     for (double v : tab.u)
       if (v > 0 && std::isfinite(v)) {
@@ -789,7 +789,7 @@ void section_speed() {
     std::string sw = "-";
     if (mat(id).family == eos_family_Til) {
       const Til_params &p = til(id);
-      sw = fmt("%.1f", ns_per_call([&](float x, float y) { return bench::swift_til_cs<float>(p, x, y); }, r, u, reps));
+      sw = fmt("%.1f", ns_per_call([&](float x, float y) { return swiftref::swift_til_cs<float>(p, x, y); }, r, u, reps));
     }
     t.add({mat_name(id), fmt("%.1f", a), fmt("%.1f", b), fmt("%.1f", c), sw});
   }

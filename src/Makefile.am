@@ -20,12 +20,14 @@ if EOS_IS_PLANETARY
 libeoskit_la_SOURCES += equation_of_state/planetary/init.cpp \
   equation_of_state/planetary/locate_table.cpp \
   equation_of_state/planetary/tillotson_build.cpp \
-  equation_of_state/planetary/table_build.cpp
+  equation_of_state/planetary/table_build.cpp \
+  equation_of_state/planetary/swift_soundspeed.cpp
 endif
 EXTRA_libeoskit_la_SOURCES = \
   equation_of_state/ideal_gas/init.cpp equation_of_state/isothermal/init.cpp \
   equation_of_state/planetary/init.cpp equation_of_state/planetary/locate_table.cpp \
-  equation_of_state/planetary/tillotson_build.cpp equation_of_state/planetary/table_build.cpp
+  equation_of_state/planetary/tillotson_build.cpp equation_of_state/planetary/table_build.cpp \
+  equation_of_state/planetary/swift_soundspeed.cpp
 libeoskit_la_LIBADD = $(YAML_CPP_LIBS) $(GSL_LIBS) $(HDF5_LIBS)
 libeoskit_la_LDFLAGS = -version-info 0:0:0 $(OPENMP_CXXFLAGS)
 
@@ -48,6 +50,7 @@ noinst_HEADERS = \
   eos/parameters.hpp eos/functions.hpp eos/ideal_gas_thermal.hpp tables/table_reader.hpp \
   tables/table_cache.hpp tables/cache_schema.hpp \
   equation_of_state/planetary/registry.hpp equation_of_state/planetary/builders.hpp \
+  equation_of_state/planetary/swift_soundspeed.hpp \
   io/hdf5_schema.hpp io/hdf5_util.hpp io/particles.hpp io/ic_reader.hpp io/snapshot_writer.hpp \
   sph/kernel.hpp sph/neighbours.hpp sph/hydro.hpp sph/driver.hpp sph/scenes.hpp \
   cli/commands.hpp cli/probe.hpp cli/sph_command.hpp cli/stress_command.hpp stress/stress.hpp

@@ -12,6 +12,13 @@
 #include "eoskit_config.h"
 #include "inline.h"
 
+/* A host with SWIFT's own adiabatic_index.h (hydro_gamma, hydro_gamma_minus_one,
+ * hydro_one_over_gamma_minus_one, pow_gamma(), pow_gamma_minus_one(),
+ * pow_minus_gamma(), pow_minus_gamma_minus_one(): the names the kernels use,
+ * with the same meaning) defines EOSKIT_HOST_ADIABATIC_INDEX and includes it
+ * first; eoskit's definitions would clash with SWIFT's (the SWIFT adapter). */
+#if !defined(EOSKIT_HOST_ADIABATIC_INDEX)
+
 #if defined(HYDRO_GAMMA_5_3)
 #define hydro_gamma 1.66666666666666667f
 #define hydro_gamma_minus_one 0.66666666666666667f
@@ -92,5 +99,7 @@ EOS_INLINE float pow_one_over_gamma_minus_one(float x) {
   return x; /* x^1 */
 #endif
 }
+
+#endif /* !EOSKIT_HOST_ADIABATIC_INDEX */
 
 #endif /* EOSKIT_ADIABATIC_INDEX_H */

@@ -39,6 +39,14 @@ enum eos_quantity {
   eos_quantity_count
 };
 
+/* One "Section:key" = value pair of a host code's own parameter parser
+ * (SWIFT's struct swift_params), for eos_init_options.parameters. */
+struct eos_parameter {
+  const char *key;   /* "Section:key" */
+  const char *value; /* the text of the value, as the host read it */
+  int used;          /* set by eos_init_with_options(): 1 if eoskit read the key */
+};
+
 /* Options of eos_init_with_options(); zero-initialise, then set what you need. */
 struct eos_init_options {
   /* SWIFT-style YAML parameter file (EoS: and InternalUnitSystem: are read,
@@ -57,11 +65,20 @@ struct eos_init_options {
    * the caller; read-only or missing: built as without a cache).  NULL:
    * EoS:table_cache_directory if set, else no cache. */
   const char *cache_directory;
+  /* Parameters from a host's parser instead of a file (parameter_file must
+   * then be NULL): read exactly as the same keys in a file would be, and
+   * each pair's `used` says whether eoskit read it.  parameters_name names
+   * them in messages (e.g. the host's parameter file); NULL: "(host)". */
+  struct eos_parameter *parameters;
+  size_t num_parameters;
+  const char *parameters_name;
+  /* The internal units; NULL: InternalUnitSystem: of the parameters. */
+  const struct eos_unit_system *units;
 };
 
 /* Initialises the configured equation of state from a parameter file (NULL
  * for the defaults).  Returns EOS_SUCCESS or an error code. */
-int eos_init(const char *parameter_file);
+int eoskit_init(const char *parameter_file);
 
 /* As eos_init(), with the options above. */
 int eos_init_with_options(const struct eos_init_options *options);
@@ -70,7 +87,16 @@ int eos_init_with_options(const struct eos_init_options *options);
 int eos_is_initialised(void);
 
 /* Prints the equation of state, its parameters and the units to `stream`. */
+void eoskit_print(FILE *stream);
+
+/* SWIFT's short names of eoskit_init() and eoskit_print().  A host that has
+ * its own eos_init() and eos_print() (SWIFT's planetary interface, see
+ * doc/swift.md) defines EOSKIT_HOST_EOS_NAMES before including eoskit's
+ * headers and calls the eoskit_ names. */
+#ifndef EOSKIT_HOST_EOS_NAMES
+int eos_init(const char *parameter_file);
 void eos_print(FILE *stream);
+#endif
 
 /* Frees everything eos_init*() allocated; the EoS may then be initialised
  * again. */

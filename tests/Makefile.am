@@ -7,13 +7,14 @@ AM_LDFLAGS = $(OPENMP_CXXFLAGS)
 LDADD = $(top_builddir)/src/libeoskit_cli.la $(top_builddir)/src/libeoskit.la $(GTEST_LIBS)
 
 check_PROGRAMS = test_gas_eos test_parameters test_cli test_table_reader test_hdf5_io \
-  test_sph
+  test_sph test_swift_compat
 test_gas_eos_SOURCES = test_gas_eos.cc test_util.hpp
 test_parameters_SOURCES = test_parameters.cc test_util.hpp
 test_cli_SOURCES = test_cli.cc test_util.hpp
 test_table_reader_SOURCES = test_table_reader.cc
 test_hdf5_io_SOURCES = test_hdf5_io.cc test_util.hpp
 test_sph_SOURCES = test_sph.cc test_util.hpp
+test_swift_compat_SOURCES = test_swift_compat.cc test_util.hpp swift_reference.hpp
 test_hdf5_io_CPPFLAGS = $(AM_CPPFLAGS) $(HDF5_CFLAGS)
 test_hdf5_io_LDADD = $(LDADD) $(HDF5_LIBS)
 # Planetary-only tests.
@@ -24,13 +25,20 @@ EXTRA_PROGRAMS = test_tillotson test_table_families test_speed_paths test_table_
 test_table_cache_SOURCES = test_table_cache.cc test_util.hpp
 test_speed_paths_SOURCES = test_speed_paths.cc test_util.hpp
 test_tillotson_SOURCES = test_tillotson.cc test_util.hpp
-test_table_families_SOURCES = test_table_families.cc test_util.hpp
+test_table_families_SOURCES = test_table_families.cc test_util.hpp swift_reference.hpp
 
 dist_check_SCRIPTS = test_c_compat.sh test_eoskit_program.sh test_get_eos_tables.sh \
-  test_configure_errors.sh test_hdf5_snapshot_h5py.sh test_examples.sh test_stress.sh
+  test_configure_errors.sh test_hdf5_snapshot_h5py.sh test_examples.sh test_stress.sh \
+  test_swift_adapter.sh
 TESTS = $(check_PROGRAMS) $(dist_check_SCRIPTS)
 
-EXTRA_DIST = c_hydro.c data/swift_parameter_example.yml check_snapshot_h5py.py
+EXTRA_DIST = c_hydro.c data/swift_parameter_example.yml check_snapshot_h5py.py \
+  swift_host.c data/fake_swift/src/adiabatic_index.h data/fake_swift/src/clocks.h \
+  data/fake_swift/src/common_io.h data/fake_swift/src/equation_of_state.c \
+  data/fake_swift/src/equation_of_state.h data/fake_swift/src/error.h \
+  data/fake_swift/src/fake_swift.c data/fake_swift/src/inline.h data/fake_swift/src/parser.h \
+  data/fake_swift/src/physical_constants.h data/fake_swift/src/restart.h \
+  data/fake_swift/src/units.h data/fake_swift/src/equation_of_state/planetary/equation_of_state.h
 
 AM_TESTS_ENVIRONMENT = \
   top_builddir='$(abs_top_builddir)'; top_srcdir='$(abs_top_srcdir)'; \
@@ -44,4 +52,4 @@ AM_TESTS_ENVIRONMENT = \
     EOSKIT_GAMMA EOSKIT_HYDRO_DIMENSION EOSKIT_TABLE_MIRROR;
 
 clean-local:
-	rm -rf stage c-compat-work stress-short.log
+	rm -rf stage c-compat-work stress-short.log swift-adapter-work

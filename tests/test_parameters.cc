@@ -141,7 +141,7 @@ TEST_F(Params, UnknownMaterialIdIsListed) {
 TEST_F(Params, UseFlagsSelectMaterials) {
   TempFile f("EoS:\n  planetary_use_idg_def: 1\n");
   ASSERT_EQ(eos_init(f.c_str()), EOS_SUCCESS) << captured.message;
-  EXPECT_EQ(eos.num_loaded, 1);
+  EXPECT_EQ(eoskit_eos.num_loaded, 1);
   EXPECT_TRUE(std::isfinite(gas_pressure_from_internal_energy(1.f, 1.f, eos_planetary_id_idg_def)));
   /* An ID that was not loaded gives NaN, never a plausible number. */
   EXPECT_TRUE(std::isnan(gas_pressure_from_internal_energy(1.f, 1.f,

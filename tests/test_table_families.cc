@@ -31,7 +31,7 @@
 #include "equation_of_state.h"
 #include "tables/table_reader.hpp"
 #include "test_util.hpp"
-#include "../bench/swift_reference.hpp" /* SwiftSesame, SwiftHm80 */
+#include "swift_reference.hpp" /* SwiftSesame, SwiftHm80 */
 
 using eoskit::test::rel_err;
 using eoskit::test::TempFile;
@@ -438,8 +438,8 @@ TEST_F(Families, OnlyRequestedMaterialsAreRead) {
 /* SWIFT's method, in double: the independent transcriptions of SWIFT's
  * sesame.h and hm80.h preparation and P(rho, u), shared with the accuracy
  * benchmark. */
-using bench::SwiftHm80;
-using bench::SwiftSesame;
+using swiftref::SwiftHm80;
+using swiftref::SwiftSesame;
 
 /* --------------------------------------------------------- real tables -- */
 

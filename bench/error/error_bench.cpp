@@ -13,7 +13,7 @@
  *   - Tillotson (100-104): the library's float P (SWIFT's formula) against
  *     til_P_d(); c_s (double inside, rounded) against til_soundspeed_d();
  *     T against til_temperature_d(); SWIFT's float formulas from
- *     bench/swift_reference.hpp (P, the blended c_s, T from SWIFT's Euler
+ *     tests/swift_reference.hpp (P, the blended c_s, T from SWIFT's Euler
  *     cold curve) on the same states for comparison.
  * Tables (reference: the half-resolution test):
  *   - the library's prepared table (eos_init) is subsampled at every other
@@ -212,7 +212,7 @@ Inputs til_inputs(const Til_params &m, size_t n, unsigned seed) {
 
 void bench_tillotson(int id, size_t n, int repeats, size_t n_err) {
   const Til_params *m = &eos_planetary_material(id)->p.Til;
-  bench::SwiftTil sw(*m);
+  swiftref::SwiftTil sw(*m);
   sw.set_u_cold();
   const Inputs tin = til_inputs(*m, n, id), ein = til_inputs(*m, n_err, 1000 + id);
   const char *name = mat_name(id);
@@ -244,7 +244,7 @@ void bench_tillotson(int id, size_t n, int repeats, size_t n_err) {
   }
   {
     auto lib = [m](float r, float u) { return Til_soundspeed_from_internal_energy(r, u, m); };
-    auto swc = [m](float r, float u) { return bench::swift_til_cs<float>(*m, r, u); };
+    auto swc = [m](float r, float u) { return swiftref::swift_til_cs<float>(*m, r, u); };
     auto dbl = [m](float r, float u) { return (float)til_soundspeed_d(m, r, u); };
     const auto t = time_all({loop(lib), loop(swc), loop(dbl)}, tin, repeats);
     /* States where c^2 <= c_s_min^2 (P on the P_min floor: c^2 = 0) are

@@ -222,10 +222,10 @@ int main(int argc, char **argv) {
   }
   init(all);
   double bytes = 0, bytes_tables = 0;
-  for (int s = 1; s <= eos.num_loaded; ++s) {
-    const double b = prepared_bytes(eos.material[s]);
+  for (int s = 1; s <= eoskit_eos.num_loaded; ++s) {
+    const double b = prepared_bytes(eoskit_eos.material[s]);
     bytes += b;
-    if (eos.material[s].family != eos_family_Til) bytes_tables += b;
+    if (eoskit_eos.material[s].family != eos_family_Til) bytes_tables += b;
   }
   std::printf("  prepared arrays: %.1f MB in all (tables incl. index maps %.1f MB, Tillotson %.1f MB)\n",
               bytes / 1e6, bytes_tables / 1e6, (bytes - bytes_tables) / 1e6);

@@ -1,5 +1,8 @@
 /* eoskit: the C entry points of eos.h. */
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "eos.h"
 #include "eoskit_config.h"
@@ -21,10 +24,33 @@ void init(const eos_init_options &options) {
   if (s.initialised)
     throw Error(EOS_ESTATE, "eos_init: the equation of state is already initialised "
                             "(call eos_clean() first)");
-  Parameters params = options.parameter_file ? Parameters::from_file(options.parameter_file)
-                                             : Parameters();
-  UnitSystem units = UnitSystem::from_parameters(params);
+  if (options.parameter_file && options.parameters)
+    throw Error(EOS_EINVAL, "eos_init_with_options: both parameter_file and parameters are set "
+                            "(expected at most one source of parameters)");
+  if (options.num_parameters > 0 && !options.parameters)
+    throw Error(EOS_EINVAL, "eos_init_with_options: num_parameters is " +
+                                std::to_string(options.num_parameters) +
+                                " but parameters is NULL");
+  Parameters params;
+  if (options.parameter_file) {
+    params = Parameters::from_file(options.parameter_file);
+  } else if (options.parameters) {
+    std::vector<std::pair<std::string, std::string>> pairs;
+    for (size_t i = 0; i < options.num_parameters; ++i) {
+      const eos_parameter &p = options.parameters[i];
+      if (!p.key || !p.value)
+        throw Error(EOS_EINVAL, "eos_init_with_options: parameters[" + std::to_string(i) +
+                                    "] has a NULL key or value");
+      pairs.emplace_back(p.key, p.value);
+    }
+    params = Parameters::from_pairs(pairs, options.parameters_name ? options.parameters_name
+                                                                    : "(host)");
+  }
+  UnitSystem units = options.units ? UnitSystem::checked(*options.units)
+                                   : UnitSystem::from_parameters(params);
   module::init(params, units, options);
+  for (size_t i = 0; options.parameters && i < options.num_parameters; ++i)
+    options.parameters[i].used = params.was_read(options.parameters[i].key) ? 1 : 0;
   s.units = units;
   s.base_units = units.base();
   s.parameter_file = params.file();
@@ -46,11 +72,13 @@ std::string describe() {
 
 extern "C" {
 
-int eos_init(const char *parameter_file) {
+int eoskit_init(const char *parameter_file) {
   eos_init_options options{};
   options.parameter_file = parameter_file;
   return eos_init_with_options(&options);
 }
+
+int eos_init(const char *parameter_file) { return eoskit_init(parameter_file); }
 
 int eos_init_with_options(const eos_init_options *options) {
   if (!options)
@@ -61,10 +89,12 @@ int eos_init_with_options(const eos_init_options *options) {
 
 int eos_is_initialised(void) { return eoskit::state().initialised ? 1 : 0; }
 
-void eos_print(FILE *stream) {
+void eoskit_print(FILE *stream) {
   const std::string text = eoskit::describe();
   std::fputs(text.c_str(), stream ? stream : stdout);
 }
+
+void eos_print(FILE *stream) { eoskit_print(stream); }
 
 void eos_clean(void) {
   eoskit::module::clean();

@@ -54,6 +54,23 @@ Parameters Parameters::from_string(const std::string &text, const std::string &n
   return p;
 }
 
+Parameters Parameters::from_pairs(const std::vector<std::pair<std::string, std::string>> &pairs,
+                                  const std::string &name) {
+  Parameters p;
+  p.file_ = name;
+  p.root_ = YAML::Node(YAML::NodeType::Map);
+  for (const auto &kv : pairs) {
+    std::string section, key;
+    split_key(kv.first, section, key);
+    const YAML::Node &root = p.root_;
+    if (root[section] && root[section][key])
+      throw Error(EOS_EINVAL, name + ": parameter " + kv.first +
+                                  " is given twice (expected each key once)");
+    p.root_[section][key] = kv.second;
+  }
+  return p;
+}
+
 Parameters Parameters::from_file(const std::string &path) {
   std::ifstream in(path);
   if (!in)
@@ -73,7 +90,13 @@ std::optional<YAML::Node> Parameters::lookup(const std::string &key) const {
   if (!sec || !sec.IsMap()) return std::nullopt;
   const YAML::Node value = sec[name];
   if (!value) return std::nullopt;
+  read_.insert(key);
   return value;
+}
+
+bool Parameters::was_read(const std::string &key) const {
+  const ParamsLock lock;
+  return read_.count(key) != 0;
 }
 
 bool Parameters::has_section(const std::string &section) const {

@@ -7,7 +7,9 @@
 #define EOSKIT_EOS_PARAMETERS_HPP
 
 #include <optional>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -20,6 +22,11 @@ class Parameters {
   Parameters();
   static Parameters from_file(const std::string &path);
   static Parameters from_string(const std::string &text, const std::string &name);
+  /* "Section:key" = value pairs from a host code's own parser (SWIFT's), each
+   * value read as the text of a scalar; `name` stands for the file in
+   * messages.  A key that is not Section:key, or given twice, is an error. */
+  static Parameters from_pairs(const std::vector<std::pair<std::string, std::string>> &pairs,
+                               const std::string &name);
 
   /* The file name ("(defaults)" without one), for messages. */
   const std::string &file() const { return file_; }
@@ -51,12 +58,16 @@ class Parameters {
   /* The whole document, for recording in snapshots. */
   std::string dump() const;
 
+  /* True once a lookup has found `key` (what a host marks as used). */
+  bool was_read(const std::string &key) const;
+
  private:
   std::optional<YAML::Node> lookup(const std::string &key) const;
   std::string raw(const YAML::Node &node) const;
 
   std::string file_;
   YAML::Node root_;
+  mutable std::set<std::string> read_;
 };
 
 }  // namespace eoskit

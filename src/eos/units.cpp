@@ -23,6 +23,23 @@ UnitSystem UnitSystem::from_parameters(const Parameters &params) {
   return UnitSystem(eos_unit_system{v[0], v[1], v[2], v[3], v[4]});
 }
 
+UnitSystem UnitSystem::checked(const eos_unit_system &u) {
+  const struct {
+    const char *name;
+    double value;
+  } f[5] = {{"UnitMass_in_cgs", u.UnitMass_in_cgs},
+            {"UnitLength_in_cgs", u.UnitLength_in_cgs},
+            {"UnitVelocity_in_cgs", u.UnitVelocity_in_cgs},
+            {"UnitCurrent_in_cgs", u.UnitCurrent_in_cgs},
+            {"UnitTemp_in_cgs", u.UnitTemp_in_cgs}};
+  for (const auto &k : f)
+    if (!(std::isfinite(k.value) && k.value > 0.))
+      throw Error(EOS_EINVAL, std::string("eos_init_with_options: units.") + k.name + " = " +
+                                  std::to_string(k.value) +
+                                  " (expected a positive finite number of cgs units)");
+  return UnitSystem(u);
+}
+
 double UnitSystem::to_si(eos_quantity q) const {
   const double mass = u_.UnitMass_in_cgs * 1e-3;
   const double length = u_.UnitLength_in_cgs * 1e-2;

@@ -28,6 +28,9 @@ class UnitSystem {
   /* Reads InternalUnitSystem: (all five keys required when the section is
    * present; each a positive finite number). */
   static UnitSystem from_parameters(const Parameters &params);
+  /* The units a host gives (eos_init_options.units): each factor must be a
+   * positive finite number (EOS_EINVAL naming the first that is not). */
+  static UnitSystem checked(const eos_unit_system &u);
 
   const eos_unit_system &base() const { return u_; }
   /* value_SI = factor * value_internal. */

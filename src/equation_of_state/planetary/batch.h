@@ -44,9 +44,9 @@
 #define EOS_BATCH_FAMILY_LOOP(family, kernel, params, n, a, b, out) \
   do {                                                              \
     const struct family##_params *p_ = (params);                    \
-    size_t i_;                                                      \
+    size_t j_; /* not i_: the caller's loop index (-Wshadow) */    \
     EOS_BATCH_IVDEP                                                 \
-    for (i_ = 0; i_ < (n); ++i_) (out)[i_] = family##_##kernel((a)[i_], (b)[i_], p_); \
+    for (j_ = 0; j_ < (n); ++j_) (out)[j_] = family##_##kernel((a)[j_], (b)[j_], p_); \
   } while (0)
 
 /* Stamps out eos_batch_<kernel>_block, eos_batch_<kernel>_material (one
@@ -104,7 +104,7 @@
         for (s_ = 0; s_ < eos_planetary_max_loaded + 2; ++s_) start_[s_] = 0;            \
         for (i_ = 0; i_ < len_; ++i_) {                                                   \
           const unsigned int id_ = (unsigned int)ids_[i_];                                \
-          slot_[i_] = id_ < (unsigned int)eos_planetary_max_id ? eos.slot[id_] : 0;       \
+          slot_[i_] = id_ < (unsigned int)eos_planetary_max_id ? eoskit_eos.slot[id_] : 0;\
           ++start_[slot_[i_] + 1];                                                        \
         }                                                                                 \
         for (s_ = 1; s_ < eos_planetary_max_loaded + 2; ++s_) start_[s_] += start_[s_ - 1]; \
@@ -122,7 +122,7 @@
           const size_t lo_ = start_[s_], hi_ = start_[s_ + 1];                            \
           if (hi_ > lo_)                                                                  \
             eos_batch_##kernel##_material(hi_ - lo_, ga_ + lo_, gb_ + lo_,                \
-                                          &eos.material[s_], go_ + lo_);                  \
+                                          &eoskit_eos.material[s_], go_ + lo_);           \
         }                                                                                 \
         for (i_ = 0; i_ < len_; ++i_) out[c0_ + order_[i_]] = go_[i_];                    \
       }                                                                                   \

@@ -53,7 +53,7 @@ struct eos_material {
 
 #define eos_planetary_max_loaded 64
 
-struct eos_parameters {
+struct eoskit_parameters {
   /* MaterialID -> index into material[]; 0 means not loaded. */
   unsigned char slot[eos_planetary_max_id];
   /* material[0] is the sentinel of unloaded IDs (family none). */
@@ -65,8 +65,10 @@ struct eos_parameters {
 extern "C" {
 #endif
 
-/* The parameters eos_init() fills (defined in the library). */
-extern struct eos_parameters eos;
+/* The parameters eos_init() fills (defined in the library).  Both names
+ * carry eoskit's prefix: SWIFT, which this module can replace
+ * (doc/swift.md), has its own `struct eos_parameters eos`. */
+extern struct eoskit_parameters eoskit_eos;
 
 #ifdef __cplusplus
 }
@@ -75,7 +77,8 @@ extern struct eos_parameters eos;
 /* The loaded material of an ID (the unloaded sentinel for any other ID). */
 EOS_INLINE const struct eos_material *eos_planetary_material(int mat_id) {
   const unsigned int id = (unsigned int)mat_id;
-  return &eos.material[id < (unsigned int)eos_planetary_max_id ? eos.slot[id] : 0];
+  const int slot = id < (unsigned int)eos_planetary_max_id ? eoskit_eos.slot[id] : 0;
+  return &eoskit_eos.material[slot];
 }
 
 /* The single dispatch: family kernel <family>_<kernel>(args..., params). */

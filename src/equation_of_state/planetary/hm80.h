@@ -37,6 +37,10 @@ struct HM80_params {
   const float *isen_log_u;
   const float *isen_s;
   float c_min; /* sound-speed floor (> 0) */
+  /* Non-zero: SWIFT's c_s instead (EoS:planetary_soundspeed: swift), from
+   * SWIFT's bulk modulus K (0 for H-He), gamma and pressure floor. */
+  int soundspeed_swift;
+  float swift_bulk_modulus, swift_gamma, swift_P_min_for_c;
   /* Search ranges of the inverse functions (natural logs). */
   float log_u_lo, log_u_hi, log_rho_lo, log_rho_hi;
 };
@@ -117,10 +121,24 @@ EOS_INLINE float HM80_temperature_from_internal_energy(float density, float u,
   return hm80_exp(hm80_log_T(m, hm80_log_input(density), hm80_log_input(u)));
 }
 
+/* SWIFT's c_s (EoS:planetary_soundspeed: swift): sqrt(K/rho) where the
+ * material has a bulk modulus K (ice, rock), else sqrt(gamma P/rho) (H-He),
+ * with P -> swift_P_min_for_c where that gives c <= 0.  c_min for rho <= 0. */
+EOS_INLINE float HM80_soundspeed_swift(float density, float u, const struct HM80_params *m) {
+  float c;
+  if (!(density > 0.f)) return m->c_min;
+  if (m->swift_bulk_modulus != 0.f)
+    return eos_minf(sqrtf(m->swift_bulk_modulus / density), FLT_MAX);
+  c = sqrtf(m->swift_gamma * HM80_pressure_from_internal_energy(density, u, m) / density);
+  if (c <= 0.f) c = sqrtf(m->swift_gamma * m->swift_P_min_for_c / density);
+  return eos_minf(c, FLT_MAX);
+}
+
 /* c_s(rho, u) = sqrt(dP/drho|_u + P/rho^2 dP/du|_rho) of the interpolant,
  * at least sqrt(P/rho) and c_min. */
 EOS_INLINE float HM80_soundspeed_from_internal_energy(float density, float u,
                                                       const struct HM80_params *m) {
+  if (m->soundspeed_swift) return HM80_soundspeed_swift(density, u, m);
   if (!(u > 0.f) || !(density > 0.f)) return m->c_min;
   {
     const float rho = eos_minf(density, FLT_MAX), uu = eos_minf(u, FLT_MAX);

@@ -20,7 +20,7 @@
 #include "registry.hpp"
 
 extern "C" {
-struct eos_parameters eos;
+struct eoskit_parameters eoskit_eos;
 }
 
 namespace eoskit::module {
@@ -125,21 +125,21 @@ void init(const Parameters &params, const UnitSystem &units, const eos_init_opti
   int slot = 0;
   for (long k = 0; k < n; ++k) {
     ++slot;
-    eos.material[slot] = built[k];
-    eos.slot[list[k]] = (unsigned char)slot;
+    eoskit_eos.material[slot] = built[k];
+    eoskit_eos.slot[list[k]] = (unsigned char)slot;
     if (owned[k]) storages.push_back(std::move(owned[k]));
     if (options.verbose)
       std::fprintf(stderr, "eoskit: loaded material %d (%s)\n", list[k],
                    planetary::find_material(list[k])->name);
   }
-  eos.num_loaded = slot;
+  eoskit_eos.num_loaded = slot;
   init_units = units;
 }
 
 void print(std::ostream &out) {
-  out << "Planetary materials loaded: " << eos.num_loaded << "\n";
-  for (int s = 1; s <= eos.num_loaded; ++s) {
-    const eos_material &m = eos.material[s];
+  out << "Planetary materials loaded: " << eoskit_eos.num_loaded << "\n";
+  for (int s = 1; s <= eoskit_eos.num_loaded; ++s) {
+    const eos_material &m = eoskit_eos.material[s];
     const auto *e = planetary::find_material(m.mat_id);
     out << "  " << m.mat_id << " " << e->name << " [" << e->family << "]\n";
     if (m.family == eos_family_idg) {
@@ -153,7 +153,7 @@ void print(std::ostream &out) {
 }
 
 void clean() {
-  eos = eos_parameters{};
+  eoskit_eos = eoskit_parameters{};
   storages.clear();
 }
 
@@ -186,9 +186,9 @@ void reference_state(const eos_material &m, double &rho_si, double &u_si) {
 std::vector<MaterialInfo> materials() {
   std::vector<MaterialInfo> out;
   for (const auto &e : planetary::registry) {
-    const int slot = eos.slot[e.id];
+    const int slot = eoskit_eos.slot[e.id];
     MaterialInfo info{e.id, e.name, e.family, e.source, 1., 1e5, slot != 0};
-    if (slot) reference_state(eos.material[slot], info.rho_ref_si, info.u_ref_si);
+    if (slot) reference_state(eoskit_eos.material[slot], info.rho_ref_si, info.u_ref_si);
     out.push_back(info);
   }
   return out;

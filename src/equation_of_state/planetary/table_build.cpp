@@ -21,6 +21,7 @@
 #include "eos/units.hpp"
 #include "equation_of_state.h"
 #include "registry.hpp"
+#include "swift_soundspeed.hpp"
 #include "tables/cache_schema.hpp"
 #include "tables/table_cache.hpp"
 #include "tables/table_reader.hpp"
@@ -884,7 +885,9 @@ std::unique_ptr<MaterialStorage> build_sesame(const BuildContext &ctx, SESAME_pa
 }
 
 std::unique_ptr<MaterialStorage> build_hm80(const BuildContext &ctx, HM80_params &out) {
-  return cached_build<Hm80Storage>(ctx, "HM80", out, hm80_from_text);
+  auto st = cached_build<Hm80Storage>(ctx, "HM80", out, hm80_from_text);
+  apply_soundspeed_choice(ctx, out);
+  return st;
 }
 
 }  // namespace eoskit::planetary

@@ -38,6 +38,8 @@ struct Til_params {
   int mat_id;
   /* Sound-speed floor (see doc/tillotson.md). */
   double c_s_min;
+  /* Non-zero: SWIFT's c_s instead (EoS:planetary_soundspeed: swift). */
+  int soundspeed_swift;
   /* ln(1 K in internal temperature units): s = C_V (y - log_T_ref). */
   double log_T_ref;
   /* Cold curve: nodes x_i = cold_x0 + i cold_dx (x = ln rho), values u,
@@ -417,8 +419,54 @@ static inline double til_isen_y(const struct Til_params *m, double x, double u) 
 /* The double-precision functions the float kernels round.                  */
 
 /* c_s(rho, u) = sqrt(dP/drho|_u + P / rho^2 dP/du|_rho), >= c_s_min. */
+/* SWIFT's c_s (EoS:planetary_soundspeed: swift), float, in SWIFT's order of
+ * operations.  Per branch, with w = u/(u_0 eta^2) + 1, mu = eta - 1,
+ * nu = 1/eta - 1, E_a = exp(-alpha nu^2), E_b = exp(-beta nu), P_c tapered
+ * as in P:
+ *   c_c^2 = P_c/rho (1 + a + b/w) + b (w-1)/w^2 (2u - P_c/rho) + (A + B (eta^2-1))/rho,
+ *   c_e^2 = P_e/rho (1 + a + b E_a/w) + [b rho u/(w^2 eta^2) ((2u - P_e/rho)/(rho u_0)
+ *           + 2 alpha nu w/rho_0) + A/rho_0 (1 + mu/eta^2 (beta + 2 alpha nu - eta)) E_b] E_a;
+ * blended linearly in u over the hybrid range, like P; c^2 >= A/rho_0. */
+EOS_INLINE float Til_soundspeed_swift(float rho, float u, const struct Til_params *m) {
+  const float inv_rho_0 = 1.f / m->rho_0;
+  const float eta = rho * inv_rho_0;
+  const float inv_rho = 1.f / rho;
+  const float eta2 = eta * eta;
+  const float mu = eta - 1.f;
+  const float nu = 1.f / eta - 1.f;
+  const float w = u / (m->u_0 * eta2) + 1.f;
+  const float inv_w = 1.f / w;
+  const float inv_w2 = inv_w * inv_w;
+  const float E_b = expf(-m->beta * nu);
+  const float E_a = expf(-m->alpha * nu * nu);
+  float P_c = (m->a + m->b * inv_w) * rho * u + m->A * mu + m->B * mu * mu;
+  float P_e, c2_c, c2_e, c2;
+  if (eta < m->eta_zero)
+    P_c = 0.f;
+  else if (eta < m->eta_min)
+    P_c *= (eta - m->eta_zero) / (m->eta_min - m->eta_zero);
+  c2_c = P_c * inv_rho * (1.f + m->a + m->b * inv_w) +
+         m->b * (w - 1.f) * inv_w2 * (2.f * u - P_c * inv_rho) +
+         inv_rho * (m->A + m->B * (eta2 - 1.f));
+  P_e = m->a * rho * u + (m->b * rho * u * inv_w + m->A * mu * E_b) * E_a;
+  c2_e = P_e * inv_rho * (1.f + m->a + m->b * inv_w * E_a) +
+         (m->b * rho * u * inv_w2 / eta2 *
+              (inv_rho / m->u_0 * (2.f * u - P_e * inv_rho) + 2.f * m->alpha * nu * w * inv_rho_0) +
+          m->A * inv_rho_0 * (1.f + mu / eta2 * (m->beta + 2.f * m->alpha * nu - eta)) * E_b) *
+             E_a;
+  if ((1.f < eta) || (u < m->u_iv))
+    c2 = c2_c;
+  else if ((eta < 1.f) && (m->u_cv < u))
+    c2 = c2_e;
+  else
+    c2 = ((u - m->u_iv) * c2_e + (m->u_cv - u) * c2_c) / (m->u_cv - m->u_iv);
+  /* eos_maxf is fmaxf here (the bound is never NaN): a NaN c2 gives A/rho_0. */
+  return eos_minf(sqrtf(eos_maxf(c2, m->A * inv_rho_0)), FLT_MAX);
+}
+
 static inline double til_soundspeed_d(const struct Til_params *m, double rho, double u) {
   double P_r, P_u, c2;
+  if (m->soundspeed_swift) return Til_soundspeed_swift((float)rho, (float)u, m);
   const double r = rho > til_rho_floor(m) ? rho : til_rho_floor(m);
   const double P = til_P_d(m, r, u, &P_r, &P_u);
   c2 = P_r + P / (r * r) * P_u;

@@ -33,6 +33,7 @@
 #include "eos/parameters.hpp"
 #include "eos/units.hpp"
 #include "registry.hpp"
+#include "swift_soundspeed.hpp"
 #include "tables/cache_schema.hpp"
 #include "tables/table_cache.hpp"
 #include "tillotson.h"
@@ -787,7 +788,10 @@ std::string resolve(const std::string &file, const std::string &dir) {
 
 }  // namespace
 
-std::unique_ptr<MaterialStorage> build_tillotson(const BuildContext &ctx, Til_params &out) {
+namespace {
+
+std::unique_ptr<MaterialStorage> build_tillotson_material(const BuildContext &ctx,
+                                                          Til_params &out) {
   const RegistryEntry &e = ctx.entry;
   TilSI p{};
   Origin origin;
@@ -901,6 +905,14 @@ std::unique_ptr<MaterialStorage> build_tillotson(const BuildContext &ctx, Til_pa
                    stored ? "cache written to " : "cache not written: ",
                    stored ? cache_file.c_str() : why.c_str());
   }
+  return st;
+}
+
+}  // namespace
+
+std::unique_ptr<MaterialStorage> build_tillotson(const BuildContext &ctx, Til_params &out) {
+  auto st = build_tillotson_material(ctx, out);
+  apply_soundspeed_choice(ctx, out);
   return st;
 }
 

@@ -1,5 +1,7 @@
-/* eoskit accuracy benchmark: reference formulas and transcriptions of SWIFT's
- * planetary methods, written independently of eoskit's kernels.
+/* eoskit: reference formulas and transcriptions of SWIFT's planetary
+ * methods, written independently of eoskit's kernels, for the tests
+ * (test_table_families, test_swift_compat) and the accuracy and error
+ * benchmarks (bench/, which include it from here).
  *
  *  - ref_P<T>():            SWIFT's Tillotson P(rho, u) in precision T (double or
  *                           long double), with the term magnitudes for error
@@ -15,10 +17,12 @@
  *                           iterations at most, tolerance 0.001 rho_min).
  *  - SwiftSesame, SwiftHm80: SWIFT's table preparation and bilinear-in-log
  *                           P(rho, u), in double on SWIFT's float log tables.
+ *  - swift_hm80_cs():       SWIFT's HM80_soundspeed_from_internal_energy in float,
+ *                           from its bulk modulus, gamma, P floor and P(rho, u).
  * SWIFT's Tillotson cold curve is built in SI (before SWIFT converts units), so
  * the benchmark runs eoskit with SI internal units too. */
-#ifndef EOSKIT_BENCH_SWIFT_REFERENCE_HPP
-#define EOSKIT_BENCH_SWIFT_REFERENCE_HPP
+#ifndef EOSKIT_TESTS_SWIFT_REFERENCE_HPP
+#define EOSKIT_TESTS_SWIFT_REFERENCE_HPP
 
 #include <algorithm>
 #include <cfloat>
@@ -28,7 +32,7 @@
 #include "equation_of_state.h"
 #include "tables/table_reader.hpp"
 
-namespace bench {
+namespace swiftref {
 
 /* ------------------------------------------------------------------------ */
 /* Tillotson: parameters as numbers (from the loaded material, so that the
@@ -505,6 +509,18 @@ struct SwiftHm80 {
   }
 };
 
-}  // namespace bench
+/* SWIFT's HM80_soundspeed_from_internal_energy, in float: sqrt(K / rho) for
+ * a non-zero bulk modulus K (hm80.h: ice 2e9 Pa, rock 3.49e10 Pa), else
+ * sqrt(gamma P / rho) with P = P(rho, u), or gamma P_min_for_c_min (H-He:
+ * 1e3 Pa) where that is not positive.  Internal units throughout. */
+inline float swift_hm80_cs(float bulk_mod, float P_min_for_c_min, float gamma, float P,
+                           float density) {
+  if (bulk_mod != 0) return std::sqrt(bulk_mod / density);
+  float c = std::sqrt(gamma * P / density);
+  if (c <= 0.f) c = std::sqrt(gamma * P_min_for_c_min / density);
+  return c;
+}
 
-#endif /* EOSKIT_BENCH_SWIFT_REFERENCE_HPP */
+}  // namespace swiftref
+
+#endif /* EOSKIT_TESTS_SWIFT_REFERENCE_HPP */
