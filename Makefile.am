@@ -10,6 +10,7 @@ pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = eoskit.pc
 
 EXTRA_DIST = README.md check.sh run.sh tools/ensure-deps.sh tools/sanitize.sh tools/fuzz.sh \
+  tools/swift-check.sh tools/swift_check.py tools/swift_snapshot_check.c \
   .ci/run eoskit.pc.in m4/eoskit.m4 \
   fuzz/README.md \
   fuzz/corpus/hm80_table/crlf_2x2.txt \

@@ -29,7 +29,7 @@ test_table_families_SOURCES = test_table_families.cc test_util.hpp swift_referen
 
 dist_check_SCRIPTS = test_c_compat.sh test_eoskit_program.sh test_get_eos_tables.sh \
   test_configure_errors.sh test_hdf5_snapshot_h5py.sh test_examples.sh test_stress.sh \
-  test_swift_adapter.sh
+  test_swift_adapter.sh test_swift_check.sh
 TESTS = $(check_PROGRAMS) $(dist_check_SCRIPTS)
 
 EXTRA_DIST = c_hydro.c data/swift_parameter_example.yml check_snapshot_h5py.py \
@@ -46,10 +46,10 @@ AM_TESTS_ENVIRONMENT = \
   CFLAGS='$(CFLAGS)'; LDFLAGS='$(LDFLAGS)'; \
   C99_STRICT_FLAGS='$(C99_STRICT_FLAGS)'; MAKE='$(MAKE)'; \
   EOSKIT_EOS='$(EOS_NAME)'; EOSKIT_GAMMA='$(GAMMA_NAME)'; \
-  EOSKIT_HYDRO_DIMENSION='$(HYDRO_DIMENSION)'; \
+  EOSKIT_HYDRO_DIMENSION='$(HYDRO_DIMENSION)'; SWIFT_SOURCE_DIR="$${SWIFT_SOURCE_DIR:-}"; \
   EOSKIT_TABLE_MIRROR="$${EOSKIT_TABLE_MIRROR:-$(abs_top_srcdir)/../shared/eos_tables}"; \
   export top_builddir top_srcdir srcdir CC CXX CFLAGS LDFLAGS C99_STRICT_FLAGS MAKE EOSKIT_EOS \
-    EOSKIT_GAMMA EOSKIT_HYDRO_DIMENSION EOSKIT_TABLE_MIRROR;
+    EOSKIT_GAMMA EOSKIT_HYDRO_DIMENSION EOSKIT_TABLE_MIRROR SWIFT_SOURCE_DIR;
 
 clean-local:
-	rm -rf stage c-compat-work stress-short.log swift-adapter-work
+	rm -rf stage c-compat-work stress-short.log swift-adapter-work swift-check-work

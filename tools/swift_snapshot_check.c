@@ -11,7 +11,8 @@
  * are bit-identical, the largest difference in float ulps and relative, and
  * the entropies' range (SWIFT writes s at the particle's u_full, so they
  * are compared, not required equal).  Exit 1 if a pressure differs by more
- * than 64 ulp (more than the rounding of SWIFT's -ffast-math build). */
+ * than 1e-5 relative: SWIFT's -ffast-math build rounds differently, and a
+ * table's log P (|ln P| up to ~50) carries that rounding into P. */
 #include <float.h>
 #include <hdf5.h>
 #include <math.h>
@@ -191,5 +192,5 @@ int main(int argc, char **argv) {
     }
   report("all", &all);
   eos_clean();
-  return all.max_ulp > 64. ? 1 : 0;
+  return all.max_rel > 1e-5 ? 1 : 0;
 }

@@ -19,6 +19,7 @@
 #ifndef EOSKIT_SWIFT_EQUATION_OF_STATE_H
 #define EOSKIT_SWIFT_EQUATION_OF_STATE_H
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -65,6 +66,8 @@ struct eos_parameters {
   int soundspeed_swift;
   /* Wall-clock seconds eos_init() spent in eoskit (this rank). */
   double init_seconds;
+  /* eoskit_swift_fingerprint() of the materials. */
+  unsigned long long fingerprint;
 };
 
 extern struct eos_parameters eos;
@@ -111,6 +114,31 @@ INLINE static struct eos_unit_system eoskit_swift_units(const struct unit_system
   u.UnitCurrent_in_cgs = internal.UnitCurrent_in_cgs;
   u.UnitTemp_in_cgs = internal.UnitTemperature_in_cgs;
   return u;
+}
+
+/* A digest of the loaded materials (FNV-1a over P, c_s, s and T of each at
+ * 16 x 16 states, rho 1e-3 - 1e5 kg/m^3 and u 1e2 - 1e9 J/kg): eos_init()
+ * prints it, so that a restart can be seen to rebuild the same materials. */
+INLINE static unsigned long long eoskit_swift_fingerprint(void) {
+  const double f_rho = eos_internal_to_si(eos_quantity_density);
+  const double f_u = eos_internal_to_si(eos_quantity_specific_energy);
+  unsigned long long h = 14695981039346656037ull;
+  for (int s = 1; s <= eoskit_eos.num_loaded; s++) {
+    const enum eos_planetary_material_id id =
+        (enum eos_planetary_material_id)eoskit_eos.material[s].mat_id;
+    for (int i = 0; i < 16; i++)
+      for (int j = 0; j < 16; j++) {
+        const float rho = (float)(1e-3 * pow(1e8, i / 15.) / f_rho);
+        const float u = (float)(1e2 * pow(1e7, j / 15.) / f_u);
+        const float v[4] = {gas_pressure_from_internal_energy(rho, u, id),
+                            gas_soundspeed_from_internal_energy(rho, u, id),
+                            gas_entropy_from_internal_energy(rho, u, id),
+                            gas_temperature_from_internal_energy(rho, u, id)};
+        const unsigned char *b = (const unsigned char *)v;
+        for (size_t k = 0; k < sizeof v; k++) h = (h ^ b[k]) * 1099511628211ull;
+      }
+  }
+  return h;
 }
 
 /**
@@ -192,11 +220,12 @@ INLINE static void eos_init(struct eos_parameters *e, const struct phys_const *p
   e->initialised = 1;
   e->soundspeed_swift = cs != NULL && strcmp(cs, "swift") == 0;
   e->init_seconds = clocks_from_ticks(getticks() - tic) / 1000.;
+  e->fingerprint = eoskit_swift_fingerprint();
   if (rank == 0) {
-    message("eoskit %s: %d planetary material(s) ready in %.3f s%s%s.", EOSKIT_VERSION,
-            eoskit_eos.num_loaded, e->init_seconds,
+    message("eoskit %s: %d planetary material(s) ready in %.3f s%s%s; fingerprint %016llx.",
+            EOSKIT_VERSION, eoskit_eos.num_loaded, e->init_seconds,
             rank0_first ? ", rank 0 first, table cache " : (cache ? ", table cache " : ""),
-            cache ? cache : "");
+            cache ? cache : "", e->fingerprint);
     if (eoskit_eos.num_loaded == 0)
       message("eoskit: no EoS:planetary_use_* flag is set: every gas_*() function gives NaN.");
   }
@@ -239,6 +268,8 @@ INLINE static void eos_print_snapshot(hid_t h_grpsph, const struct eos_parameter
   io_write_attribute_s(h_grpsph, "Equation of state sound speed",
                        e->soundspeed_swift ? "swift" : "thermodynamic");
   io_write_attribute_s(h_grpsph, "Equation of state materials", list);
+  snprintf(list, sizeof list, "%016llx", e->fingerprint);
+  io_write_attribute_s(h_grpsph, "Equation of state fingerprint", list);
 }
 #endif
 
