@@ -21,6 +21,15 @@ fail() {
   echo "FAIL: $*"
   exit 1
 }
+# The fake SWIFT's equation_of_state.c must not compile, with MESSAGE.
+expect_compile_error() { # LOG MESSAGE WHAT
+  # shellcheck disable=SC2046
+  if $CC -std=gnu99 -I"$tree/src" $(pkg-config --cflags eoskit) -c "$tree/src/equation_of_state.c" \
+    -o "$work/eos.o" 2>"$work/$1"; then
+    fail "$3 was accepted"
+  fi
+  grep -qF "$2" "$work/$1" || { cat "$work/$1"; fail "no clear #error for $3"; }
+}
 
 echo "# install into $stage"
 for d in src src/swift; do
@@ -82,13 +91,8 @@ if [ "$EOSKIT_EOS" = planetary ]; then
   other_gamma=7/5
   [ "$EOSKIT_GAMMA" = 7/5 ] && other_gamma=5/3
   swift_config "$other_gamma"
-  # shellcheck disable=SC2046
-  if $CC -std=gnu99 -I"$tree/src" $(pkg-config --cflags eoskit) -c "$tree/src/equation_of_state.c" \
-    -o "$work/eos.o" 2>"$work/gamma.log"; then
-    fail "a SWIFT configured with another adiabatic index was accepted"
-  fi
-  grep -qF "SWIFT's --with-adiabatic-index differs from eoskit's" "$work/gamma.log" ||
-    { cat "$work/gamma.log"; fail "no clear #error for the adiabatic index"; }
+  expect_compile_error gamma.log "SWIFT's --with-adiabatic-index differs from eoskit's" \
+    "a SWIFT configured with another adiabatic index"
   echo "ok: a SWIFT with gamma $other_gamma against eoskit's $EOSKIT_GAMMA: #error"
   swift_config "$EOSKIT_GAMMA"
   swift_flags="-std=gnu99 -O2 -Wall -Wextra -Wno-unused-parameter -Wshadow -Werror -Wstrict-prototypes"
@@ -117,7 +121,7 @@ if [ "$EOSKIT_EOS" = planetary ]; then
     "'Equation of state materials' = '0 ideal gas; 101 Tillotson granite'" \
     "'Equation of state sound speed' = 'swift'" \
     "material 101 c_s equals SWIFT's formula" \
-    "restart: every function identical at every sampled state"; do
+    "restart: every function identical at every sampled state" "; fingerprint "; do
     grep -qF "$want" "$work/run.log" || fail "missing: $want"
   done
   s101=$(sed -n 's/^material 101 P .* s \(.*\)$/\1/p' "$work/run.log")
@@ -129,6 +133,13 @@ if [ "$EOSKIT_EOS" = planetary ]; then
     grep -qF "sound speed thermodynamic" "$work/thermo.log" ||
     { cat "$work/thermo.log"; fail "the default is not the thermodynamic c_s"; }
   echo "ok: thermodynamic c_s by default"
+
+  run EoS:planetary_use_Til_granite:1 EoS:table_cache_directory:new-cache >"$work/cache.log" ||
+    { cat "$work/cache.log"; fail "run with a table cache"; }
+  [ -f "$work/new-cache/eoskit-cache-material-101.h5" ] ||
+    fail "EoS:table_cache_directory: the folder was not made or the cache not written"
+  grep -qF "table cache new-cache" "$work/cache.log" || fail "the cache is not reported"
+  echo "ok: EoS:table_cache_directory made and filled"
 
   run --us-mass-cgs 2000 EoS:planetary_use_Til_iron:1 >"$work/units.log" ||
     { cat "$work/units.log"; fail; }
@@ -152,14 +163,9 @@ if [ "$EOSKIT_EOS" = planetary ]; then
   echo "ok: errors stop the host with eoskit's message (key, value, what was expected)"
 else
   echo "# 2. eoskit built with $EOSKIT_EOS: the adapter refuses"
-  printf '#define EOS_PLANETARY 1\n#define HYDRO_GAMMA_5_3 1\n' >"$tree/src/config.h"
-  # shellcheck disable=SC2046
-  if $CC -std=gnu99 -I"$tree/src" $(pkg-config --cflags eoskit) -c "$tree/src/equation_of_state.c" \
-    -o "$work/eos.o" 2>"$work/refuse.log"; then
-    fail "the adapter compiled against a $EOSKIT_EOS build"
-  fi
-  grep -qF "needs eoskit configured with --with-equation-of-state=planetary" "$work/refuse.log" ||
-    { cat "$work/refuse.log"; fail "no clear #error"; }
+  printf '#define EOS_PLANETARY 1\n#define HYDRO_GAMMA_5_3 5./3.\n' >"$tree/src/config.h"
+  expect_compile_error refuse.log "needs eoskit configured with --with-equation-of-state=planetary" \
+    "the adapter against a $EOSKIT_EOS build"
   echo "ok: #error names --with-equation-of-state=planetary"
 fi
 

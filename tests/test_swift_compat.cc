@@ -35,22 +35,8 @@
 
 namespace {
 
+using eoskit::test::TempDir;
 using eoskit::test::TempFile;
-
-class TempDir {
- public:
-  TempDir() {
-    char tmpl[] = "/tmp/eoskit-swift-XXXXXX";
-    if (!mkdtemp(tmpl)) std::abort();
-    path_ = tmpl;
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string file(const std::string &n) const { return path_ + "/" + n; }
-  const std::string &path() const { return path_; }
-
- private:
-  std::string path_;
-};
 
 /* What every build needs in its parameters (the isothermal u). */
 #if defined(EOS_ISOTHERMAL_GAS)
@@ -233,13 +219,24 @@ std::vector<std::pair<float, float>> til_states(const Til_params &m) {
   return s;
 }
 
+/* SI (no section), Earth units (mass, radius, radius per second), cgs. */
+const char *const kUnits[] = {
+    "", "InternalUnitSystem:\n  UnitMass_in_cgs: 5.9724e27\n  UnitLength_in_cgs: 6.371e8\n"
+        "  UnitVelocity_in_cgs: 6.371e8\n  UnitCurrent_in_cgs: 1\n  UnitTemp_in_cgs: 1\n",
+    "InternalUnitSystem:\n  UnitMass_in_cgs: 1\n  UnitLength_in_cgs: 1\n"
+    "  UnitVelocity_in_cgs: 1\n  UnitCurrent_in_cgs: 1\n  UnitTemp_in_cgs: 1\n"};
+
+/* Initialises with SWIFT's c_s in each unit system in turn; false on failure. */
+bool init_swift_cs(const char *units, const std::string &materials) {
+  const int status = init_yaml(std::string(units) + "EoS:\n  planetary_soundspeed: swift\n" +
+                               materials);
+  EXPECT_EQ(status, EOS_SUCCESS) << eos_last_error_message();
+  return status == EOS_SUCCESS;
+}
+
 TEST(SwiftSoundSpeed, TillotsonBitForBit) {
-  for (const char *units :
-       {"", "InternalUnitSystem:\n  UnitMass_in_cgs: 5.9724e27\n  UnitLength_in_cgs: 6.371e8\n"
-            "  UnitVelocity_in_cgs: 6.371e8\n  UnitCurrent_in_cgs: 1\n  UnitTemp_in_cgs: 1\n"}) {
-    ASSERT_EQ(init_yaml(std::string(units) + "EoS:\n  planetary_soundspeed: swift\n" + kTilAll),
-              EOS_SUCCESS)
-        << eos_last_error_message();
+  for (const char *units : kUnits) {
+    ASSERT_TRUE(init_swift_cs(units, kTilAll));
     for (int s = 1; s <= eoskit_eos.num_loaded; ++s) {
       const Til_params &m = eoskit_eos.material[s].p.Til;
       const auto id = (enum eos_planetary_material_id)m.mat_id;
@@ -267,9 +264,9 @@ TEST(SwiftSoundSpeed, TillotsonBitForBit) {
                   swiftref::swift_til_cs<float>(
                       m, rho, gas_internal_energy_from_entropy(rho, sp, id)));
       }
-      std::printf("[ figures ] Tillotson %d: SWIFT's c_s bit for bit at %ld states (%ld on "
-                  "SWIFT's A/rho_0 floor, %ld in the hybrid region)\n",
-                  m.mat_id, n, floored, hybrid);
+      std::printf("[ figures ] Tillotson %d (%s units): SWIFT's c_s bit for bit at %ld states "
+                  "(%ld on SWIFT's A/rho_0 floor, %ld in the hybrid region)\n",
+                  m.mat_id, units[0] ? "other" : "SI", n, floored, hybrid);
     }
   }
   eos_clean();
@@ -333,12 +330,8 @@ TEST(SwiftSoundSpeed, Hm80BitForBit) {
                              "  planetary_HM80_ice_table_file: " + d.file("h.txt") + "\n"
                              "  planetary_HM80_rock_table_file: " + d.file("h.txt") + "\n";
   const double K_si[3] = {0., 2e9, 3.49e10};
-  for (const char *units :
-       {"", "InternalUnitSystem:\n  UnitMass_in_cgs: 1\n  UnitLength_in_cgs: 1\n"
-            "  UnitVelocity_in_cgs: 1\n  UnitCurrent_in_cgs: 1\n  UnitTemp_in_cgs: 1\n"}) {
-    ASSERT_EQ(init_yaml(std::string(units) + "EoS:\n  planetary_soundspeed: swift\n" + tables),
-              EOS_SUCCESS)
-        << eos_last_error_message();
+  for (const char *units : kUnits) {
+    ASSERT_TRUE(init_swift_cs(units, tables));
     const double P_si = eos_internal_to_si(eos_quantity_pressure);
     const double rho_si = eos_internal_to_si(eos_quantity_density);
     const double u_si = eos_internal_to_si(eos_quantity_specific_energy);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <array>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -52,6 +53,22 @@ class TempFile {
   ~TempFile() { std::remove(path_.c_str()); }
   const std::string &path() const { return path_; }
   const char *c_str() const { return path_.c_str(); }
+
+ private:
+  std::string path_;
+};
+
+/* A temporary folder, removed with its contents when the object goes. */
+class TempDir {
+ public:
+  TempDir() {
+    char tmpl[] = "/tmp/eoskit-test-dir-XXXXXX";
+    if (!mkdtemp(tmpl)) std::abort();
+    path_ = tmpl;
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  const std::string &path() const { return path_; }
+  std::string file(const std::string &n) const { return path_ + "/" + n; }
 
  private:
   std::string path_;

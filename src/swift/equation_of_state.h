@@ -19,9 +19,11 @@
 #ifndef EOSKIT_SWIFT_EQUATION_OF_STATE_H
 #define EOSKIT_SWIFT_EQUATION_OF_STATE_H
 
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 /* What SWIFT's own planetary header includes (SWIFT files rely on them),
  * and SWIFT's parser, error and timing functions used below. */
@@ -147,10 +149,10 @@ INLINE static unsigned long long eoskit_swift_fingerprint(void) {
  * Builds the materials the EoS:planetary_use_* flags name, from SWIFT's own
  * parameters (so -P EoS:... overrides apply, and SWIFT's used-parameter
  * files list each EoS: key eoskit read), in SWIFT's internal units.  Tables
- * are checked as eoskit always checks them; with EoS:table_cache_directory,
- * prepared materials come from eoskit's HDF5 cache, and under MPI rank 0
- * builds or reads them first so that the other ranks read the cache
- * instead of parsing the text tables.  Called again on a restart, it
+ * are checked as eoskit always checks them; with EoS:table_cache_directory
+ * (made if missing), prepared materials come from eoskit's HDF5 cache, and
+ * under MPI rank 0 builds or reads them first so that the other ranks read
+ * the cache instead of parsing the text tables.  Called again on a restart, it
  * rebuilds the same materials.  A failure stops SWIFT with eoskit's message
  * (file, line, key and what was expected).
  *
@@ -194,6 +196,11 @@ INLINE static void eos_init(struct eos_parameters *e, const struct phys_const *p
   MPI_Comm_size(MPI_COMM_WORLD, &nranks);
 #endif
   const int rank0_first = cache != NULL && cache[0] != '\0' && nranks > 1;
+  /* The cache folder is made here (eoskit itself only uses an existing one). */
+  if (rank == 0 && cache != NULL && cache[0] != '\0' && mkdir(cache, 0777) != 0 &&
+      errno != EEXIST)
+    message("eoskit: cannot create EoS:table_cache_directory '%s' (%s): no cache", cache,
+            strerror(errno));
 #ifdef WITH_MPI
   if (rank0_first && rank != 0) MPI_Barrier(MPI_COMM_WORLD);
 #endif
