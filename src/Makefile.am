@@ -27,7 +27,8 @@ planetary_family_sources = \
   equation_of_state/planetary/table_repair.cpp \
   equation_of_state/planetary/table_build_cache.cpp
 planetary_sources = equation_of_state/planetary/init.cpp \
-  equation_of_state/planetary/locate_table.cpp $(planetary_family_sources)
+  equation_of_state/planetary/locate_table.cpp \
+  equation_of_state/planetary/swift_soundspeed.cpp $(planetary_family_sources)
 
 lib_LTLIBRARIES = libeoskit.la
 libeoskit_la_SOURCES = \
@@ -69,6 +70,7 @@ noinst_HEADERS = \
   tables/table_cache.hpp tables/cache_schema.hpp \
   equation_of_state/planetary/registry.hpp equation_of_state/planetary/builders.hpp \
   equation_of_state/planetary/tillotson_build.hpp equation_of_state/planetary/table_build.hpp \
+  equation_of_state/planetary/swift_soundspeed.hpp \
   io/hdf5_schema.hpp io/hdf5_util.hpp io/particles.hpp io/ic_reader.hpp io/snapshot_writer.hpp \
   sph/kernel.hpp sph/neighbours.hpp sph/hydro.hpp sph/driver.hpp sph/scenes.hpp \
   gravity/gravity.hpp gravity/plummer.hpp \

@@ -10,7 +10,7 @@ LDADD = $(top_builddir)/src/libeoskit_cli.la $(top_builddir)/src/libeoskit_sph.l
 # The unit tests (GoogleTest); without GoogleTest one skipped test says why.
 unit_tests = test_gas_eos test_parameters test_cli test_table_reader test_hdf5_io test_sph \
   test_sph_errors test_hdf5_ic_compat test_gravity test_init_threads \
-  test_nan_inputs test_out_of_table
+  test_nan_inputs test_out_of_table test_swift_compat
 planetary_unit_tests = test_tillotson test_table_families test_speed_paths test_table_cache \
   test_table_refusals test_planet
 check_PROGRAMS =
@@ -42,6 +42,7 @@ test_gravity_SOURCES = test_gravity.cc
 test_planet_SOURCES = test_planet.cc test_util.hpp
 test_planet_CPPFLAGS = $(AM_CPPFLAGS) $(GSL_CFLAGS)
 test_planet_LDADD = $(LDADD) $(GSL_LIBS)
+test_swift_compat_SOURCES = test_swift_compat.cc test_util.hpp
 test_hdf5_io_CPPFLAGS = $(AM_CPPFLAGS) $(HDF5_CFLAGS)
 test_hdf5_io_LDADD = $(LDADD) $(HDF5_LIBS)
 test_hdf5_ic_compat_SOURCES = test_hdf5_ic_compat.cc test_util.hpp sph_test_util.hpp
@@ -58,7 +59,7 @@ test_table_refusals_SOURCES = test_table_refusals.cc test_util.hpp
 
 dist_check_SCRIPTS = test_c_compat.sh test_eoskit_program.sh test_get_eos_tables.sh \
   test_configure_errors.sh test_hdf5_snapshot_h5py.sh test_examples.sh test_stress.sh \
-  test_planet_cli.sh
+  test_planet_cli.sh test_swift_adapter.sh test_swift_check.sh
 TESTS = $(check_PROGRAMS) $(check_SCRIPTS_NO_GTEST) $(dist_check_SCRIPTS)
 
 # One result per case (case_driver.sh): a GoogleTest case or a script's
@@ -70,7 +71,13 @@ SH_LOG_DRIVER = $(SHELL) $(srcdir)/case_driver.sh
 AM_SH_LOG_DRIVER_FLAGS = --format lines
 
 EXTRA_DIST = c_hydro.c c_planet.c data/swift_parameter_example.yml check_snapshot_h5py.py \
-  test_unit_tests_need_gtest.sh case_driver.sh tables.sh
+  test_unit_tests_need_gtest.sh case_driver.sh tables.sh \
+  swift_host.c data/fake_swift/src/adiabatic_index.h data/fake_swift/src/clocks.h \
+  data/fake_swift/src/common_io.h data/fake_swift/src/equation_of_state.c \
+  data/fake_swift/src/equation_of_state.h data/fake_swift/src/error.h \
+  data/fake_swift/src/fake_swift.c data/fake_swift/src/inline.h data/fake_swift/src/parser.h \
+  data/fake_swift/src/physical_constants.h data/fake_swift/src/restart.h \
+  data/fake_swift/src/units.h data/fake_swift/src/equation_of_state/planetary/equation_of_state.h
 
 AM_TESTS_ENVIRONMENT = \
   top_builddir='$(abs_top_builddir)'; top_srcdir='$(abs_top_srcdir)'; \
@@ -78,10 +85,10 @@ AM_TESTS_ENVIRONMENT = \
   CFLAGS='$(CFLAGS)'; LDFLAGS='$(LDFLAGS)'; \
   C99_STRICT_FLAGS='$(C99_STRICT_FLAGS)'; MAKE='$(MAKE)'; \
   EOSKIT_EOS='$(EOS_NAME)'; EOSKIT_GAMMA='$(GAMMA_NAME)'; \
-  EOSKIT_HYDRO_DIMENSION='$(HYDRO_DIMENSION)'; \
+  EOSKIT_HYDRO_DIMENSION='$(HYDRO_DIMENSION)'; SWIFT_SOURCE_DIR="$${SWIFT_SOURCE_DIR:-}"; \
   . '$(abs_srcdir)/tables.sh'; EOSKIT_TABLE_MIRROR=$$(eoskit_table_dir '$(abs_top_srcdir)'); \
   export top_builddir top_srcdir srcdir CC CXX CFLAGS LDFLAGS C99_STRICT_FLAGS MAKE EOSKIT_EOS \
-    EOSKIT_GAMMA EOSKIT_HYDRO_DIMENSION EOSKIT_TABLE_MIRROR;
+    EOSKIT_GAMMA EOSKIT_HYDRO_DIMENSION EOSKIT_TABLE_MIRROR SWIFT_SOURCE_DIR;
 
 clean-local:
-	rm -rf stage c-compat-work stress-short.log
+	rm -rf stage c-compat-work stress-short.log swift-adapter-work swift-check-work

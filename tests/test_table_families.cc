@@ -407,8 +407,8 @@ TEST_F(Families, OnlyRequestedMaterialsAreRead) {
 /* SWIFT's method, in double: the independent transcriptions of SWIFT's
  * sesame.h and hm80.h preparation and P(rho, u), shared with the accuracy
  * benchmark. */
-using bench::SwiftHm80;
-using bench::SwiftSesame;
+using swiftref::SwiftHm80;
+using swiftref::SwiftSesame;
 
 /* --------------------------------------------------------- real tables -- */
 

@@ -17,17 +17,15 @@ const std::vector<std::string> &known_eos_keys() {
         "mean_molecular_weight",            /* ideal_gas_thermal.cpp */
         "table_directory",                  /* eoskit sph */
         "table_cache_directory",            /* planetary/init.cpp */
-        "table_resample_cells_per_octave",  /* planetary/table_build.cpp */
+        "table_resample_cells_per_octave",  /* planetary/sesame_build.cpp */
+        "planetary_soundspeed",             /* planetary/swift_soundspeed.cpp */
         /* SWIFT's barotropic and continuous-barotropic gases. */
         "barotropic_vacuum_sound_speed", "barotropic_core_density", "external_pressure"};
     for (const auto &e : planetary::registry) {
       k.push_back(std::string("planetary_use_") + e.symbol);
-      const std::string family = e.family;
-      if (family == "HM80" || family == "SESAME")
-        k.push_back(std::string("planetary_") + e.key + "_table_file"); /* locate_table.cpp */
-      /* Custom Tillotson materials name their parameter-file key as source. */
-      const std::string param_file = std::string("EoS:planetary_") + e.key + "_param_file";
-      if (family == "Til" && param_file == e.source) k.push_back(param_file.substr(4));
+      /* The key naming its table or parameter file (locate_table.cpp). */
+      const std::string file = planetary::file_key(e);
+      if (!file.empty()) k.push_back(file.substr(4));
     }
     return k;
   }();

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "eos/units.hpp"
+#include "swift_soundspeed.hpp"
 #include "table_build.hpp"
 
 namespace eoskit::planetary {
@@ -326,7 +327,9 @@ std::unique_ptr<Hm80Storage> hm80_from_text(const BuildContext &ctx, const std::
 }  // namespace tab
 
 std::unique_ptr<MaterialStorage> build_HM80(const BuildContext &ctx, HM80_params &out) {
-  return tab::cached_hm80(ctx, out);
+  auto st = tab::cached_hm80(ctx, out);
+  apply_soundspeed_choice(ctx, out);
+  return st;
 }
 
 /* Reference state inside the cell 60 % of the way along each axis; domain

@@ -25,6 +25,8 @@
 
 #include "eos/parameters.hpp"
 #include "eos/units.hpp"
+#include "registry.hpp"
+#include "swift_soundspeed.hpp"
 #include "tables/cache_schema.hpp"
 #include "tillotson_build.hpp"
 
@@ -131,9 +133,8 @@ std::string resolve(const std::string &file, const std::string &dir) {
   return std::ifstream(alt) ? alt : file;
 }
 
-}  // namespace
-
-std::unique_ptr<MaterialStorage> build_Til(const BuildContext &ctx, Til_params &out) {
+std::unique_ptr<MaterialStorage> build_tillotson_material(const BuildContext &ctx,
+                                                          Til_params &out) {
   const RegistryEntry &e = ctx.entry;
   TilSI p{};
   Origin origin;
@@ -247,6 +248,14 @@ std::unique_ptr<MaterialStorage> build_Til(const BuildContext &ctx, Til_params &
                    stored ? "cache written to " : "cache not written: ",
                    stored ? cache_file.c_str() : why.c_str());
   }
+  return st;
+}
+
+}  // namespace
+
+std::unique_ptr<MaterialStorage> build_Til(const BuildContext &ctx, Til_params &out) {
+  auto st = build_tillotson_material(ctx, out);
+  apply_soundspeed_choice(ctx, out);
   return st;
 }
 
