@@ -86,7 +86,12 @@ inline const Function functions[] = {
 /* gas_out_of_table_from_internal_energy of material mat (internal units):
  * eos_table_flag bits, always 0 in the ideal-gas and isothermal builds. */
 inline int out_of_table(float rho, float u, int mat) {
-  return EOSKIT_CALL(gas_out_of_table_from_internal_energy, rho, u, mat);
+#if defined(EOS_PLANETARY)
+  return gas_out_of_table_from_internal_energy(rho, u, (enum eos_planetary_material_id)mat);
+#else
+  (void)mat;
+  return gas_out_of_table_from_internal_energy(rho, u);
+#endif
 }
 
 }  // namespace eoskit
