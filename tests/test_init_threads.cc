@@ -105,7 +105,9 @@ TEST_F(InitThreads, CleanDuringInitIsSerialised) {
     init.join();
     clean.join();
     EXPECT_EQ(status, EOS_SUCCESS);
-    if (eos_is_initialised()) EXPECT_DOUBLE_EQ(eos_internal_units()->UnitMass_in_cgs, 1e3);
+    if (eos_is_initialised()) {
+      EXPECT_DOUBLE_EQ(eos_internal_units()->UnitMass_in_cgs, 1e3);
+    }
     eos_clean();
     const eos_init_options o = s.options();
     ASSERT_EQ(eos_init_with_options(&o), EOS_SUCCESS) << eos_last_error_message();

@@ -108,12 +108,12 @@ if [ "$EOSKIT_EOS" = planetary ]; then
   run() { (cd "$work" && ./swift_host "$@"); }
 
   run EoS:planetary_use_Til_granite:1 EoS:planetary_use_idg_def:1 \
-    EoS:planetary_soundspeed:swift EoS:planetary_use_Til_granit:1 \
+    EoS:planetary_soundspeed:swift Snapshots:basename:impact \
     --default EoS:table_resample_cells_per_octave:0 >"$work/run.log" ||
     { cat "$work/run.log"; fail "run"; }
   cat "$work/run.log"
   for want in "used EoS:planetary_use_Til_granite 1" "used EoS:planetary_use_idg_def 1" \
-    "used EoS:planetary_soundspeed 1" "used EoS:planetary_use_Til_granit 0" \
+    "used EoS:planetary_soundspeed 1" \
     "used EoS:table_resample_cells_per_octave 1" \
     "Til_iron.rho_0 -1 (SWIFT's initialiser)" \
     "Equation of state: Planetary." "sound speed from SWIFT's formulas" \
@@ -126,7 +126,15 @@ if [ "$EOSKIT_EOS" = planetary ]; then
   done
   s101=$(sed -n 's/^material 101 P .* s \(.*\)$/\1/p' "$work/run.log")
   awk -v s="$s101" 'BEGIN { exit !(s + 0 > 0) }' || fail "granite entropy is not > 0: $s101"
-  echo "ok: -P overrides read, used keys marked (a typo stays unused), SWIFT's c_s, real entropy, restart identical"
+  echo "ok: -P overrides read, used keys marked, SWIFT's c_s, real entropy, restart identical"
+
+  # A typo in EoS: stops SWIFT's eos_init, naming the key and the closest one.
+  if run EoS:planetary_use_Til_granit:1 >"$work/typo.log" 2>&1; then
+    cat "$work/typo.log"; fail "a misspelled EoS: key was accepted"
+  fi
+  grep -qF "did you mean EoS:planetary_use_Til_granite?" "$work/typo.log" ||
+    { cat "$work/typo.log"; fail "the typo's message does not name the closest key"; }
+  echo "ok: a misspelled EoS: key is an error with the closest known key"
 
   run EoS:planetary_use_Til_basalt:1 >"$work/thermo.log" || { cat "$work/thermo.log"; fail; }
   grep -qF "material 103 c_s differs from SWIFT's formula" "$work/thermo.log" &&

@@ -65,12 +65,17 @@ int init_pairs(std::vector<eos_parameter> &pairs, const eos_unit_system *units =
 TEST(HostParameters, UsedFlagsAndValues) {
 #if defined(EOS_PLANETARY)
   std::vector<eos_parameter> p = {{"EoS:planetary_use_Til_granite", "1", 7},
-                                  {"EoS:planetary_use_Til_granit", "1", 7},
                                   {"Snapshots:basename", "impact", 7}};
   ASSERT_EQ(init_pairs(p), EOS_SUCCESS) << eos_last_error_message();
   EXPECT_EQ(p[0].used, 1);
-  EXPECT_EQ(p[1].used, 0); /* a typo stays unused, for the host's unused list */
-  EXPECT_EQ(p[2].used, 0);
+  EXPECT_EQ(p[1].used, 0); /* the host's own key, for its unused list */
+  /* A typo in EoS: is an error, as in a file. */
+  std::vector<eos_parameter> typo = {{"EoS:planetary_use_Til_granit", "1", 7}};
+  EXPECT_EQ(init_pairs(typo), EOS_EINVAL);
+  EXPECT_NE(std::string(eos_last_error_message()).find("did you mean EoS:planetary_use_Til_granite"),
+            std::string::npos)
+      << eos_last_error_message();
+  ASSERT_EQ(init_pairs(p), EOS_SUCCESS) << eos_last_error_message();
   EXPECT_EQ(eoskit_eos.num_loaded, 1);
   EXPECT_EQ(eoskit_eos.material[1].mat_id, 101);
   /* The same as from a file. */
@@ -80,10 +85,12 @@ TEST(HostParameters, UsedFlagsAndValues) {
   EXPECT_EQ(P, gas_pressure_from_internal_energy(3000.f, 1e6f, eos_planetary_id_Til_granite));
 #else
   std::vector<eos_parameter> p = {{"EoS:mean_molecular_weight", "2.0", 7},
-                                  {"EoS:mean_molecular_weigth", "1.0", 7}};
+                                  {"Snapshots:basename", "sod", 7}};
   ASSERT_EQ(init_pairs(p), EOS_SUCCESS) << eos_last_error_message();
   EXPECT_EQ(p[0].used, 1);
   EXPECT_EQ(p[1].used, 0);
+  std::vector<eos_parameter> typo = {{"EoS:mean_molecular_weigth", "1.0", 7}};
+  EXPECT_EQ(init_pairs(typo), EOS_EINVAL);
 #endif
   eos_clean();
 }

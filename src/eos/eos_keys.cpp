@@ -36,7 +36,8 @@ void check_eos_keys(const Parameters &params) {
   const auto unknown = params.unknown_keys("EoS", known_eos_keys());
   if (unknown.empty()) return;
   const Parameters::UnknownKey &u = unknown.front();
-  std::string msg = params.file() + ":" + std::to_string(u.line) + ": unknown key " + u.key;
+  std::string msg = params.file() + (u.line > 0 ? ":" + std::to_string(u.line) : "") +
+                    ": unknown key " + u.key;
   if (!u.suggestion.empty())
     msg += " (did you mean " + u.suggestion + "?)";
   else

@@ -421,7 +421,9 @@ std::string Parameters::where(const std::string &key) const {
   const auto it = d_->item_index.find(key);
   if (it != d_->item_index.end()) {
     const Item &item = d_->items[it->second];
-    out += ":" + std::to_string(item.line) + ": " + key + " = '" + item.text + "'";
+    /* Host parameters (from_pairs) have no line. */
+    if (item.line > 0) out += ":" + std::to_string(item.line);
+    out += ": " + key + " = '" + item.text + "'";
   } else {
     out += ": " + key;
   }

@@ -77,8 +77,8 @@ extern struct eos_parameters eos;
 /* The registry's name of a MaterialID ("" if it has none). */
 INLINE static const char *eoskit_swift_material_name(int mat_id) {
   switch (mat_id) {
-#define EOS_MATERIAL(id, symbol, family, name, key, file, version, source) \
-  case id:                                                                 \
+#define EOS_MATERIAL(id, symbol, family, kind, name, key, file, version, bytes, sha256, source) \
+  case id:                                                                                   \
     return name;
 #include "../equation_of_state/planetary/materials.def"
 #undef EOS_MATERIAL

@@ -346,17 +346,7 @@ MaterialDescription describe_HM80(const HM80_params &t, const UnitSystem &) {
   d.rho_hi = std::exp(double(t.log_rho_min) + double(t.log_rho_step) * (t.num_rho - 1));
   d.u_lo = std::exp(double(t.log_u_min));
   d.u_hi = std::exp(double(t.log_u_min) + double(t.log_u_step) * (t.num_u - 1));
-  d.has_rho_table = d.has_u_table = true;
-  d.trho_lo = d.rho_lo;
-  d.trho_hi = d.rho_hi;
-  d.tu_lo = d.u_lo;
-  d.tu_hi = d.u_hi;
-  d.has_rho_clamp = d.has_u_clamp = true;
-  d.rho_Pu_factor10 = true;
-  d.crho_lo = std::exp(double(t.log_rho_lo));
-  d.crho_hi = std::exp(double(t.log_rho_hi));
-  d.cu_lo = std::exp(double(t.log_u_lo));
-  d.cu_hi = std::exp(double(t.log_u_hi));
+  tab::set_table_domain(d, t);
   d.s_scale = std::max(std::fabs(double(t.isen_s[0])), std::fabs(double(t.isen_s[t.num_s - 1])));
 
   auto lr = [&](int i) { return std::exp(double(t.log_rho_min) + i * double(t.log_rho_step)); };

@@ -216,9 +216,24 @@ std::unique_ptr<SesameStorage> sesame_from_text(const BuildContext &ctx, const s
     st->s[k] = (float)(s[k] * fs);
   }
   for (int i = 1; i < nr; ++i)
-    if (!(st->log_rho[i] > st->log_rho[i - 1]))
-      throw Error(EOS_EPARSE, path + ": densities " + std::to_string(i - 1) + " and " +
-                                  std::to_string(i) + " are equal in single precision");
+    if (!(st->log_rho[i] > st->log_rho[i - 1])) {
+      const bool lines = t.rho_line.size() == (size_t)nr;
+      auto number_g9 = [](double v) {
+        char b[32];
+        std::snprintf(b, sizeof b, "%.9g", v);
+        return std::string(b);
+      };
+      throw Error(EOS_EPARSE,
+                  path + (lines ? ":" + std::to_string(t.rho_line[i]) : std::string()) +
+                      ": densities " + std::to_string(i - 1) + " and " + std::to_string(i) +
+                      " (" + number_g9(t.rho[i - 1]) + " and " + number_g9(t.rho[i]) +
+                      " kg/m^3" +
+                      (lines ? ", lines " + std::to_string(t.rho_line[i - 1]) + " and " +
+                                   std::to_string(t.rho_line[i])
+                             : std::string()) +
+                      ") are equal in single precision (expected densities that differ "
+                      "in float)");
+    }
   /* Every prepared value finite, P > 0, and u / T at the row ends (the
    * slope of s beyond a row) far from overflow: else the internal units or
    * the table's range leave the float range. */
@@ -317,17 +332,7 @@ MaterialDescription describe_SESAME(const SESAME_params &t, const UnitSystem &) 
   }
   d.u_lo = std::exp(lu_lo);
   d.u_hi = std::exp(lu_hi);
-  d.has_rho_table = d.has_u_table = true;
-  d.trho_lo = d.rho_lo;
-  d.trho_hi = d.rho_hi;
-  d.tu_lo = d.u_lo;
-  d.tu_hi = d.u_hi;
-  d.has_rho_clamp = d.has_u_clamp = true;
-  d.rho_Pu_factor10 = true;
-  d.crho_lo = std::exp(double(t.log_rho_lo));
-  d.crho_hi = std::exp(double(t.log_rho_hi));
-  d.cu_lo = std::exp(double(t.log_u_lo));
-  d.cu_hi = std::exp(double(t.log_u_hi));
+  tab::set_table_domain(d, t);
   double smax = 0;
   for (int i = 0; i < nr * nT; ++i)
     if (std::isfinite(t.s[i])) smax = std::max(smax, std::fabs(double(t.s[i])));

@@ -11,6 +11,7 @@
 #define EOSKIT_PLANETARY_TABLE_BUILD_HPP
 
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <utility>
@@ -88,6 +89,25 @@ std::unique_ptr<SesameStorage> sesame_from_text(const BuildContext &ctx, const s
                                                 SESAME_params &out);
 std::unique_ptr<Hm80Storage> hm80_from_text(const BuildContext &ctx, const std::string &path,
                                             HM80_params &out);
+
+/* The part of a table material's domain both table families share, from
+ * its rho and u range (already in d) and its inverse search ranges
+ * (log_rho_lo..hi, log_u_lo..hi of the params): table edges = the ranges,
+ * clamps = the search ranges, rho(P, u) within a factor 10 of rho_ref. */
+template <class Params>
+void set_table_domain(MaterialDomain &d, const Params &t) {
+  d.has_rho_table = d.has_u_table = true;
+  d.trho_lo = d.rho_lo;
+  d.trho_hi = d.rho_hi;
+  d.tu_lo = d.u_lo;
+  d.tu_hi = d.u_hi;
+  d.has_rho_clamp = d.has_u_clamp = true;
+  d.rho_Pu_factor10 = true;
+  d.crho_lo = std::exp(double(t.log_rho_lo));
+  d.crho_hi = std::exp(double(t.log_rho_hi));
+  d.cu_lo = std::exp(double(t.log_u_lo));
+  d.cu_hi = std::exp(double(t.log_u_hi));
+}
 
 /* The table of ctx located (locate_table), then loaded from the HDF5 cache
  * when ctx has one and its entry is valid, else built from the text (and
