@@ -80,16 +80,19 @@ EOS_INLINE const struct eos_material *eos_planetary_material(int mat_id) {
 #define EOS_PLANETARY_CASE_(token, kernel) \
   case eos_family_##token:                  \
     return token##_##kernel(a_, b_, &m_->p.token);
-#define EOS_PLANETARY_DISPATCH(kernel, mat_id, a, b)                  \
+#define EOS_PLANETARY_DISPATCH_OR(kernel, mat_id, a, b, unloaded) \
   do {                                                               \
     const float a_ = (a), b_ = (b);                                  \
     const struct eos_material *m_ = eos_planetary_material(mat_id);  \
     switch (m_->family) {                                            \
       EOS_PLANETARY_FAMILIES(EOS_PLANETARY_CASE_, kernel)            \
       default:                                                       \
-        return (float)NAN;                                           \
+        return (unloaded);                                           \
     }                                                                \
   } while (0)
+/* A material that is not loaded gives NaN. */
+#define EOS_PLANETARY_DISPATCH(kernel, mat_id, a, b) \
+  EOS_PLANETARY_DISPATCH_OR(kernel, mat_id, a, b, (float)NAN)
 
 /* The same for the four-argument kernels. */
 #define EOS_PLANETARY_CASE4_(token, kernel) \
@@ -201,18 +204,11 @@ EOS_INLINE float gas_specific_entropy_from_internal_energy(
 
 /* Where (rho, u) lies against the material's table: 0 inside, else
  * eos_table_flag bits (eos_table_not_loaded for a material eos_init() did
- * not load).  The dispatch of EOS_PLANETARY_DISPATCH for an int kernel. */
+ * not load). */
 EOS_INLINE int gas_out_of_table_from_internal_energy(float density, float u,
                                                      enum eos_planetary_material_id mat_id) {
-  const struct eos_material *m_ = eos_planetary_material(mat_id);
-  switch (m_->family) {
-    case eos_family_idg: return idg_out_of_table_from_internal_energy(density, u, &m_->p.idg);
-    case eos_family_Til: return Til_out_of_table_from_internal_energy(density, u, &m_->p.Til);
-    case eos_family_HM80: return HM80_out_of_table_from_internal_energy(density, u, &m_->p.HM80);
-    case eos_family_SESAME:
-      return SESAME_out_of_table_from_internal_energy(density, u, &m_->p.SESAME);
-    default: return eos_table_not_loaded;
-  }
+  EOS_PLANETARY_DISPATCH_OR(out_of_table_from_internal_energy, mat_id, density, u,
+                            (int)eos_table_not_loaded);
 }
 
 /* The batch (array) forms of the functions above. */
