@@ -54,17 +54,7 @@ std::vector<int> concurrent_inits(const InitInputs &s, int n) {
   return status;
 }
 
-class InitThreads : public ::testing::Test {
- protected:
-  void SetUp() override {
-    eos_set_error_handler(nullptr);
-    eos_clean();
-  }
-  void TearDown() override {
-    eos_clean();
-    eos_set_default_error_handler();
-  }
-};
+class InitThreads : public eoskit::test::CleanEos {};
 
 TEST_F(InitThreads, ExactlyOneOfConcurrentInitsSucceeds) {
   const InitInputs s;

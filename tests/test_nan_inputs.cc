@@ -55,17 +55,7 @@ void expect_nan_propagates(int id) {
   EXPECT_EQ(bad, 0) << "material " << id;
 }
 
-class NanInputs : public ::testing::Test {
- protected:
-  void SetUp() override {
-    eos_set_error_handler(nullptr);
-    eos_clean();
-  }
-  void TearDown() override {
-    eos_clean();
-    eos_set_default_error_handler();
-  }
-};
+class NanInputs : public eoskit::test::CleanEos {};
 
 #if defined(EOS_PLANETARY)
 

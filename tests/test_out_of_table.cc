@@ -20,17 +20,7 @@
 
 namespace {
 
-class OutOfTable : public ::testing::Test {
- protected:
-  void SetUp() override {
-    eos_set_error_handler(nullptr);
-    eos_clean();
-  }
-  void TearDown() override {
-    eos_clean();
-    eos_set_default_error_handler();
-  }
-};
+class OutOfTable : public eoskit::test::CleanEos {};
 
 constexpr int low_rho = eos_table_density_low, high_rho = eos_table_density_high;
 constexpr int low_u = eos_table_energy_low, high_u = eos_table_energy_high;

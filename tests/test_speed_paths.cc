@@ -208,17 +208,7 @@ int init_hard_table(const TempDir &d, const std::string &extra = "") {
                    "EoS:\n  planetary_custom_0_table_file: " + d.file("hard.txt") + "\n" + extra);
 }
 
-class SpeedPaths : public ::testing::Test {
- protected:
-  void SetUp() override {
-    eos_set_error_handler(nullptr);
-    eos_clean();
-  }
-  void TearDown() override {
-    eos_clean();
-    eos_set_default_error_handler();
-  }
-};
+class SpeedPaths : public eoskit::test::CleanEos {};
 
 TEST_F(SpeedPaths, SesameIndexMapsEqualDirectOnAHardTable) {
   TempDir d;
@@ -321,6 +311,17 @@ float bits_to_float(uint32_t b) {
   return x;
 }
 
+/* A random state in a random cell of the table (rho_i, row i's u knots;
+ * not the first T column). */
+void random_table_state(const SESAME_params &m, std::mt19937 &g, float &rho, float &u) {
+  std::uniform_real_distribution<float> U(0, 1);
+  const int i = g() % (m.num_rho - 1), j = 1 + g() % (m.num_T - 2);
+  const float *row = m.log_u + (size_t)i * m.num_T;
+  const float w = U(g), f = U(g);
+  rho = std::exp(m.log_rho[i] + w * (m.log_rho[i + 1] - m.log_rho[i]));
+  u = std::exp(row[j] + f * (row[j + 1] - row[j]));
+}
+
 /* Median relative error of resampled P against the exact kernel over random
  * in-table states in the cells the grid interpolates (the others take the
  * exact path); also checks the invariants of the mode on the way. */
@@ -354,13 +355,10 @@ double check_resampled(int id, const SESAME_params &m) {
   }
   /* In the grid: finite, c_s > 0, and the error of the interpolation. */
   std::mt19937 g(id);
-  std::uniform_real_distribution<float> U(0, 1);
   std::vector<double> err;
   for (int k = 0; k < 20000; ++k) {
-    const int i = g() % (m.num_rho - 1), j = 1 + g() % (m.num_T - 2);
-    const float *row = m.log_u + (size_t)i * m.num_T;
-    const float rho = std::exp(m.log_rho[i] + U(g) * (m.log_rho[i + 1] - m.log_rho[i]));
-    const float u = std::exp(row[j] + U(g) * (row[j + 1] - row[j]));
+    float rho, u;
+    random_table_state(m, g, rho, u);
     const float P = SESAME_pressure_from_internal_energy(rho, u, &m);
     const float c = SESAME_soundspeed_from_internal_energy(rho, u, &m);
     EXPECT_TRUE(std::isfinite(P) && P >= 0.f) << id << " rho=" << rho << " u=" << u;
@@ -387,13 +385,10 @@ Tails resampled_tails(int id, const SESAME_params &m) {
   SESAME_params ex = m;
   ex.rs_P = nullptr;
   std::mt19937 g(7 * id);
-  std::uniform_real_distribution<float> U(0, 1);
   std::vector<double> err;
   for (int k = 0; k < 30000; ++k) {
-    const int i = g() % (m.num_rho - 1), j = 1 + g() % (m.num_T - 2);
-    const float *row = m.log_u + (size_t)i * m.num_T;
-    const float rho = std::exp(m.log_rho[i] + U(g) * (m.log_rho[i + 1] - m.log_rho[i]));
-    const float u = std::exp(row[j] + U(g) * (row[j + 1] - row[j]));
+    float rho, u;
+    random_table_state(m, g, rho, u);
     auto rel = [](double a, double b) { return std::fabs(a - b) / std::fabs(b); };
     err.push_back(std::max({rel(SESAME_pressure_from_internal_energy(rho, u, &m),
                                 SESAME_pressure_from_internal_energy(rho, u, &ex)),

@@ -62,17 +62,7 @@ int init(const std::string &yaml, std::vector<int> ids, const std::string &dir =
   return eos_init_with_options(&o);
 }
 
-class Families : public ::testing::Test {
- protected:
-  void SetUp() override {
-    eos_set_error_handler(nullptr);
-    eos_clean();
-  }
-  void TearDown() override {
-    eos_clean();
-    eos_set_default_error_handler();
-  }
-};
+class Families : public eoskit::test::CleanEos {};
 
 /* -------------------------------------------------- synthetic tables ---- */
 

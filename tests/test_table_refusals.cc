@@ -35,19 +35,17 @@ using eoskit::test::TempDir;
 
 namespace {
 
-class TableRefusals : public ::testing::Test {
+class TableRefusals : public eoskit::test::CleanEos {
  protected:
   void SetUp() override {
-    eos_set_error_handler(nullptr);
-    eos_clean();
+    CleanEos::SetUp();
     /* A read that blocks or streams forever fails the test instead of
      * hanging it. */
     alarm(120);
   }
   void TearDown() override {
     alarm(0);
-    eos_clean();
-    eos_set_default_error_handler();
+    CleanEos::TearDown();
   }
 };
 

@@ -13,6 +13,8 @@
 #include <string>
 #include <unistd.h>
 
+#include <gtest/gtest.h>
+
 #include "eos.h"
 
 namespace eoskit::test {
@@ -56,6 +58,21 @@ class TempFile {
 
  private:
   std::string path_;
+};
+
+/* The fixture of tests that initialise the EoS: each starts and ends with
+ * it cleaned and the error handler silent (the status codes and
+ * eos_last_error_message() still work). */
+class CleanEos : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    eos_set_error_handler(nullptr);
+    eos_clean();
+  }
+  void TearDown() override {
+    eos_clean();
+    eos_set_default_error_handler();
+  }
 };
 
 /* A fresh folder, removed with everything in it when the object goes. */
