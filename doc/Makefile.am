@@ -1,7 +1,7 @@
 nobase_dist_doc_DATA = architecture.md parameters.md tables.md tillotson.md table_families.md \
   hdf5_io.md sph.md materials.md \
   benchmarks-accuracy.md benchmarks-accuracy.tsv \
-  benchmarks-speed.md stress.md benchmarks.md benchmarks-error.tsv benchmarks-error.txt \
+  benchmarks-speed.md stress.md benchmarks.md benchmarks-error.tsv benchmarks-error.txt benchmarks-resampled.txt \
   img/benchmarks-error-hm80-median.png img/benchmarks-error-hm80.png \
   img/benchmarks-error-ideal_gas-median.png img/benchmarks-error-ideal_gas.png \
   img/benchmarks-error-sesame-median.png img/benchmarks-error-sesame.png \
