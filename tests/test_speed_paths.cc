@@ -4,7 +4,7 @@
  *    the direct reference (SESAME_*_direct), on synthetic tables built to be
  *    hard for the maps (crowded knots, duplicate knots, huge outlier gaps,
  *    points exactly on knots, NaN, 0, denormals, +-inf) and on every
- *    mirrored table (skipped only when the mirror is absent);
+ *    mirrored table (skipped only when its tables are absent; tests/tables.sh);
  *  - the batch API (batch.h) equals the scalar functions bit-for-bit, for
  *    one material and for mixed, unsorted MaterialIDs, including unloaded
  *    and out-of-range IDs (NaN, as the scalar functions), every chunk
@@ -33,13 +33,8 @@
 
 namespace {
 
-using eoskit::test::mirror_dir;
+using eoskit::test::table_dir;
 using eoskit::test::TempDir;
-
-bool have_mirror() {
-  struct stat st;
-  return stat((mirror_dir() + "/SESAME_iron_2140.txt").c_str(), &st) == 0;
-}
 
 bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
@@ -84,12 +79,13 @@ std::string hard_sesame_text() {
       });
 }
 
+/* The parameter file is a temporary file: never written into the table
+ * folder (the mirror, or a user's examples/EoSTables). */
 int init_with(const std::vector<int> &ids, const std::string &dir, const std::string &yaml) {
-  std::string path = dir + "/params.yml";
-  std::ofstream(path) << yaml;
+  const eoskit::test::TempFile params(yaml);
   eos_init_options o{};
-  o.parameter_file = path.c_str();
-  o.table_directory = dir.c_str();
+  o.parameter_file = params.c_str();
+  o.table_directory = dir.empty() ? nullptr : dir.c_str();
   o.material_ids = ids.data();
   o.num_material_ids = ids.size();
   return eos_init_with_options(&o);
@@ -204,7 +200,7 @@ void check_sesame_material(int id, long *n_checked) {
  * EoS keys in extra (e.g. "  table_resample_cells_per_octave: 8\n"). */
 int init_hard_table(const TempDir &d, const std::string &extra = "") {
   std::ofstream(d.file("hard.txt")) << hard_sesame_text();
-  return init_with({900}, "/",
+  return init_with({900}, "",
                    "EoS:\n  planetary_custom_0_table_file: " + d.file("hard.txt") + "\n" + extra);
 }
 
@@ -219,10 +215,11 @@ TEST_F(SpeedPaths, SesameIndexMapsEqualDirectOnAHardTable) {
 }
 
 TEST_F(SpeedPaths, SesameIndexMapsEqualDirectOnMirroredTables) {
-  if (!have_mirror()) GTEST_SKIP() << "no table mirror at " << mirror_dir();
+  EOSKIT_NEED_TABLES("SESAME_iron_2140.txt", "SESAME_basalt_7530.txt", "SESAME_water_7154.txt",
+                     "SS08_water.txt", "CMS19_H.txt", "CMS19_He.txt", "CD21_HHe.txt");
   const std::vector<int> ids = {300, 301, 302, 303, 305, 306, 307};
   TempDir d;
-  ASSERT_EQ(init_with(ids, mirror_dir(), "EoS:\n  planetary_use_SESAME_iron: 1\n"), EOS_SUCCESS)
+  ASSERT_EQ(init_with(ids, table_dir(), "EoS:\n  planetary_use_SESAME_iron: 1\n"), EOS_SUCCESS)
       << eos_last_error_message();
   for (int id : ids) {
     long n = 0;
@@ -258,12 +255,9 @@ void expect_batch_equals_scalar(const char *what, const std::vector<float> &rho,
   ASSERT_EQ(sentinel, 3.f);
 }
 
-TEST_F(SpeedPaths, BatchEqualsScalar) {
-  std::vector<int> ids = {0, 100, 101, 102, 103, 104};
-  const bool mirror = have_mirror();
-  if (mirror) ids.insert(ids.end(), {201, 300, 303, 307});
-  ASSERT_EQ(init_with(ids, mirror ? mirror_dir() : "/", "EoS:\n  planetary_use_idg_def: 1\n"),
-            EOS_SUCCESS)
+/* Batch against scalar for the materials `ids`, tables from `tables`. */
+void check_batch_equals_scalar(const std::vector<int> &ids, const std::string &tables) {
+  ASSERT_EQ(init_with(ids, tables, "EoS:\n  planetary_use_idg_def: 1\n"), EOS_SUCCESS)
       << eos_last_error_message();
   std::vector<int> pool = ids;
   pool.push_back(202);   /* known but not loaded: NaN */
@@ -297,6 +291,13 @@ TEST_F(SpeedPaths, BatchEqualsScalar) {
                                eos_batch_entropy_from_internal_energy,
                                eos_batch_entropy_from_internal_energy_block);
   }
+}
+
+TEST_F(SpeedPaths, BatchEqualsScalar) { check_batch_equals_scalar({0, 100, 101, 102, 103, 104}, ""); }
+
+TEST_F(SpeedPaths, BatchEqualsScalarWithTables) {
+  EOSKIT_NEED_TABLES("HM80_ice.txt", "SESAME_iron_2140.txt", "SS08_water.txt", "CD21_HHe.txt");
+  check_batch_equals_scalar({0, 100, 101, 102, 103, 104, 201, 300, 303, 307}, table_dir());
 }
 
 /* ---- The optional resampled mode (EoS:table_resample_cells_per_octave) ---- */
@@ -406,26 +407,30 @@ Tails resampled_tails(int id, const SESAME_params &m) {
  * hard table had p99 2.9e4 and SS08 (303) p99 1.0 at 4 cells per octave;
  * the real tables keep a max below 0.05 (it was 1), the hard table, whose
  * T rows are flatter than float resolution, only its p99. */
-TEST_F(SpeedPaths, ResampledModeBoundsItsWorstCase) {
+void expect_resampled_tails_bounded(int id, const std::string &dir) {
   TempDir d;
-  std::vector<int> ids = {900};
-  if (have_mirror()) ids.insert(ids.end(), {300, 303, 307});
-  for (int id : ids)
-    for (int cpo : {4, 8}) {
-      eos_clean();
-      const int rc = id == 900 ? init_hard_table(d, "  table_resample_cells_per_octave: " +
-                                                        std::to_string(cpo) + "\n")
-                               : init_with({id}, mirror_dir(), resample_yaml(cpo));
-      ASSERT_EQ(rc, EOS_SUCCESS) << eos_last_error_message();
-      const Tails t = resampled_tails(id, eos_planetary_material(id)->p.SESAME);
-      std::printf("[ resamp ] material %d, %d cells per octave: P, c_s, T worst of three: "
-                  "p99 %.2e, max %.2e\n",
-                  id, cpo, t.p99, t.max);
-      EXPECT_LT(t.p99, 1e-2) << id << " at " << cpo;
-      if (id != 900) {
-        EXPECT_LT(t.max, 0.05) << id << " at " << cpo;
-      }
+  for (int cpo : {4, 8}) {
+    eos_clean();
+    const int rc = id == 900 ? init_hard_table(d, "  table_resample_cells_per_octave: " +
+                                                      std::to_string(cpo) + "\n")
+                             : init_with({id}, dir, resample_yaml(cpo));
+    ASSERT_EQ(rc, EOS_SUCCESS) << eos_last_error_message();
+    const Tails t = resampled_tails(id, eos_planetary_material(id)->p.SESAME);
+    std::printf("[ resamp ] material %d, %d cells per octave: P, c_s, T worst of three: "
+                "p99 %.2e, max %.2e\n",
+                id, cpo, t.p99, t.max);
+    EXPECT_LT(t.p99, 1e-2) << id << " at " << cpo;
+    if (id != 900) {
+      EXPECT_LT(t.max, 0.05) << id << " at " << cpo;
     }
+  }
+}
+
+TEST_F(SpeedPaths, ResampledModeBoundsItsWorstCase) { expect_resampled_tails_bounded(900, ""); }
+
+TEST_F(SpeedPaths, ResampledModeBoundsItsWorstCaseOnRealTables) {
+  EOSKIT_NEED_TABLES("SESAME_iron_2140.txt", "SS08_water.txt", "CD21_HHe.txt");
+  for (int id : {300, 303, 307}) expect_resampled_tails_bounded(id, table_dir());
 }
 
 TEST_F(SpeedPaths, ResampledModeIsOffByDefault) {
@@ -448,12 +453,12 @@ TEST_F(SpeedPaths, ResampledModeOnAHardTable) {
 }
 
 TEST_F(SpeedPaths, ResampledModeErrorFallsWithResolution) {
-  if (!have_mirror()) GTEST_SKIP() << "no table mirror at " << mirror_dir();
+  EOSKIT_NEED_TABLES("SESAME_basalt_7530.txt", "CD21_HHe.txt");
   for (int id : {301, 307}) {
     double prev = 1.;
     for (int cpo : {4, 16}) {
       eos_clean();
-      ASSERT_EQ(init_with({id}, mirror_dir(), resample_yaml(cpo)), EOS_SUCCESS)
+      ASSERT_EQ(init_with({id}, table_dir(), resample_yaml(cpo)), EOS_SUCCESS)
           << eos_last_error_message();
       const double med = check_resampled(id, eos_planetary_material(id)->p.SESAME);
       std::printf("[ resamp ] material %d, %d cells per octave: median |dP|/P %.2e\n", id, cpo,
@@ -476,10 +481,12 @@ TEST_F(SpeedPaths, ResampledModeRejectsBadSettings) {
     EXPECT_NE(msg.find("table_resample_cells_per_octave"), std::string::npos) << msg;
     EXPECT_NE(msg.find("power of 2"), std::string::npos) << msg;
   }
-  if (!have_mirror()) return;
-  eos_clean();
+}
+
+TEST_F(SpeedPaths, ResampledModeRefusesTooFineAGridForAWideTable) {
+  EOSKIT_NEED_TABLES("SESAME_basalt_7530.txt");
   /* Too fine for a wide table: a clear error naming the material. */
-  ASSERT_EQ(init_with({301}, mirror_dir(), resample_yaml(256)), EOS_EINVAL);
+  ASSERT_EQ(init_with({301}, table_dir(), resample_yaml(256)), EOS_EINVAL);
   const std::string msg = eos_last_error_message();
   EXPECT_NE(msg.find("301"), std::string::npos) << msg;
   EXPECT_NE(msg.find("fewer cells per octave"), std::string::npos) << msg;

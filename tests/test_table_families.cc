@@ -8,8 +8,8 @@
  *  - every function finite on a sweep including extremes; round trips;
  *  - errors (version mismatch, missing table) naming key and path;
  *  - the ten mirrored tables load and give sane values.
- * Real-table tests are skipped only when the mirror (EOSKIT_TABLE_MIRROR)
- * does not exist. */
+ * Real-table tests are skipped (with EOSKIT_REQUIRE_TABLES=1: failed) only
+ * when their tables are not in the table folder (tests/tables.sh). */
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
@@ -32,7 +32,7 @@
 #include "equation_of_state.h"
 #include "tables/table_reader.hpp"
 #include "test_util.hpp"
-#include "../bench/swift_reference.hpp" /* SwiftSesame, SwiftHm80 */
+#include "swift_reference.hpp" /* SwiftSesame, SwiftHm80 */
 
 using eoskit::test::rel_err;
 using eoskit::test::TempFile;
@@ -41,13 +41,8 @@ namespace {
 
 /* ---------------------------------------------------------------- setup -- */
 
-using eoskit::test::mirror_dir;
+using eoskit::test::table_dir;
 using eoskit::test::TempDir;
-
-bool is_dir(const std::string &p) {
-  struct stat st;
-  return stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
-}
 
 /* Initialises the planetary EoS with `ids`, a YAML text and a table folder. */
 int init(const std::string &yaml, std::vector<int> ids, const std::string &dir = "",
@@ -402,8 +397,8 @@ TEST_F(Families, OnlyRequestedMaterialsAreRead) {
 /* SWIFT's method, in double: the independent transcriptions of SWIFT's
  * sesame.h and hm80.h preparation and P(rho, u), shared with the accuracy
  * benchmark. */
-using bench::SwiftHm80;
-using bench::SwiftSesame;
+using swiftref::SwiftHm80;
+using swiftref::SwiftSesame;
 
 /* --------------------------------------------------------- real tables -- */
 
@@ -473,8 +468,10 @@ void compare_with_swift(const RealTable &rt, const Ref &ref, double lr_lo, doubl
 }
 
 TEST_F(Families, RealTablesMatchSwiftAndAreSane) {
-  const std::string dir = mirror_dir();
-  if (!is_dir(dir)) GTEST_SKIP() << "table mirror " << dir << " not found";
+  EOSKIT_NEED_TABLES("HM80_HHe.txt", "HM80_ice.txt", "HM80_rock.txt", "SESAME_iron_2140.txt",
+                     "SESAME_basalt_7530.txt", "SESAME_water_7154.txt", "SS08_water.txt",
+                     "CMS19_H.txt", "CMS19_He.txt", "CD21_HHe.txt");
+  const std::string dir = table_dir();
   for (const RealTable &rt : kReal) {
     SCOPED_TRACE(rt.file);
     const std::string path = dir + "/" + rt.file;
@@ -597,8 +594,8 @@ TEST_F(Families, RealTablesMatchSwiftAndAreSane) {
 }
 
 TEST_F(Families, Iron2140EntropyIsDerivedNotZero) {
-  const std::string dir = mirror_dir();
-  if (!is_dir(dir)) GTEST_SKIP() << "table mirror " << dir << " not found";
+  EOSKIT_NEED_TABLES("SESAME_iron_2140.txt");
+  const std::string dir = table_dir();
   ASSERT_EQ(init("EoS: {}\n", {300}, dir), EOS_SUCCESS) << eos_last_error_message();
   const auto id = eos_planetary_id_SESAME_iron;
   const float s1 = gas_entropy_from_internal_energy(7800.f, 1e5f, id);

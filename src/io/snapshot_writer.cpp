@@ -11,7 +11,6 @@
 
 #include <hdf5.h>
 #include <unistd.h>
-#include <yaml-cpp/yaml.h>
 
 #include "eos/error.hpp"
 #include "eoskit_config.h"
@@ -26,17 +25,20 @@ namespace sc = schema;
 
 class Writer {
  public:
-  Writer(const std::string &path, const std::string &tmp) : path_(path), tmp_(tmp) {}
+  Writer(const std::string &path, const std::string &tmp, bool ic_names)
+      : path_(path), tmp_(tmp), ic_names_(ic_names) {}
 
   [[noreturn]] void fail(const std::string &what) const {
-    throw Error(EOS_EFILE, path_ + ": cannot write the snapshot: " + what + hdf5_reason());
+    throw Error(EOS_EFILE, path_ + ": cannot write the " +
+                               (ic_names_ ? "initial conditions: " : "snapshot: ") + what +
+                               hdf5_reason());
   }
   void check(herr_t status, const std::string &what) const {
     if (status < 0) fail(what);
   }
 
-  Handle group(hid_t loc, const char *name) const {
-    Handle g(H5Gcreate2(loc, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  Handle group(hid_t loc, const char *name, hid_t gcpl = H5P_DEFAULT) const {
+    Handle g(H5Gcreate2(loc, name, H5P_DEFAULT, gcpl, H5P_DEFAULT), H5Gclose);
     if (!g.ok()) fail(std::string("cannot create group /") + name);
     return g;
   }
@@ -80,19 +82,21 @@ class Writer {
           std::string("cannot write attribute ") + name);
   }
 
-  /* A particle dataset and its SWIFT unit attributes. */
+  /* A particle dataset and its SWIFT unit attributes, under the snapshot
+   * name or (ic_names_) SWIFT's initial-conditions spelling. */
   void field(hid_t gas, const sc::Field &f, hid_t file_type, hid_t mem_type, const void *data,
              size_t n, const UnitSystem &internal) const {
+    const char *name = ic_names_ && f.alt_name ? f.alt_name : f.name;
     const hsize_t dims[2] = {hsize_t(n), hsize_t(f.columns)};
     Handle space(H5Screate_simple(f.columns == 1 ? 1 : 2, dims, nullptr), H5Sclose);
-    if (!space.ok()) fail(std::string("cannot create the dataspace of ") + f.name);
-    Handle ds(H5Dcreate2(gas, f.name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
+    if (!space.ok()) fail(std::string("cannot create the dataspace of ") + name);
+    Handle ds(H5Dcreate2(gas, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
                          H5P_DEFAULT),
               H5Dclose);
-    if (!ds.ok()) fail(std::string("cannot create dataset ") + f.name);
+    if (!ds.ok()) fail(std::string("cannot create dataset ") + name);
     if (n > 0)
       check(H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
-            std::string("cannot write dataset ") + f.name);
+            std::string("cannot write dataset ") + name);
     const eos_unit_system &b = internal.base();
     const double cgs[5] = {b.UnitMass_in_cgs, b.UnitLength_in_cgs,
                            b.UnitLength_in_cgs / b.UnitVelocity_in_cgs, b.UnitCurrent_in_cgs,
@@ -116,43 +120,8 @@ class Writer {
 
   const std::string &path_;
   const std::string &tmp_;
+  bool ic_names_;
 };
-
-/* Every parameter as ("Section:key", value), SWIFT's /Parameters layout;
- * sequences and maps below a key are written in YAML flow style. */
-void flatten(const YAML::Node &node, const std::string &prefix,
-             std::vector<std::pair<std::string, std::string>> &out) {
-  if (node.IsMap()) {
-    for (const auto &kv : node) {
-      const std::string key = kv.first.Scalar();
-      const std::string name = prefix.empty() ? key : prefix + ":" + key;
-      flatten(kv.second, name, out);
-    }
-    if (node.size() == 0 && !prefix.empty()) out.emplace_back(prefix, "{}");
-    return;
-  }
-  if (node.IsScalar()) {
-    out.emplace_back(prefix, node.Scalar());
-  } else if (node.IsNull() || !node.IsDefined()) {
-    out.emplace_back(prefix, "");
-  } else {
-    YAML::Emitter e;
-    e << YAML::Flow << node;
-    out.emplace_back(prefix, e.c_str());
-  }
-}
-
-std::vector<std::pair<std::string, std::string>> parameter_list(const Parameters &params) {
-  std::vector<std::pair<std::string, std::string>> out;
-  try {
-    const YAML::Node root = YAML::Load(params.dump());
-    if (root.IsMap()) flatten(root, "", out);
-  } catch (const YAML::Exception &e) {
-    throw Error(EOS_EINVAL, params.file() + ": cannot list the parameters for the snapshot: " +
-                                e.what());
-  }
-  return out;
-}
 
 void check_size(const std::string &path, const char *name, size_t got, size_t n,
                 bool may_be_empty) {
@@ -166,7 +135,13 @@ void write_file(const Writer &w, const std::string &tmp, const ParticleSet &p,
                 const SimHeader &h, const UnitSystem &internal, const Parameters &params,
                 const std::vector<int> &mat) {
   const size_t n = p.size();
-  Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+  /* The HDF5 1.8 format: attributes in dense storage (a B-tree by name), so
+   * that /Parameters with n keys costs O(n log n), not O(n^2) as in the
+   * object header of the 1.6 format. */
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  if (!fapl.ok() || H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST) < 0)
+    w.fail("cannot set the file format of " + tmp);
+  Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
   if (!file.ok()) w.fail("cannot create " + tmp);
   {
     const Handle g = w.group(file.get(), sc::group::header);
@@ -235,16 +210,77 @@ void write_file(const Writer &w, const std::string &tmp, const ParticleSet &p,
               p.table_flags.data(), n, internal);
   }
   {
-    const Handle g = w.group(file.get(), sc::group::parameters);
-    for (const auto &kv : parameter_list(params)) w.attr_s(g.get(), kv.first.c_str(), kv.second);
+    Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+    if (!gcpl.ok() || H5Pset_attr_phase_change(gcpl.get(), 0, 0) < 0)
+      w.fail(std::string("cannot set the attribute storage of /") + sc::group::parameters);
+    const Handle g = w.group(file.get(), sc::group::parameters, gcpl.get());
+    for (const auto &kv : params.entries()) w.attr_s(g.get(), kv.first.c_str(), kv.second);
   }
   if (!file.close()) w.fail("cannot close " + tmp);
 }
 
+/* The state the signal handler reads: fixed buffers, set before use. */
+char unfinished_path[4096];
+volatile std::sig_atomic_t unfinished_set = 0;
+char program_name[64] = "eoskit";
+
+void say(const char *text) {
+  ssize_t r = ::write(STDERR_FILENO, text, std::strlen(text));
+  (void)r;
+}
+
+extern "C" void on_interrupt(int sig) {
+  say(program_name);
+  say(sig == SIGINT ? ": interrupted by SIGINT" : ": interrupted by SIGTERM");
+  if (unfinished_set && ::unlink(unfinished_path) == 0) {
+    say("; removed the unfinished snapshot ");
+    say(unfinished_path);
+  }
+  say("\n");
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+
 }  // namespace
 
-void write_snapshot(const std::string &path, const ParticleSet &p, const SimHeader &h,
-                    const UnitSystem &internal, const Parameters &params) {
+UnfinishedFile::UnfinishedFile(const std::string &path) {
+  unfinished_set = 0;
+  if (path.size() >= sizeof unfinished_path) return; /* too long to register */
+  std::memcpy(unfinished_path, path.c_str(), path.size() + 1);
+  unfinished_set = 1;
+}
+
+void UnfinishedFile::done() { unfinished_set = 0; }
+
+InterruptCleanup::InterruptCleanup(const char *program) {
+  std::snprintf(program_name, sizeof program_name, "%s", program);
+  const int sigs[2] = {SIGINT, SIGTERM};
+  for (int k = 0; k < 2; ++k) {
+    old_[k] = nullptr;
+    struct sigaction previous;
+    if (::sigaction(sigs[k], nullptr, &previous) != 0 || previous.sa_handler == SIG_IGN)
+      continue;
+    struct sigaction act {};
+    act.sa_handler = on_interrupt;
+    sigemptyset(&act.sa_mask);
+    old_[k] = new struct sigaction(previous);
+    ::sigaction(sigs[k], &act, nullptr);
+  }
+}
+
+InterruptCleanup::~InterruptCleanup() {
+  const int sigs[2] = {SIGINT, SIGTERM};
+  for (int k = 0; k < 2; ++k)
+    if (old_[k]) {
+      ::sigaction(sigs[k], old_[k], nullptr);
+      delete old_[k];
+    }
+}
+
+namespace {
+
+void write(const std::string &path, const ParticleSet &p, const SimHeader &h,
+           const UnitSystem &internal, const Parameters &params, bool ic_names) {
   const size_t n = p.size();
   check_size(path, sc::field::velocities.name, p.v.size(), n, false);
   check_size(path, sc::field::masses.name, p.m.size(), n, false);
@@ -266,7 +302,8 @@ void write_snapshot(const std::string &path, const ParticleSet &p, const SimHead
 
   QuietHdf5 quiet;
   const std::string tmp = path + ".tmp." + std::to_string(long(getpid()));
-  const Writer w(path, tmp);
+  const Writer w(path, tmp, ic_names);
+  UnfinishedFile unfinished(tmp);
   try {
     write_file(w, tmp, p, h, internal, params, mat);
   } catch (const std::bad_alloc &) {
@@ -276,12 +313,26 @@ void write_snapshot(const std::string &path, const ParticleSet &p, const SimHead
     std::remove(tmp.c_str());
     throw;
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+  const int renamed = std::rename(tmp.c_str(), path.c_str());
+  if (renamed == 0) unfinished.done();
+  if (renamed != 0) {
     const int e = errno;
     std::remove(tmp.c_str());
     throw Error(EOS_EFILE, path + ": cannot write the snapshot: cannot rename " + tmp +
                                " to it (" + std::strerror(e) + ")");
   }
+}
+
+}  // namespace
+
+void write_snapshot(const std::string &path, const ParticleSet &p, const SimHeader &h,
+                    const UnitSystem &internal, const Parameters &params) {
+  write(path, p, h, internal, params, false);
+}
+
+void write_initial_conditions(const std::string &path, const ParticleSet &p, const SimHeader &h,
+                              const UnitSystem &internal, const Parameters &params) {
+  write(path, p, h, internal, params, true);
 }
 
 }  // namespace eoskit::io

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "eos/units.hpp"
+#include "swift_soundspeed.hpp"
 #include "table_build.hpp"
 
 namespace eoskit::planetary {
@@ -325,8 +326,49 @@ std::unique_ptr<Hm80Storage> hm80_from_text(const BuildContext &ctx, const std::
 
 }  // namespace tab
 
-std::unique_ptr<MaterialStorage> build_hm80(const BuildContext &ctx, HM80_params &out) {
-  return tab::cached_hm80(ctx, out);
+std::unique_ptr<MaterialStorage> build_HM80(const BuildContext &ctx, HM80_params &out) {
+  auto st = tab::cached_hm80(ctx, out);
+  apply_soundspeed_choice(ctx, out);
+  return st;
+}
+
+/* Reference state inside the cell 60 % of the way along each axis; domain
+ * and clamps the table's; seams at the table edges and interior nodes.
+ * Every non-NaN input, +-inf included, gives a finite output; NaN gives
+ * NaN (doc/table_families.md "Never NaN for a number"). */
+MaterialDescription describe_HM80(const HM80_params &t, const UnitSystem &) {
+  MaterialDescription desc;
+  desc.policy.finite_for_every_non_nan_input = true;
+  MaterialDomain &d = desc.domain;
+  d.rho_ref = std::exp(t.log_rho_min + (int(0.6 * t.num_rho) + 0.5) * t.log_rho_step);
+  d.u_ref = std::exp(t.log_u_min + (int(0.6 * t.num_u) + 0.5) * t.log_u_step);
+  d.rho_lo = std::exp(double(t.log_rho_min));
+  d.rho_hi = std::exp(double(t.log_rho_min) + double(t.log_rho_step) * (t.num_rho - 1));
+  d.u_lo = std::exp(double(t.log_u_min));
+  d.u_hi = std::exp(double(t.log_u_min) + double(t.log_u_step) * (t.num_u - 1));
+  tab::set_table_domain(d, t);
+  d.s_scale = std::max(std::fabs(double(t.isen_s[0])), std::fabs(double(t.isen_s[t.num_s - 1])));
+
+  auto lr = [&](int i) { return std::exp(double(t.log_rho_min) + i * double(t.log_rho_step)); };
+  auto lu = [&](int j) { return std::exp(double(t.log_u_min) + j * double(t.log_u_step)); };
+  std::vector<std::pair<double, float>> re, ue, rn, un;
+  for (double fr : {0.1, 0.5, 0.9}) {
+    const int j = int(fr * (t.num_u - 1));
+    const float u_mid = float(std::sqrt(lu(j) * lu(j + 1)));
+    re.push_back({lr(0), u_mid});
+    re.push_back({lr(t.num_rho - 1), u_mid});
+    const int i = int(fr * (t.num_rho - 1));
+    const float r_mid = float(std::sqrt(lr(i) * lr(i + 1)));
+    ue.push_back({lu(0), r_mid});
+    ue.push_back({lu(t.num_u - 1), r_mid});
+    for (int ii = 1; ii < t.num_rho - 1; ++ii) rn.push_back({lr(ii), u_mid});
+    for (int jj = 1; jj < t.num_u - 1; ++jj) un.push_back({lu(jj), r_mid});
+  }
+  desc.seams = {{"rho table edges", 0, false, re},
+                {"u table edges", 1, false, ue},
+                {"rho nodes (interior)", 0, false, rn},
+                {"u nodes (interior)", 1, false, un}};
+  return desc;
 }
 
 }  // namespace eoskit::planetary

@@ -1,7 +1,7 @@
 /* eoskit: the SESAME-style table family of the planetary EoS (SESAME 2140,
  * 7530, 7154, SS08, AQUA, CMS19, CD21, ANEOS and the custom tables 900-909).
  *
- * The tables are prepared once by build_sesame() (table_build.cpp); these
+ * The tables are prepared once by build_SESAME() (sesame_build.cpp); these
  * kernels only read the prepared arrays.  Internal units throughout.
  *
  *  - P(rho, u) and c_s(rho, u) are SWIFT's sesame.h method: bilinear in
@@ -50,7 +50,7 @@ struct SESAME_params {
   float P_tiny, c_tiny; /* SWIFT's 1e-3 x smallest positive value */
   /* Search ranges of the inverse functions (natural logs). */
   float log_u_lo, log_u_hi, log_rho_lo, log_rho_hi;
-  /* O(1) density index map, built by build_sesame() (NULL: SWIFT's binary
+  /* O(1) density index map, built by build_SESAME() (NULL: SWIFT's binary
    * search; both give the same index, see sesame_find_map): a uniform
    * auxiliary grid of idx_n_rho cells, k = floor((x - x0) * inv), with
    * idx_n_rho + 1 entries; entry k is the bracketing index at the lower

@@ -216,9 +216,24 @@ std::unique_ptr<SesameStorage> sesame_from_text(const BuildContext &ctx, const s
     st->s[k] = (float)(s[k] * fs);
   }
   for (int i = 1; i < nr; ++i)
-    if (!(st->log_rho[i] > st->log_rho[i - 1]))
-      throw Error(EOS_EPARSE, path + ": densities " + std::to_string(i - 1) + " and " +
-                                  std::to_string(i) + " are equal in single precision");
+    if (!(st->log_rho[i] > st->log_rho[i - 1])) {
+      const bool lines = t.rho_line.size() == (size_t)nr;
+      auto number_g9 = [](double v) {
+        char b[32];
+        std::snprintf(b, sizeof b, "%.9g", v);
+        return std::string(b);
+      };
+      throw Error(EOS_EPARSE,
+                  path + (lines ? ":" + std::to_string(t.rho_line[i]) : std::string()) +
+                      ": densities " + std::to_string(i - 1) + " and " + std::to_string(i) +
+                      " (" + number_g9(t.rho[i - 1]) + " and " + number_g9(t.rho[i]) +
+                      " kg/m^3" +
+                      (lines ? ", lines " + std::to_string(t.rho_line[i - 1]) + " and " +
+                                   std::to_string(t.rho_line[i])
+                             : std::string()) +
+                      ") are equal in single precision (expected densities that differ "
+                      "in float)");
+    }
   /* Every prepared value finite, P > 0, and u / T at the row ends (the
    * slope of s beyond a row) far from overflow: else the internal units or
    * the table's range leave the float range. */
@@ -265,7 +280,7 @@ std::unique_ptr<SesameStorage> sesame_from_text(const BuildContext &ctx, const s
 
 }  // namespace tab
 
-std::unique_ptr<MaterialStorage> build_sesame(const BuildContext &ctx, SESAME_params &out) {
+std::unique_ptr<MaterialStorage> build_SESAME(const BuildContext &ctx, SESAME_params &out) {
   auto st = tab::cached_sesame(ctx, out);
   const char *expected = "0 (off) or a power of 2 from 1 to 256";
   const long cpo = ctx.params.get_int("EoS:table_resample_cells_per_octave", 0, expected);
@@ -290,6 +305,58 @@ std::unique_ptr<MaterialStorage> build_sesame(const BuildContext &ctx, SESAME_pa
                    100. * rs.exact_fraction);
   }
   return st;
+}
+
+/* Reference state at the centre (in log) of the cell 60 % of the way along
+ * each axis; domain and clamps the table's; seams at the table edges, the
+ * interior density nodes and the temperature edges (of P(rho, T)).  Every
+ * non-NaN input, +-inf included, gives a finite output; NaN gives NaN
+ * (doc/table_families.md "Never NaN for a number"). */
+MaterialDescription describe_SESAME(const SESAME_params &t, const UnitSystem &) {
+  MaterialDescription desc;
+  desc.policy.finite_for_every_non_nan_input = true;
+  MaterialDomain &d = desc.domain;
+  const int nr = t.num_rho, nT = t.num_T;
+  {
+    const int i = int(0.6 * nr), j = int(0.6 * nT);
+    d.rho_ref = std::exp(0.5 * (t.log_rho[i] + t.log_rho[i + 1]));
+    d.u_ref = std::exp(0.25 * (t.log_u[i * nT + j] + t.log_u[i * nT + j + 1] +
+                               t.log_u[(i + 1) * nT + j] + t.log_u[(i + 1) * nT + j + 1]));
+  }
+  d.rho_lo = std::exp(double(t.log_rho[0]));
+  d.rho_hi = std::exp(double(t.log_rho[nr - 1]));
+  double lu_lo = HUGE_VAL, lu_hi = -HUGE_VAL;
+  for (int i = 0; i < nr; ++i) {
+    lu_lo = std::min(lu_lo, double(t.log_u[i * nT]));
+    lu_hi = std::max(lu_hi, double(t.log_u[i * nT + nT - 1]));
+  }
+  d.u_lo = std::exp(lu_lo);
+  d.u_hi = std::exp(lu_hi);
+  tab::set_table_domain(d, t);
+  double smax = 0;
+  for (int i = 0; i < nr * nT; ++i)
+    if (std::isfinite(t.s[i])) smax = std::max(smax, std::fabs(double(t.s[i])));
+  d.s_scale = smax > 0 ? smax : 1;
+
+  auto row_u = [&](int i, int j) { return float(std::exp(double(t.log_u[i * nT + j]))); };
+  std::vector<std::pair<double, float>> re, ue, rn, Te;
+  for (double fr : {0.25, 0.5, 0.75}) {
+    const int j = int(fr * (nT - 1));
+    re.push_back({std::exp(double(t.log_rho[0])), row_u(0, j)});
+    re.push_back({std::exp(double(t.log_rho[nr - 1])), row_u(nr - 1, j)});
+    for (int i = 1; i < nr - 1; ++i) rn.push_back({std::exp(double(t.log_rho[i])), row_u(i, j)});
+    const int i = int(fr * (nr - 1));
+    const float r_i = float(std::exp(double(t.log_rho[i])));
+    ue.push_back({row_u(i, 0), r_i});
+    ue.push_back({row_u(i, nT - 1), r_i});
+    Te.push_back({std::exp(double(t.log_T[0])), r_i});
+    Te.push_back({std::exp(double(t.log_T[nT - 1])), r_i});
+  }
+  desc.seams = {{"rho table edges", 0, false, re},
+                {"u range ends of a row", 1, false, ue},
+                {"rho nodes (interior)", 0, false, rn},
+                {"T table edges", 1, true, Te}};
+  return desc;
 }
 
 }  // namespace eoskit::planetary

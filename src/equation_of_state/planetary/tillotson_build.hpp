@@ -4,7 +4,7 @@
  *   tillotson_params.cpp      presets, validation, SWIFT's custom file
  *   tillotson_cold_curve.cpp  the cold curve (GSL rk8pd)
  *   tillotson_isentropes.cpp  the isentropes (fixed-step dp5, adaptive redo)
- *   tillotson_build.cpp       build_tillotson() and its HDF5 cache entry
+ *   tillotson_build.cpp       build_Til() and its HDF5 cache entry
  * See doc/tillotson.md. */
 #ifndef EOSKIT_PLANETARY_TILLOTSON_BUILD_HPP
 #define EOSKIT_PLANETARY_TILLOTSON_BUILD_HPP
