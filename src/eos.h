@@ -1,9 +1,10 @@
 /* eoskit: the library's C entry points (initialisation, units, printing).
  *
- * The kernels in equation_of_state.h read the global `eos` that eos_init()
- * fills; call eos_init() once before any gas_*() function and eos_clean() at
- * the end.  Everything here has C linkage and returns an eos_status code
- * where it can fail (see eos_errno.h for the error handler). */
+ * The kernels in equation_of_state.h read the global that eos_init() fills
+ * (`eos`; `eoskit_eos` in the planetary build); call eos_init() once before
+ * any gas_*() function and eos_clean() at the end.  Everything here has C
+ * linkage and returns an eos_status code where it can fail (see eos_errno.h
+ * for the error handler). */
 #ifndef EOSKIT_EOS_H
 #define EOSKIT_EOS_H
 
