@@ -27,7 +27,8 @@
 # (autoconf, automake, libtool, an MPI compiler, HDF5, GSL, FFTW; doc/swift.md),
 # /usr/bin/python3 with numpy, h5py, scipy, and mpirun for the MPI run.
 # --reuse keeps builds and ICs of an earlier run in the same --work folder
-# when their inputs are unchanged; --only runs some of the cases (sod, square,
+# when their inputs are unchanged (a build stopped during make is finished
+# in place); --only runs some of the cases (sod, square,
 # square_planetary, impact_granite, impact_hm80, impact_iron).
 set -euo pipefail
 
@@ -94,24 +95,33 @@ eoskit_hash=$( (tree_hash "$eoskit_inc/eoskit"; sha256sum "$eoskit_lib"/libeoski
 build() { # stock|eoskit
   local v=$1 d="$work/build-$1" stamp="$src_hash"
   [ "$v" = eoskit ] && stamp="$src_hash $eoskit_hash"
+  local t0=$SECONDS
   if [ $reuse = 1 ] && [ -x "$d/swift" ] && [ "$(cat "$d/.check-stamp" 2>/dev/null)" = "$stamp" ]; then
     echo "$v: reusing the build in $d"
     return
   fi
-  rm -rf "$d"
-  mkdir -p "$d"
-  (cd "$src" && tar --exclude=./.git -cf - .) | (cd "$d" && tar -xf -)
-  local flags=()
-  if [ "$v" = eoskit ]; then
-    "$setup" "$d" | sed 's/^/  /'
-    flags=(CFLAGS="$(pkg-config --cflags eoskit)" LIBS="$(pkg-config --libs eoskit)")
+  if [ $reuse = 1 ] && [ -f "$d/config.status" ] &&
+    [ "$(cat "$d/.check-started" 2>/dev/null)" = "$stamp" ]; then
+    # Same inputs, configured, stopped during make: make finishes it.
+    echo "$v: resuming the interrupted build in $d (make -j$jobs >>make.log)"
+    (cd "$d" && make -j"$jobs" >>make.log 2>&1) ||
+      { tail -30 "$d/make.log"; die "the $v build failed"; }
+  else
+    rm -rf "$d"
+    mkdir -p "$d"
+    (cd "$src" && tar --exclude=./.git -cf - .) | (cd "$d" && tar -xf -)
+    echo "$stamp" >"$d/.check-started"
+    local flags=()
+    if [ "$v" = eoskit ]; then
+      "$setup" "$d" | sed 's/^/  /'
+      flags=(CFLAGS="$(pkg-config --cflags eoskit)" LIBS="$(pkg-config --libs eoskit)")
+    fi
+    echo "$v: building in $d (make -j$jobs; the logs are there)"
+    (cd "$d" && ./autogen.sh >autogen.log 2>&1 &&
+      ./configure --with-hydro=planetary --with-equation-of-state=planetary "${flags[@]}" \
+        >configure.log 2>&1 && make -j"$jobs" >make.log 2>&1) ||
+      { tail -30 "$d/make.log" "$d/configure.log" 2>/dev/null; die "the $v build failed"; }
   fi
-  echo "$v: building in $d (make -j$jobs; the logs are there)"
-  local t0=$SECONDS
-  (cd "$d" && ./autogen.sh >autogen.log 2>&1 &&
-    ./configure --with-hydro=planetary --with-equation-of-state=planetary "${flags[@]}" \
-      >configure.log 2>&1 && make -j"$jobs" >make.log 2>&1) ||
-    { tail -30 "$d/make.log" "$d/configure.log" 2>/dev/null; die "the $v build failed"; }
   echo "$stamp" >"$d/.check-stamp"
   echo "$v: built in $((SECONDS - t0)) s: $(cd "$d" && ls swift swift_mpi 2>/dev/null | tr '\n' ' ')"
 }

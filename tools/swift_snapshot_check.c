@@ -10,9 +10,11 @@
  * and prints, per material and for all: the particles, how many pressures
  * are bit-identical, the largest difference in float ulps and relative, and
  * the entropies' range (SWIFT writes s at the particle's u_full, so they
- * are compared, not required equal).  Exit 1 if a pressure differs by more
- * than 1e-5 relative: SWIFT's -ffast-math build rounds differently, and a
- * table's log P (|ln P| up to ~50) carries that rounding into P. */
+ * are compared, not required equal).  SWIFT's -ffast-math build rounds
+ * differently, and a table's float interpolation of ln P carries that into
+ * P: a pressure more than 1e-5 relative from eoskit's is accepted only if it
+ * lies within the values eoskit's P takes for inputs moved by up to
+ * NEAR_ULPS float ulps (rho or u), else exit 1. */
 #include <float.h>
 #include <hdf5.h>
 #include <math.h>
@@ -24,6 +26,7 @@
 #include "equation_of_state.h"
 
 #define MAX_PAIRS 256
+#define NEAR_ULPS 16
 
 static struct eos_parameter pairs[MAX_PAIRS];
 static char *texts[2 * MAX_PAIRS];
@@ -108,7 +111,7 @@ static double ulps(float a, float b) {
 }
 
 struct stats {
-  long n, identical;
+  long n, identical, far, outside;
   double max_ulp, max_rel, s_min, s_max;
 };
 
@@ -117,6 +120,24 @@ static void report(const char *label, const struct stats *st) {
          "(rel %.2e); entropy %.4g .. %.4g\n",
          label, st->n, st->identical, st->n ? 100. * st->identical / st->n : 0., st->max_ulp,
          st->max_rel, st->s_min, st->s_max);
+  if (st->far > 0)
+    printf("  %-28s %8ld beyond 1e-5 relative, of which %ld outside eoskit's P at inputs "
+           "within %d ulps\n",
+           "", st->far, st->outside, NEAR_ULPS);
+}
+
+/* Whether P lies within eoskit's P(rho', u') for rho' = rho (1 + k eps),
+ * u' = u (1 + k eps), |k| <= NEAR_ULPS (one input moved at a time). */
+static int near_inputs(float P, float rho, float u, enum eos_planetary_material_id id) {
+  float lo = HUGE_VALF, hi = -HUGE_VALF;
+  for (int k = -NEAR_ULPS; k <= NEAR_ULPS; k++) {
+    const float f = 1.f + (float)k * FLT_EPSILON;
+    const float a = gas_pressure_from_internal_energy(rho * f, u, id);
+    const float b = gas_pressure_from_internal_energy(rho, u * f, id);
+    lo = fminf(lo, fminf(a, b));
+    hi = fmaxf(hi, fmaxf(a, b));
+  }
+  return P >= lo && P <= hi;
 }
 
 int main(int argc, char **argv) {
@@ -126,7 +147,7 @@ int main(int argc, char **argv) {
   size_t n, n2;
   float *rho, *u, *P, *s;
   int *mat;
-  struct stats all = {0, 0, 0., 0., HUGE_VAL, -HUGE_VAL};
+  struct stats all = {0, 0, 0, 0, 0., 0., HUGE_VAL, -HUGE_VAL};
   struct stats per[eos_planetary_max_id];
   if (argc != 2) {
     fprintf(stderr, "usage: swift_snapshot_check SNAPSHOT.hdf5\n");
@@ -173,9 +194,14 @@ int main(int argc, char **argv) {
     const double d = ulps(P[i], want);
     const double rel = want != 0.f ? fabs((double)P[i] - want) / fabs((double)want)
                                    : fabs((double)P[i]);
+    const int far = rel > 1e-5;
+    const int outside =
+        far && !near_inputs(P[i], rho[i], u[i], (enum eos_planetary_material_id)id);
     struct stats *t[2] = {&all, &per[id >= 0 && id < eos_planetary_max_id ? id : 0]};
     for (int k = 0; k < 2; k++) {
       t[k]->n++;
+      t[k]->far += far;
+      t[k]->outside += outside;
       t[k]->identical += d == 0.;
       if (d > t[k]->max_ulp) t[k]->max_ulp = d;
       if (rel > t[k]->max_rel) t[k]->max_rel = rel;
@@ -192,5 +218,5 @@ int main(int argc, char **argv) {
     }
   report("all", &all);
   eos_clean();
-  return all.max_rel > 1e-5 ? 1 : 0;
+  return all.outside > 0 ? 1 : 0;
 }
