@@ -257,8 +257,8 @@ INLINE static void eos_print(const struct eos_parameters *e) {
  * @brief Writes the equation of state to the snapshot: SWIFT's attribute,
  * the library, the sound-speed choice and the materials ("ID name; ...").
  *
- * @param h_grpsph The HDF5 group in which to write
- * @param e The #eos_parameters
+ * @param h_grpsph the snapshot's /HydroScheme group
+ * @param e the parameters eos_init() filled
  */
 INLINE static void eos_print_snapshot(hid_t h_grpsph, const struct eos_parameters *e) {
   char list[64 * (eos_planetary_max_loaded + 1)];

@@ -45,12 +45,12 @@ void parser_get_param_string(struct swift_params *params, const char *name, char
   for (int i = 0; i < params->paramCount; i++)
     if (strcmp(name, params->data[i].name) == 0) {
       if (params->data[i].is_default)
-        error("Tried parsing %s again but cannot parse a default parameter as mandatory", name);
+        error("fake parser: %s holds only a recorded default, not a value", name);
       strcpy(retParam, params->data[i].value);
       params->data[i].used = 1;
       return;
     }
-  error("Cannot find '%s' in the structure.", name);
+  error("fake parser: no parameter %s", name);
 }
 
 double parser_get_param_double(struct swift_params *params, const char *name) {
