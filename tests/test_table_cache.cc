@@ -41,26 +41,13 @@ namespace {
 namespace CS = eoskit::tables::cache_schema;
 
 using eoskit::test::mirror_dir;
+using eoskit::test::TempDir;
 
 bool exists(const std::string &p) {
   struct stat st;
   return stat(p.c_str(), &st) == 0;
 }
 
-class TempDir {
- public:
-  TempDir() {
-    char tmpl[] = "/tmp/eoskit-cache-XXXXXX";
-    if (!mkdtemp(tmpl)) std::abort();
-    path_ = tmpl;
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  const std::string &path() const { return path_; }
-  std::string file(const std::string &n) const { return path_ + "/" + n; }
-
- private:
-  std::string path_;
-};
 
 /* Identity of a file's current version: a rewrite (temp file + rename)
  * gives a new inode. */
