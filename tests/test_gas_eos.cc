@@ -32,7 +32,7 @@ const char *params_yaml =
     "EoS:\n  mean_molecular_weight: 0.6\n"
     "  isothermal_internal_energy: 20.26784\n";
 
-#define CALL(fn, a, b) EOSKIT_CALL(fn, a, b, 0)
+#define CALL(fn, a, b) eoskit::eos_call<fn>(a, b, 0)
 
 class GasEos : public ::testing::Test {
  protected:
@@ -206,10 +206,11 @@ TEST(AdiabaticIndex, PowersAreExact) {
     EXPECT_LE(rel_err(pow_gamma_minus_one(x), std::pow(xd, g - 1)), 4 * flt_eps) << x;
     EXPECT_LE(rel_err(pow_minus_gamma_minus_one(x), std::pow(xd, 1 - g)), 4 * flt_eps) << x;
     EXPECT_LE(rel_err(pow_one_over_gamma(x), std::pow(xd, 1 / g)), 4 * flt_eps) << x;
-    if (std::pow(xd, 1 / (g - 1)) < 1e38 && std::pow(xd, 1 / (g - 1)) > 1e-37)
+    if (std::pow(xd, 1 / (g - 1)) < 1e38 && std::pow(xd, 1 / (g - 1)) > 1e-37) {
       EXPECT_LE(rel_err(pow_one_over_gamma_minus_one(x), std::pow(xd, 1 / (g - 1))),
                 4 * flt_eps)
           << x;
+    }
   }
 }
 

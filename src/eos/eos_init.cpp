@@ -1,4 +1,5 @@
 /* eoskit: the C entry points of eos.h. */
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -6,6 +7,7 @@
 
 #include "eos.h"
 #include "eoskit_config.h"
+#include "eos_keys.hpp"
 #include "error.hpp"
 #include "module.hpp"
 #include "parameters.hpp"
@@ -19,7 +21,16 @@ LibraryState &state() {
   return s;
 }
 
+/* eos_init*() and eos_clean() run one at a time: a concurrent eos_init
+ * waits for the one in progress, then finds the EoS initialised
+ * (EOS_ESTATE), so exactly one succeeds. */
+std::mutex &init_mutex() {
+  static std::mutex m;
+  return m;
+}
+
 void init(const eos_init_options &options) {
+  const std::lock_guard<std::mutex> lock(init_mutex());
   LibraryState &s = state();
   if (s.initialised)
     throw Error(EOS_ESTATE, "eos_init: the equation of state is already initialised "
@@ -46,6 +57,7 @@ void init(const eos_init_options &options) {
     params = Parameters::from_pairs(pairs, options.parameters_name ? options.parameters_name
                                                                     : "(host)");
   }
+  check_eos_keys(params);
   UnitSystem units = options.units ? UnitSystem::checked(*options.units)
                                    : UnitSystem::from_parameters(params);
   module::init(params, units, options);
@@ -87,6 +99,17 @@ int eos_init_with_options(const eos_init_options *options) {
   EOSKIT_C_BOUNDARY(eoskit::init(*options));
 }
 
+const char *eos_material_error(int mat_id) {
+  static thread_local std::string message;
+  if (!eoskit::state().initialised) return nullptr;
+  for (const auto &m : eoskit::module::materials())
+    if (m.id == mat_id && !m.error.empty()) {
+      message = m.error;
+      return message.c_str();
+    }
+  return nullptr;
+}
+
 int eos_is_initialised(void) { return eoskit::state().initialised ? 1 : 0; }
 
 void eoskit_print(FILE *stream) {
@@ -97,9 +120,9 @@ void eoskit_print(FILE *stream) {
 void eos_print(FILE *stream) { eoskit_print(stream); }
 
 void eos_clean(void) {
+  const std::lock_guard<std::mutex> lock(eoskit::init_mutex());
   eoskit::module::clean();
-  eoskit::LibraryState &s = eoskit::state();
-  s = eoskit::LibraryState();
+  eoskit::state().reset();
 }
 
 const struct eos_unit_system *eos_internal_units(void) { return &eoskit::state().base_units; }

@@ -15,10 +15,11 @@
  * (tillotson_build.cpp) and interpolated here with cubic / bicubic Hermite
  * interpolation using the exact derivatives at the nodes.
  *
- * Input policy (every kernel returns a finite value for finite input):
- * rho <= 0 is read as a tiny positive density, u < 0 as u = 0 in P(rho, u)
- * and its derivatives (the formula has a pole at u = -u_0 eta^2), results
- * are clamped to +-FLT_MAX.  No allocation, no I/O, no abort. */
+ * Input policy (every kernel returns a finite value for finite input, and
+ * NaN for a NaN input): rho <= 0 is read as a tiny positive density, u < 0
+ * as u = 0 in P(rho, u) and its derivatives (the formula has a pole at
+ * u = -u_0 eta^2), results are clamped to +-FLT_MAX.  No allocation, no
+ * I/O, no abort. */
 #ifndef EOSKIT_PLANETARY_TILLOTSON_H
 #define EOSKIT_PLANETARY_TILLOTSON_H
 
@@ -26,6 +27,7 @@
 #include <stddef.h>
 #include <math.h>
 
+#include "../../eos.h"
 #include "../../inline.h"
 
 /* One Tillotson material, internal units.  The arrays belong to the library
@@ -428,6 +430,7 @@ static inline double til_isen_y(const struct Til_params *m, double x, double u) 
  *           + 2 alpha nu w/rho_0) + A/rho_0 (1 + mu/eta^2 (beta + 2 alpha nu - eta)) E_b] E_a;
  * blended linearly in u over the hybrid range, like P; c^2 >= A/rho_0. */
 EOS_INLINE float Til_soundspeed_swift(float rho, float u, const struct Til_params *m) {
+  if (isunordered(rho, u)) return rho + u; /* NaN in, NaN out */
   const float inv_rho_0 = 1.f / m->rho_0;
   const float eta = rho * inv_rho_0;
   const float inv_rho = 1.f / rho;
@@ -625,6 +628,7 @@ static inline double til_density_from_pressure_and_internal_energy_d(
  * at extreme input) is recomputed in double and clamped to FLT_MAX. */
 EOS_INLINE float Til_pressure_from_internal_energy(float density, float u,
                                                    const struct Til_params *mat) {
+  if (isunordered(density, u)) return density + u;
   if (!(u > 0.f)) u = 0.f;
   if (!(density > 0.f)) density = FLT_MIN;
   {
@@ -672,18 +676,21 @@ EOS_INLINE float Til_pressure_from_internal_energy(float density, float u,
 /* c_s(rho, u): the thermodynamic sound speed, in double, >= c_s_min. */
 EOS_INLINE float Til_soundspeed_from_internal_energy(float density, float u,
                                                      const struct Til_params *mat) {
+  if (isunordered(density, u)) return density + u;
   return til_to_float(til_soundspeed_d(mat, density, u));
 }
 
 /* T(rho, u) = (u - u_cold(rho)) / C_V, >= 0. */
 EOS_INLINE float Til_temperature_from_internal_energy(float density, float u,
                                                       const struct Til_params *mat) {
+  if (isunordered(density, u)) return density + u;
   return til_to_float(til_temperature_d(mat, density, u));
 }
 
 /* P(rho, T) = P(rho, u_cold(rho) + C_V T), T < 0 read as 0. */
 EOS_INLINE float Til_pressure_from_density_and_temperature(float density, float T,
                                                            const struct Til_params *mat) {
+  if (isunordered(density, T)) return density + T;
   const double t = T > 0.f ? (double)T : 0.;
   return Til_pressure_from_internal_energy(
       density, til_to_float(til_u_cold_d(mat, density) + (double)mat->C_V * t), mat);
@@ -692,24 +699,28 @@ EOS_INLINE float Til_pressure_from_density_and_temperature(float density, float 
 /* rho(P, T), see til_density_from_pressure_and_temperature_d. */
 EOS_INLINE float Til_density_from_pressure_and_temperature(float P, float T,
                                                            const struct Til_params *mat) {
+  if (isunordered(P, T)) return P + T;
   return til_to_float(til_density_from_pressure_and_temperature_d(mat, P, T));
 }
 
 /* s(rho, u). */
 EOS_INLINE float Til_entropy_from_internal_energy(float density, float u,
                                                   const struct Til_params *mat) {
+  if (isunordered(density, u)) return density + u;
   return til_to_float(til_entropy_d(mat, density, u));
 }
 
 /* u(rho, s). */
 EOS_INLINE float Til_internal_energy_from_entropy(float density, float entropy,
                                                   const struct Til_params *mat) {
+  if (isunordered(density, entropy)) return density + entropy;
   return til_to_float(til_internal_energy_from_entropy_d(mat, density, entropy));
 }
 
 /* P(rho, s). */
 EOS_INLINE float Til_pressure_from_entropy(float density, float entropy,
                                            const struct Til_params *mat) {
+  if (isunordered(density, entropy)) return density + entropy;
   return til_to_float(
       til_P_d(mat, density, til_internal_energy_from_entropy_d(mat, density, entropy), NULL,
               NULL));
@@ -718,6 +729,7 @@ EOS_INLINE float Til_pressure_from_entropy(float density, float entropy,
 /* c_s(rho, s). */
 EOS_INLINE float Til_soundspeed_from_entropy(float density, float entropy,
                                              const struct Til_params *mat) {
+  if (isunordered(density, entropy)) return density + entropy;
   return til_to_float(
       til_soundspeed_d(mat, density, til_internal_energy_from_entropy_d(mat, density, entropy)));
 }
@@ -725,12 +737,14 @@ EOS_INLINE float Til_soundspeed_from_entropy(float density, float entropy,
 /* u(rho, P). */
 EOS_INLINE float Til_internal_energy_from_pressure(float density, float P,
                                                    const struct Til_params *mat) {
+  if (isunordered(density, P)) return density + P;
   return til_to_float(til_internal_energy_from_pressure_d(mat, density, P));
 }
 
 /* s(rho, P) = s(rho, u(rho, P)). */
 EOS_INLINE float Til_entropy_from_pressure(float density, float P,
                                            const struct Til_params *mat) {
+  if (isunordered(density, P)) return density + P;
   return til_to_float(
       til_entropy_d(mat, density, til_internal_energy_from_pressure_d(mat, density, P)));
 }
@@ -738,6 +752,7 @@ EOS_INLINE float Til_entropy_from_pressure(float density, float P,
 /* c_s(rho, P) = c_s(rho, u(rho, P)). */
 EOS_INLINE float Til_soundspeed_from_pressure(float density, float P,
                                               const struct Til_params *mat) {
+  if (isunordered(density, P)) return density + P;
   return til_to_float(
       til_soundspeed_d(mat, density, til_internal_energy_from_pressure_d(mat, density, P)));
 }
@@ -746,8 +761,19 @@ EOS_INLINE float Til_soundspeed_from_pressure(float density, float P,
 EOS_INLINE float Til_density_from_pressure_and_internal_energy(float P, float u, float rho_ref,
                                                                float rho_sph,
                                                                const struct Til_params *mat) {
+  if (isunordered(P, u) || isunordered(rho_ref, rho_sph)) return P + u + rho_ref + rho_sph;
   return til_to_float(
       til_density_from_pressure_and_internal_energy_d(mat, P, u, rho_ref, rho_sph));
+}
+
+/* Out-of-table flags (eos_table_flag): rho outside [rho_min, rho_max], the
+ * range of the isentrope table (P, c_s and T are analytic everywhere);
+ * 0 for NaN. */
+EOS_INLINE int Til_out_of_table_from_internal_energy(float density, float u,
+                                                     const struct Til_params *mat) {
+  (void)u;
+  return (density < mat->rho_min ? eos_table_density_low : 0) |
+         (density > mat->rho_max ? eos_table_density_high : 0);
 }
 
 #endif /* EOSKIT_PLANETARY_TILLOTSON_H */

@@ -1,7 +1,7 @@
-/* eoskit: reference formulas and transcriptions of SWIFT's planetary
- * methods, written independently of eoskit's kernels, for the tests
+/* eoskit reference formulas and transcriptions of SWIFT's planetary methods,
+ * written independently of eoskit's kernels; shared by the tests
  * (test_table_families, test_swift_compat) and the accuracy and error
- * benchmarks (bench/, which include it from here).
+ * benchmarks (never part of the library).
  *
  *  - ref_P<T>():            SWIFT's Tillotson P(rho, u) in precision T (double or
  *                           long double), with the term magnitudes for error
@@ -21,8 +21,8 @@
  *                           from its bulk modulus, gamma, P floor and P(rho, u).
  * SWIFT's Tillotson cold curve is built in SI (before SWIFT converts units), so
  * the benchmark runs eoskit with SI internal units too. */
-#ifndef EOSKIT_TESTS_SWIFT_REFERENCE_HPP
-#define EOSKIT_TESTS_SWIFT_REFERENCE_HPP
+#ifndef EOSKIT_REFERENCE_SWIFT_REFERENCE_HPP
+#define EOSKIT_REFERENCE_SWIFT_REFERENCE_HPP
 
 #include <algorithm>
 #include <cfloat>
@@ -523,4 +523,4 @@ inline float swift_hm80_cs(float bulk_mod, float P_min_for_c_min, float gamma, f
 
 }  // namespace swiftref
 
-#endif /* EOSKIT_TESTS_SWIFT_REFERENCE_HPP */
+#endif /* EOSKIT_REFERENCE_SWIFT_REFERENCE_HPP */
