@@ -163,7 +163,7 @@ layered() {
 plot_opt() { [ "$plot" = yes ] && "$PY" -c 'import matplotlib' 2>/dev/null || echo --no-plot; }
 planet_case() { # planet_case NAME N PLOT(yes|no) [TABLE...]
   local name=$1 n=$2 plot=$3; shift 3
-  [ "$eos" = planetary ] && [ "$dim" = 3 ] || { echo "needs a planetary 3D build (this: $eos ${dim}D)"; return 77; }
+  [ "$eos" = planetary ] && [ "$dim" = 3 ] || { echo "needs a planetary 3D build (this: $eos ${dim}D)"; return $NA; }
   for t in "$@"; do
     [ -f "$tables/$t" ] || { echo "no $t in EOSKIT_TABLE_MIRROR='$tables'"; return 77; }
   done
