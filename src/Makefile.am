@@ -72,7 +72,7 @@ noinst_HEADERS = \
   equation_of_state/planetary/tillotson_build.hpp equation_of_state/planetary/table_build.hpp \
   equation_of_state/planetary/swift_soundspeed.hpp \
   io/hdf5_schema.hpp io/hdf5_util.hpp io/particles.hpp io/ic_reader.hpp io/snapshot_writer.hpp \
-  sph/kernel.hpp sph/neighbours.hpp sph/hydro.hpp sph/driver.hpp sph/scenes.hpp \
+  sph/kernel.hpp sph/neighbours.hpp sph/hydro.hpp sph/driver.hpp sph/statistics.hpp sph/restart.hpp sph/scenes.hpp \
   gravity/gravity.hpp gravity/plummer.hpp \
   planet/profile.hpp planet/roots.hpp planet/eos_relation.hpp planet/particles.hpp \
   planet/impact.hpp planet/config.hpp planet/planet.h cli/planet_command.hpp \
@@ -81,7 +81,7 @@ noinst_HEADERS = \
 # The driver layer and the subcommands, shared by the program and the tests.
 noinst_LTLIBRARIES = libeoskit_sph.la libeoskit_cli.la
 libeoskit_sph_la_SOURCES = io/ic_reader.cpp io/snapshot_writer.cpp \
-  sph/neighbours.cpp sph/hydro.cpp sph/driver.cpp sph/scenes.cpp gravity/octree.cpp \
+  sph/neighbours.cpp sph/hydro.cpp sph/driver.cpp sph/statistics.cpp sph/restart.cpp sph/scenes.cpp gravity/octree.cpp \
   gravity/plummer.cpp
 # Planets need MaterialIDs: planetary builds only.
 planet_sources = planet/profile.cpp planet/eos_relation.cpp planet/particles.cpp \

@@ -9,7 +9,7 @@ LDADD = $(top_builddir)/src/libeoskit_cli.la $(top_builddir)/src/libeoskit_sph.l
 
 # The unit tests (GoogleTest); without GoogleTest one skipped test says why.
 unit_tests = test_gas_eos test_parameters test_cli test_table_reader test_hdf5_io test_sph \
-  test_sph_errors test_hdf5_ic_compat test_gravity test_init_threads \
+  test_sph_errors test_hdf5_ic_compat test_gravity test_sph_gravity test_sph_restart test_init_threads \
   test_nan_inputs test_out_of_table test_swift_compat
 planetary_unit_tests = test_tillotson test_table_families test_speed_paths test_table_cache \
   test_table_refusals test_planet
@@ -39,6 +39,10 @@ test_hdf5_io_SOURCES = test_hdf5_io.cc test_util.hpp
 test_sph_SOURCES = test_sph.cc test_util.hpp sph_test_util.hpp
 test_sph_errors_SOURCES = test_sph_errors.cc test_util.hpp sph_test_util.hpp
 test_gravity_SOURCES = test_gravity.cc
+test_sph_gravity_SOURCES = test_sph_gravity.cc test_util.hpp sph_test_util.hpp
+test_sph_restart_SOURCES = test_sph_restart.cc test_util.hpp sph_test_util.hpp
+test_sph_restart_CPPFLAGS = $(AM_CPPFLAGS) $(HDF5_CFLAGS)
+test_sph_restart_LDADD = $(LDADD) $(HDF5_LIBS)
 test_planet_SOURCES = test_planet.cc test_util.hpp
 test_planet_CPPFLAGS = $(AM_CPPFLAGS) $(GSL_CFLAGS)
 test_planet_LDADD = $(LDADD) $(GSL_LIBS)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include "gravity/plummer.hpp"
 #include "sph/driver.hpp"
 #include "sph/hydro.hpp"
 #include "test_util.hpp"
@@ -87,6 +88,28 @@ inline io::ParticleSet random_box(io::SimHeader &hd, unsigned seed) {
     p.u[i] = 1. + 0.5 * U(rng);
     p.m[i] *= 1. + 0.3 * U(rng);
   }
+  return p;
+}
+
+/* A gas ball: a Plummer sphere (G = M = a = 1, truncated at 3 a) of cold
+ * gas, n particles, h from the local density, open boundaries. */
+inline io::ParticleSet gas_ball(int n, double u, io::SimHeader &hd) {
+  const gravity::PlummerSphere ps = gravity::plummer_sphere(n, 1., 1., 1., 11, 3.);
+  io::ParticleSet p;
+  p.x = ps.x;
+  p.v = ps.v;
+  p.m = ps.m;
+  for (int i = 0; i < n; ++i) {
+    const double r2 = ps.x[i][0] * ps.x[i][0] + ps.x[i][1] * ps.x[i][1] + ps.x[i][2] * ps.x[i][2];
+    const double rho = 3. / (4. * M_PI) * std::pow(1. + r2, -2.5);
+    p.h.push_back(1.2348 * std::cbrt(p.m[i] / rho));
+    p.u.push_back(u);
+    p.id.push_back(i + 1);
+    p.mat_id.push_back(0);
+  }
+  hd.periodic = false;
+  hd.dimension = D;
+  hd.box = {10., 10., 10.};
   return p;
 }
 

@@ -97,6 +97,9 @@ int main(int argc, char **argv) {
       ->check(CLI::ExistingDirectory);
   sph_cmd->add_flag("--quiet,-q", sph.quiet, "No progress lines, only the summary");
   sph_cmd->add_flag("--no-snapshots", sph.no_snapshots, "Do not write snapshots");
+  sph_cmd->add_flag("--restart", sph.restart,
+                    "Continue the run from its checkpoint (Restarts:subdir/basename.rst below "
+                    "--output)");
   sph_cmd->add_option("--demo-resolution", sph.demo_resolution,
                       "Built-in demo: left-state particles per unit length (3D default 32, "
                       "1D 400)")

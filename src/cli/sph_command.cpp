@@ -56,6 +56,10 @@ void banner(std::ostream &out, const std::string &what, size_t n, const sph::Run
       << ", gamma " EOSKIT_GAMMA_NAME ", " << omp_get_max_threads() << " thread"
       << (omp_get_max_threads() == 1 ? "" : "s") << ", t = " << c.time_begin << " -> "
       << c.time_end << "\n";
+  if (c.gravity.enabled)
+    out << "eoskit sph: self-gravity: G = " << c.gravity.G << " (internal units), softening "
+        << c.gravity.epsilon << ", theta_cr " << c.gravity.theta << ", eta " << c.gravity.eta
+        << "\n";
 }
 
 /* One warning for the sections of a SWIFT file that eoskit sph ignores
@@ -107,10 +111,14 @@ int run_sph(const std::string &params_file, const SphCliOptions &opt, std::ostre
     config.quiet = opt.quiet;
     config.write_snapshots = !opt.no_snapshots;
     config.snapshot_dir = out_dir;
+    config.output_dir = out_dir;
     io::ParticleSet particles;
     io::SimHeader header;
     std::string what;
 
+    if (params_file.empty() && opt.restart)
+      throw Error(EOS_EINVAL, "--restart needs the run's parameter file (eoskit sph PARAMS.yml "
+                              "--restart)");
     if (params_file.empty()) {
       /* The built-in Sod demo: SI internal units, the gas of MaterialID 0. */
 #if defined(EOS_ISOTHERMAL_GAS)
@@ -169,6 +177,15 @@ int run_sph(const std::string &params_file, const SphCliOptions &opt, std::ostre
 
     config.time_begin = header.time;
     config = sph::run_config_from_parameters(params, config);
+    std::vector<std::string> warnings;
+    config.gravity = sph::gravity_from_parameters(params, units, warnings);
+    config.statistics = sph::statistics_from_parameters(params);
+    config.units = units;
+    config.restart = sph::restart_from_parameters(params);
+    if (config.restart.enabled || opt.restart)
+      config.restart.fingerprint = sph::restart_fingerprint(ic, params);
+    if (opt.restart) config.resume_from = sph::restart_file(config.restart, out_dir);
+    for (const std::string &w : warnings) err << "eoskit sph: warning: " << w << "\n";
     what = "'" + ic + "'";
     banner(out, what, particles.size(), config);
     const sph::RunSummary s = sph::run(

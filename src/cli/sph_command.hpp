@@ -14,6 +14,7 @@ struct SphCliOptions {
   std::string tables;         /* EoS table folder ("": EoS:table_directory or none) */
   int demo_resolution = 0;    /* built-in demo: left particles per unit length (0: default) */
   bool no_snapshots = false;  /* run without writing snapshots */
+  bool restart = false;       /* continue from the checkpoint (Restarts:subdir/basename.rst) */
 };
 
 /* eoskit sph: runs the SWIFT-style parameter file `params_file`, or the

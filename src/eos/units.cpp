@@ -72,4 +72,9 @@ std::string UnitSystem::describe() const {
   return buf;
 }
 
+double UnitSystem::newton_G() const {
+  const double T = to_si(eos_quantity_time), L = to_si(eos_quantity_length);
+  return constants::newton_G * to_si(eos_quantity_mass) * T * T / (L * L * L);
+}
+
 }  // namespace eoskit

@@ -16,6 +16,7 @@ class Parameters;
 namespace constants {
 constexpr double boltzmann_k = 1.380649e-23;       /* J / K */
 constexpr double proton_mass = 1.67262192369e-27;  /* kg */
+constexpr double newton_G = 6.67430e-11;           /* m^3 / (kg s^2) */
 }  // namespace constants
 
 class UnitSystem {
@@ -36,6 +37,9 @@ class UnitSystem {
   /* value_SI = factor * value_internal. */
   double to_si(eos_quantity q) const;
   double from_si(eos_quantity q) const { return 1. / to_si(q); }
+  /* Newton's G in internal units: G_SI M_u T_u^2 / L_u^3 (SWIFT's
+   * const_newton_G). */
+  double newton_G() const;
   std::string describe() const;
 
  private:

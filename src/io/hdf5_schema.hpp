@@ -158,6 +158,11 @@ inline constexpr Field temperatures{"Temperatures", nullptr, 1, Kind::real,
 inline constexpr Field material_ids{"MaterialIDs", nullptr, 1, Kind::integer,
                                     {0., 0., 0., 0., 0.}, 0.,
                                     "Material IDs of the particles (SWIFT's planetary IDs)"};
+/* Written only, when self-gravity is on (SWIFT's name and units). */
+inline constexpr Field potentials{"Potentials", nullptr, 1, Kind::real,
+                                  {0., 2., -2., 0., 0.}, -1.,
+                                  "Gravitational potentials of the particles (softened, "
+                                  "self excluded)"};
 /* Written only: 0 inside the material's table, else bits 1, 2: density
  * below, above; 4, 8: u below, above; 16: material not loaded. */
 inline constexpr Field out_of_table_flags{

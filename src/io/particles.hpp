@@ -21,6 +21,7 @@ struct ParticleSet {                         // structure of arrays, INTERNAL un
   // Filled by the driver before a snapshot is written (may be empty: then not written):
   std::vector<double> P, s, T;               // Pressures, Entropies, Temperatures
   std::vector<int> table_flags;              // OutOfTableFlags (eos_table_flag bits)
+  std::vector<double> phi;                   // Potentials (self-gravity runs only)
   size_t size() const { return x.size(); }
 };
 

@@ -205,6 +205,7 @@ void write_file(const Writer &w, const std::string &tmp, const ParticleSet &p,
     if (!p.P.empty()) w.real_field(g.get(), sc::field::pressures, p.P.data(), n, internal);
     if (!p.s.empty()) w.real_field(g.get(), sc::field::entropies, p.s.data(), n, internal);
     if (!p.T.empty()) w.real_field(g.get(), sc::field::temperatures, p.T.data(), n, internal);
+    if (!p.phi.empty()) w.real_field(g.get(), sc::field::potentials, p.phi.data(), n, internal);
     if (!p.table_flags.empty())
       w.field(g.get(), sc::field::out_of_table_flags, H5T_STD_I32LE, H5T_NATIVE_INT,
               p.table_flags.data(), n, internal);
@@ -292,6 +293,7 @@ void write(const std::string &path, const ParticleSet &p, const SimHeader &h,
   check_size(path, sc::field::entropies.name, p.s.size(), n, true);
   check_size(path, sc::field::temperatures.name, p.T.size(), n, true);
   check_size(path, sc::field::out_of_table_flags.name, p.table_flags.size(), n, true);
+  check_size(path, sc::field::potentials.name, p.phi.size(), n, true);
 #if defined(EOS_PLANETARY)
   check_size(path, sc::field::material_ids.name, p.mat_id.size(), n, false);
   const std::vector<int> &mat = p.mat_id;

@@ -14,6 +14,7 @@
 
 #include "eos/error.hpp"
 #include "eos/functions.hpp"
+#include "gravity/gravity.hpp"
 
 namespace eoskit::sph {
 
@@ -34,8 +35,43 @@ const std::vector<std::pair<std::string, std::vector<std::string>>> &run_config_
        {"kernel", "resolution_eta", "CFL_condition", "h_tolerance", "h_max", "h_min_ratio",
         "viscosity_alpha", "max_ghost_iterations"}},
       {"TimeIntegration", {"time_begin", "time_end", "dt_min", "dt_max"}},
-      {"Snapshots", {"basename", "time_first", "delta_time", "subdir"}}};
+      {"Snapshots", {"basename", "time_first", "delta_time", "subdir"}},
+      {"Statistics", {"delta_time", "time_first", "energy_file_name"}},
+      {"Restarts",
+       {"enable", "delta_hours", "delta_steps", "subdir", "basename", "stop_steps", "onexit"}},
+      {"Gravity",
+       {"eta", "MAC", "theta_cr", "max_physical_baryon_softening", "epsilon_fmm",
+        "comoving_baryon_softening", "comoving_DM_softening", "max_physical_DM_softening"}}};
   return keys;
+}
+
+GravityConfig gravity_from_parameters(const Parameters &params, const UnitSystem &units,
+                                      std::vector<std::string> &warnings) {
+  GravityConfig g;
+  if (!params.has_section("Gravity")) return g;
+  g.enabled = true;
+  g.G = units.newton_G();
+  g.eta = params.get_positive("Gravity:eta", "a positive number (SWIFT's 0.025)");
+  const std::string mac =
+      params.get_string("Gravity:MAC", "geometric, adaptive or gadget");
+  if (mac == "adaptive" || mac == "gadget")
+    warnings.push_back(params.where("Gravity:MAC") +
+                       ": eoskit's tree uses the geometric criterion with Gravity:theta_cr "
+                       "(Gravity:epsilon_fmm is not used)");
+  else if (mac != "geometric")
+    params.invalid("Gravity:MAC", "unknown criterion", "geometric, adaptive or gadget");
+  g.theta = params.get_double("Gravity:theta_cr", "an opening angle in (0, 1)");
+  if (!(g.theta > 0. && g.theta < 1.))
+    params.invalid("Gravity:theta_cr", "out of range", "an opening angle in (0, 1)");
+  for (const char *key : {"Gravity:comoving_baryon_softening", "Gravity:comoving_DM_softening",
+                          "Gravity:max_physical_DM_softening"})
+    if (params.has(key))
+      warnings.push_back(params.where(key) +
+                         ": ignored (no cosmology and no dark matter in eoskit sph; the "
+                         "softening is Gravity:max_physical_baryon_softening)");
+  g.epsilon = params.get_positive("Gravity:max_physical_baryon_softening",
+                                  "a positive softening length in internal units");
+  return g;
 }
 
 RunConfig run_config_from_parameters(const Parameters &params, RunConfig c) {
@@ -262,10 +298,12 @@ class Run {
       std::ostream &progress, const SnapshotWriter &writer)
       : p_(p), header_(header), c_(config), progress_(progress), writer_(writer),
         N_(check_input(p, header)), sched_(config), domain_(make_domain(header)),
-        hydro_(settings(config, p), domain_), v_pred_(N_), u_pred_(N_) {
+        hydro_(settings(config, p), domain_), v_pred_(N_), u_pred_(N_),
+        gravity_(gravity_settings(config.gravity, domain_)) {
     for (Vec3 &x : p_.x) wrap(x);
     sum_.particles = N_;
     sum_.threads = omp_get_max_threads();
+    sum_.gravity = c_.gravity.enabled;
     t_ = config.time_begin;
   }
 
@@ -282,15 +320,62 @@ class Run {
     }
     hydro_.equation_of_state(p_.u, p_.mat_id, p_.h, f_);
     hydro_.forces(p_.x, p_.v, p_.m, p_.h, f_);
+    self_gravity();
     check_finite(p_, f_, "initial conditions");
-    sum_.energy_begin = total_energy(p_);
+    sum_.energy_begin = energy();
+    open_statistics();
+    write_statistics();
     if (snapshot_due()) write_snapshot();
     loop0_ = last_print_ = omp_get_wtime();
     snap_in_loop0_ = sum_.snapshot_seconds;
   }
 
+  /* The state of a checkpoint instead of start(). */
+  void resume() {
+    RestartReader r(c_.resume_from, c_.restart.fingerprint);
+    std::uint64_t n = 0;
+    r.get(n);
+    if (n != N_)
+      throw Error(EOS_EINVAL, "sph: restart file '" + r.path() + "': it holds " +
+                                  std::to_string(n) + " particles, the run has " +
+                                  std::to_string(N_));
+    state(r);
+    r.finish();
+    header_.time = t_;
+    sum_.resumed_at_step = steps_;
+    if (c_.statistics.enabled) {
+      stats_ = StatisticsFile::reopen(statistics_path(), steps_, c_.units);
+    }
+    if (!c_.quiet)
+      progress_ << "[sph] continuing from " << r.path() << " at step " << steps_
+                << ", t = " << t_ << "\n";
+    loop0_ = last_print_ = omp_get_wtime();
+    last_checkpoint_ = loop0_;
+    snap_in_loop0_ = sum_.snapshot_seconds;
+  }
+
+  /* After a step: a checkpoint when due (delta_steps, delta_hours or the stop file). */
+  void checkpoint_if_due() {
+    const RestartConfig &rc = c_.restart;
+    if (!rc.enabled) return;
+    bool due = rc.delta_steps > 0 && steps_ % rc.delta_steps == 0;
+    if (omp_get_wtime() - last_checkpoint_ >= rc.delta_hours * 3600.) due = true;
+    if (steps_ % rc.stop_steps == 0) {
+      const std::filesystem::path stop =
+          std::filesystem::path(restart_file(rc, c_.output_dir)).parent_path() / "stop";
+      std::error_code ec;
+      if (std::filesystem::exists(stop, ec)) {
+        std::filesystem::remove(stop, ec);
+        sum_.stopped = due = true;
+        if (!c_.quiet) progress_ << "[sph] " << stop.string() << " found: stopping\n";
+      }
+    }
+    if (due) write_checkpoint();
+  }
+
   bool done() const {
-    return !(t_ < c_.time_end - sched_.t_eps) || (c_.max_steps > 0 && steps_ >= c_.max_steps);
+    return !(t_ < c_.time_end - sched_.t_eps) || (c_.max_steps > 0 && steps_ >= c_.max_steps) ||
+           sum_.stopped;
   }
 
   /* The CFL step, limited to dt_max and shortened to land on the next
@@ -300,7 +385,18 @@ class Run {
     const double dt_cfl = hydro_.timestep(p_.h, f_, &limiter);
     if (dt_cfl < sched_.dt_min) fail_below_dt_min(dt_cfl, limiter);
     limiter_ = limiter;
+    limiter_gravity_ = false;
     double dt = std::min(dt_cfl, sched_.dt_max);
+    if (c_.gravity.enabled) {
+      size_t gi = 0;
+      const double dt_grav = gravity_timestep(&gi);
+      if (dt_grav < sched_.dt_min) fail_gravity_below_dt_min(dt_grav, gi);
+      if (dt_grav < dt_cfl) {
+        limiter_ = gi;
+        limiter_gravity_ = true;
+      }
+      dt = std::min(dt, dt_grav);
+    }
     const double t_target = std::min(c_.time_end, sched_.next(c_.time_end));
     if (t_ + dt >= t_target - sched_.t_eps) dt = t_target - t_;
     return dt;
@@ -335,6 +431,7 @@ class Run {
     density(v_pred_, when(steps_ + 1, ""));
     eos_seconds_ += hydro_.equation_of_state(u_pred_, p_.mat_id, p_.h, f_);
     hydro_.forces(p_.x, v_pred_, p_.m, p_.h, f_);
+    self_gravity();
   }
 
   /* Second half kick, then the checks, statistics, snapshot and progress. */
@@ -352,12 +449,14 @@ class Run {
     ngb_sum_ += ngb / (double)N_;
     iter_sum_ += hydro_.mean_h_iterations();
     check_finite(p_, f_, when(steps_, ""));
+    write_statistics();
     if (snapshot_due()) write_snapshot();
     print_progress(dt);
   }
 
   /* The summary, with the final state complete (rho, P, s, T). */
   RunSummary finish() {
+    if (c_.restart.enabled && c_.restart.onexit && !sum_.stopped) write_checkpoint();
     const double wall1 = omp_get_wtime();
     const double step_seconds =
         std::max(wall1 - loop0_ - (sum_.snapshot_seconds - snap_in_loop0_), 1e-12);
@@ -365,7 +464,7 @@ class Run {
     sum_.time_end = t_;
     sum_.wall_seconds = wall1 - wall0_;
     sum_.updates_per_second = steps_ > 0 ? (double)N_ * (double)steps_ / step_seconds : 0.;
-    sum_.energy_end = total_energy(p_);
+    sum_.energy_end = energy();
     sum_.energy_error = std::fabs(sum_.energy_end - sum_.energy_begin) /
                         std::max(std::fabs(sum_.energy_begin), 1e-300);
     sum_.eos_seconds = eos_seconds_;
@@ -405,6 +504,138 @@ class Run {
                                       "initial conditions or InitialConditions:periodic: 0)");
     return d;
   }
+  /* The tree's settings; gravity needs 3D and open boundaries (the tree
+   * has no periodic images). */
+  static gravity::Settings gravity_settings(const GravityConfig &g, const Domain &d) {
+    gravity::Settings s;
+    if (!g.enabled) return s;
+    if (hydro_dimension != 3)
+      throw Error(EOS_EINVAL, "sph: self-gravity (Gravity:) needs a 3D run, but this eoskit "
+                              "was configured with --with-hydro-dimension=" +
+                                  std::to_string(hydro_dimension));
+    if (d.periodic)
+      throw Error(EOS_EINVAL, "sph: self-gravity (Gravity:) needs open boundaries, but the "
+                              "run is periodic (set InitialConditions:periodic: 0)");
+    if (!(g.G > 0.) || !(g.epsilon > 0.) || !(g.eta > 0.) || !(g.theta > 0. && g.theta < 1.))
+      throw Error(EOS_EINVAL, "sph: self-gravity needs G > 0, a softening > 0, eta > 0 and "
+                              "theta_cr in (0, 1); got G = " + g9(g.G) + ", epsilon = " +
+                                  g9(g.epsilon) + ", eta = " + g9(g.eta) + ", theta_cr = " +
+                                  g9(g.theta));
+    s.G = g.G;
+    s.theta = g.theta;
+    s.epsilon = g.epsilon;
+    return s;
+  }
+
+  /* The tree's accelerations added to the hydro ones (same kicks); the
+   * potentials kept for the energy and the snapshots. */
+  void self_gravity() {
+    if (!c_.gravity.enabled) return;
+    gravity::Result r = gravity::accelerations(p_.x, p_.m, gravity_);
+#pragma omp parallel for schedule(static) if (use_threads_for_particles(N_))
+    for (size_t i = 0; i < N_; ++i)
+      for (int d = 0; d < 3; ++d) f_.a[i][d] += r.a[i][d];
+    a_grav_ = std::move(r.a);
+    phi_ = std::move(r.phi);
+  }
+
+  /* min_i sqrt(2 eta epsilon / |a_grav,i|), and the particle that sets it. */
+  double gravity_timestep(size_t *which) const {
+    double dt = INFINITY;
+    for (size_t i = 0; i < N_; ++i) {
+      const double t = gravity::timestep(a_grav_[i], c_.gravity.eta, c_.gravity.epsilon);
+      if (t < dt) {
+        dt = t;
+        *which = i;
+      }
+    }
+    return dt;
+  }
+
+  /* Statistics:: the file, and the index of the next line's time
+   * time_first + k delta (the first not before the start). */
+  void open_statistics() {
+    const StatisticsConfig &sc = c_.statistics;
+    if (!sc.enabled) return;
+    std::error_code ec;
+    std::filesystem::create_directories(c_.output_dir.empty() ? "." : c_.output_dir, ec);
+    stats_ = StatisticsFile(statistics_path(), c_.units);
+    stats_index_ = 0;
+    if (t_ > sc.time_first)
+      stats_index_ = (long long)std::ceil((t_ - sched_.t_eps - sc.time_first) / sc.delta_time);
+  }
+
+  /* One line when t has reached the next statistics time (SWIFT writes at
+   * the first step that reaches it; the step is not shortened for it). */
+  void write_statistics() {
+    if (!stats_.is_open()) return;
+    const StatisticsConfig &sc = c_.statistics;
+    if (t_ < sc.time_first + (double)stats_index_ * sc.delta_time - sched_.t_eps) return;
+    stats_.write(steps_, t_, compute_statistics(p_, phi_));
+    while (sc.time_first + (double)stats_index_ * sc.delta_time <= t_ + sched_.t_eps)
+      ++stats_index_;
+  }
+
+  std::string statistics_path() const {
+    const std::filesystem::path dir(c_.output_dir.empty() ? "." : c_.output_dir);
+    return (dir / (c_.statistics.file_name + ".txt")).string();
+  }
+
+  /* Everything the next step reads, in one order for writing and reading
+   * (`io` is a RestartBuffer or a RestartReader). */
+  template <class IO>
+  void state(IO &io) {
+    io_scalars(io, t_, steps_, snap_number_, sched_.index, stats_index_, header_.entropy_ics,
+               sum_.energy_begin, ngb_sum_, iter_sum_, eos_seconds_, limiter_, limiter_gravity_);
+    io_vectors(io, p_.x, p_.v, p_.m, p_.h, p_.u, p_.id, p_.mat_id, f_.rho, f_.rho_dh, f_.f,
+               f_.div_v, f_.curl_v, f_.P, f_.c, f_.balsara, f_.a, f_.du_dt, f_.h_dt, f_.v_sig,
+               f_.num_ngb);
+    if (c_.gravity.enabled) io_vectors(io, a_grav_, phi_);
+  }
+  template <class... T>
+  static void io_scalars(RestartBuffer &b, T &...v) { (b.put(v), ...); }
+  template <class... T>
+  static void io_scalars(RestartReader &r, T &...v) { (r.get(v), ...); }
+  template <class... T>
+  static void io_vectors(RestartBuffer &b, T &...v) { (b.put(v), ...); }
+  template <class... T>
+  void io_vectors(RestartReader &r, T &...v) const { (r.get(v, N_, "a particle field"), ...); }
+
+  void write_checkpoint() {
+    RestartBuffer b;
+    b.put<std::uint64_t>(N_);
+    state(b);
+    const std::string path = restart_file(c_.restart, c_.output_dir);
+    write_restart_file(path, c_.restart.fingerprint, b);
+    last_checkpoint_ = omp_get_wtime();
+    ++sum_.checkpoints_written;
+    if (!c_.quiet) progress_ << "[sph] checkpoint " << path << " at step " << steps_ << "\n";
+  }
+
+  /* Kinetic + internal (+ softened potential with gravity). */
+  double energy() const {
+    double e = total_energy(p_);
+    if (c_.gravity.enabled) e += 0.5 * dot_masses(phi_);
+    return e;
+  }
+  double dot_masses(const std::vector<double> &q) const {
+    double s = 0.;
+    for (size_t i = 0; i < N_; ++i) s += p_.m[i] * q[i];
+    return s;
+  }
+
+  [[noreturn]] void fail_gravity_below_dt_min(double dt, size_t i) const {
+    std::ostringstream msg;
+    msg << std::setprecision(6) << "sph: "
+        << (steps_ == 0 ? std::string("initial conditions") : when(steps_ + 1, ""))
+        << ": particle " << i << " (ID " << p_.id[i] << ", MaterialID " << p_.mat_id[i]
+        << ") needs a time step of " << dt
+        << " (gravity: sqrt(2 eta epsilon / |a|), |a| = " << speed(a_grav_[i])
+        << ", eta = " << c_.gravity.eta << ", epsilon = " << c_.gravity.epsilon
+        << "), below TimeIntegration:dt_min = " << sched_.dt_min;
+    throw Error(EOS_EDOM, msg.str());
+  }
+
   static SphSettings settings(const RunConfig &c, const io::ParticleSet &p) {
     SphSettings s = c.sph;
     if (c.h_min_ratio > 0.) s.h_min = c.h_min_ratio * *std::min_element(p.h.begin(), p.h.end());
@@ -500,6 +731,7 @@ class Run {
       p_.T[i] = eos_call<gas_temperature_from_internal_energy>(rho, u, mat);
     }
     flag_out_of_table(p_, f_.rho, sum_.out_of_table);
+    if (c_.gravity.enabled) p_.phi = phi_;
   }
 
   void write_snapshot() {
@@ -532,9 +764,10 @@ class Run {
     /* The particle that sets dt, and its signal velocity: a long ETA has a name. */
     char line[320];
     std::snprintf(line, sizeof line,
-                  "[sph] step %ld  t = %.6g  dt = %.3g (particle %zu, ID %lld: v_sig %.3g)  "
+                  "[sph] step %ld  t = %.6g  dt = %.3g (particle %zu, ID %lld: %s %.3g)  "
                   "N = %zu  %.3g updates/s  ETA %s\n",
-                  steps_, t_, dt, limiter_, p_.id[limiter_], f_.v_sig[limiter_], N_,
+                  steps_, t_, dt, limiter_, p_.id[limiter_], limiter_gravity_ ? "|a_grav|" : "v_sig",
+                  limiter_gravity_ ? speed(a_grav_[limiter_]) : f_.v_sig[limiter_], N_,
                   (double)N_ * (double)steps_ / elapsed, format_seconds(eta).c_str());
     progress_ << line << std::flush;
   }
@@ -552,6 +785,13 @@ class Run {
   HydroFields f_;
   std::vector<Vec3> v_pred_;
   std::vector<double> u_pred_;
+  const gravity::Settings gravity_;
+  std::vector<Vec3> a_grav_;   /* gravity part of f_.a (for its time step) */
+  std::vector<double> phi_;    /* specific potentials */
+  bool limiter_gravity_ = false; /* the gravity criterion set the last dt */
+  StatisticsFile stats_;
+  long long stats_index_ = 0;  /* the next statistics line is at time_first + index delta */
+  double last_checkpoint_ = omp_get_wtime(); /* wall time of the last checkpoint */
   RunSummary sum_;
   double t_ = 0.;
   long steps_ = 0;
@@ -576,12 +816,16 @@ void flag_out_of_table(io::ParticleSet &p, const std::vector<double> &rho,
 RunSummary run(io::ParticleSet &p, io::SimHeader &header, const RunConfig &config,
                std::ostream &progress, const SnapshotWriter &writer) {
   Run r(p, header, config, progress, writer);
-  r.start();
+  if (config.resume_from.empty())
+    r.start();
+  else
+    r.resume();
   while (!r.done()) {
     const double dt = r.next_timestep();
     r.kick_and_drift(dt);
     r.forces();
     r.finish_step(dt);
+    r.checkpoint_if_due();
   }
   return r.finish();
 }
@@ -594,15 +838,22 @@ void print_summary(std::ostream &out, const RunSummary &s) {
                 "  steps               : %ld (to t = %.6g)\n"
                 "  wall time           : %s (%d thread%s)\n"
                 "  particle-updates/s  : %.3g\n"
-                "  energy conservation : |dE/E| = %.3g (kinetic + internal)\n"
+                "  energy conservation : |dE/E| = %.3g (kinetic + internal%s)\n"
                 "  EoS time            : %.2f%% of the step (%.3g s)\n"
                 "  snapshots           : %d (%.3g s)\n"
                 "  neighbours          : %.1f per particle, %.2f h iterations per step\n",
                 s.particles, s.steps, s.time_end, format_seconds(s.wall_seconds).c_str(),
                 s.threads, s.threads == 1 ? "" : "s", s.updates_per_second, s.energy_error,
+                s.gravity ? " + potential" : "",
                 100. * s.eos_fraction, s.eos_seconds, s.snapshots_written, s.snapshot_seconds,
                 s.mean_neighbours, s.mean_h_iterations);
   out << buf;
+  if (s.resumed_at_step >= 0 || s.checkpoints_written > 0)
+    out << "  restarts            : " << s.checkpoints_written << " checkpoint"
+        << (s.checkpoints_written == 1 ? "" : "s") << " written"
+        << (s.resumed_at_step >= 0 ? "; continued from step " + std::to_string(s.resumed_at_step)
+                                   : std::string())
+        << (s.stopped ? "; stopped by the stop file" : "") << "\n";
   const std::string outside = s.out_of_table.report("    ");
   out << "  outside the tables  : "
       << (outside.empty() ? "none (at every snapshot and at the end)\n"

@@ -11,7 +11,12 @@
  * (SWIFT's rule).  The state (rho, u, P, c, h, x, v) of every particle is
  * checked before the first density, after every drift and after every step: a
  * NaN or infinity stops the run with an eoskit::Error naming the step, the
- * particle (index, ID, MaterialID) and its state. */
+ * particle (index, ID, MaterialID) and its state.
+ *
+ * Self-gravity (when RunConfig::gravity.enabled; 3D, non-periodic): the
+ * octree acceleration of src/gravity is added to the hydro acceleration in
+ * the same kicks, and the step is also limited by SWIFT's gravity criterion
+ * dt <= sqrt(2 eta epsilon / |a_grav|) of every particle. */
 #ifndef EOSKIT_SPH_DRIVER_HPP
 #define EOSKIT_SPH_DRIVER_HPP
 
@@ -26,11 +31,31 @@
 #include "eos/units.hpp"
 #include "hydro.hpp"
 #include "io/particles.hpp"
+#include "restart.hpp"
+#include "statistics.hpp"
 
 namespace eoskit::sph {
 
+/* SWIFT's Gravity: section. */
+struct GravityConfig {
+  bool enabled = false;  /* the section is present */
+  double G = 0.;         /* Newton's G in internal units */
+  double eta = 0.025;    /* Gravity:eta */
+  double theta = 0.5;    /* Gravity:theta_cr */
+  double epsilon = 0.;   /* Gravity:max_physical_baryon_softening (Plummer-equivalent) */
+};
+
+/* Reads Gravity: (absent: gravity off).  eta, MAC, theta_cr and
+ * max_physical_baryon_softening are required (SWIFT's keys); MAC "adaptive"
+ * or "gadget" is accepted with a warning (eoskit's tree uses the geometric
+ * criterion with theta_cr), and comoving_* keys are ignored with a warning
+ * (no cosmology).  Warnings are appended to `warnings`. */
+GravityConfig gravity_from_parameters(const Parameters &params, const UnitSystem &units,
+                                      std::vector<std::string> &warnings);
+
 struct RunConfig {
   SphSettings sph;
+  GravityConfig gravity;
   double h_min_ratio = 0.;   /* SPH:h_min_ratio: h_min = ratio x smallest initial h */
   double time_begin = 0.;    /* TimeIntegration:time_begin */
   double time_end = 0.;      /* TimeIntegration:time_end */
@@ -45,6 +70,11 @@ struct RunConfig {
   bool quiet = false;                         /* no progress lines */
   double progress_interval = 1.;              /* seconds between progress lines */
   long max_steps = 0;                         /* 0: unlimited */
+  StatisticsConfig statistics;                /* Statistics: */
+  std::string output_dir = ".";               /* the statistics file's folder */
+  UnitSystem units;                           /* for the statistics file's header */
+  RestartConfig restart;                      /* Restarts: (checkpoints below output_dir) */
+  std::string resume_from;                    /* a checkpoint to continue ("": a new run) */
 };
 
 /* Reads SPH:, TimeIntegration: and Snapshots: (keys absent from the file keep
@@ -65,7 +95,9 @@ struct RunSummary {
   double wall_seconds = 0.;        /* the integration loop (incl. first force) */
   double updates_per_second = 0.;  /* particles x force evaluations / wall */
   double energy_begin = 0., energy_end = 0.;
-  double energy_error = 0.;        /* |E_end - E_begin| / |E_begin| (kinetic + internal) */
+  double energy_error = 0.;        /* |E_end - E_begin| / |E_begin| (kinetic + internal
+                                      + potential with gravity) */
+  bool gravity = false;
   double eos_seconds = 0.;         /* P, c_s evaluation inside the steps */
   double eos_fraction = 0.;        /* eos_seconds / wall_seconds */
   double snapshot_seconds = 0.;
@@ -73,6 +105,9 @@ struct RunSummary {
   double mean_neighbours = 0.;
   double mean_h_iterations = 0.;
   int threads = 1;
+  long resumed_at_step = -1;       /* the checkpoint's step (-1: a new run) */
+  int checkpoints_written = 0;
+  bool stopped = false;            /* ended by the stop file */
   /* Particle states outside their materials' tables, counted at every
    * snapshot and at the end (flag_out_of_table). */
   OutOfTableCounts out_of_table;
@@ -89,7 +124,12 @@ using SnapshotWriter = std::function<void(const std::string &path, const io::Par
 void flag_out_of_table(io::ParticleSet &p, const std::vector<double> &rho,
                        OutOfTableCounts &counts);
 
-/* Runs the particles from config.time_begin to config.time_end.  On return
+/* Runs the particles from config.time_begin to config.time_end (or, with
+ * config.resume_from, from the checkpoint's state: the particles given must
+ * be the run's initial conditions, for its particle count and h_min).
+ * Checkpoints (config.restart) are written after a step every delta_steps
+ * steps or delta_hours of wall time; a file `stop` in the restart folder,
+ * looked for every stop_steps steps, writes one and ends the run.  On return
  * the particles hold the final state (x, v, u, h, rho; P, s, T).  Progress
  * lines go to `progress` (unless quiet). */
 RunSummary run(io::ParticleSet &particles, io::SimHeader &header, const RunConfig &config,
