@@ -402,14 +402,19 @@ class Run {
     return dt;
   }
 
+  /* v += a dt/2 and u += du/dt dt/2, u dropping at most by half (SWIFT's rule). */
+  void half_kick(size_t i, double half) {
+    for (int d = 0; d < 3; ++d) p_.v[i][d] += f_.a[i][d] * half;
+    const double u0 = p_.u[i];
+    p_.u[i] = std::max(u0 + f_.du_dt[i] * half, 0.5 * u0);
+  }
+
   /* First half kick, drift, and v, u predicted at the end of the step. */
   void kick_and_drift(double dt) {
     const double half = 0.5 * dt;
 #pragma omp parallel for schedule(static) if (use_threads_for_particles(N_))
     for (size_t i = 0; i < N_; ++i) {
-      for (int d = 0; d < 3; ++d) p_.v[i][d] += f_.a[i][d] * half;
-      const double u0 = p_.u[i];
-      p_.u[i] = std::max(u0 + f_.du_dt[i] * half, 0.5 * u0);
+      half_kick(i, half);
       for (int d = 0; d < 3; ++d) p_.x[i][d] += p_.v[i][d] * dt;
       wrap(p_.x[i]);
       const double w = std::clamp(f_.h_dt[i] / p_.h[i] * dt, -0.5, 0.5);
@@ -438,11 +443,7 @@ class Run {
   void finish_step(double dt) {
     const double half = 0.5 * dt;
 #pragma omp parallel for schedule(static) if (use_threads_for_particles(N_))
-    for (size_t i = 0; i < N_; ++i) {
-      for (int d = 0; d < 3; ++d) p_.v[i][d] += f_.a[i][d] * half;
-      const double u0 = p_.u[i];
-      p_.u[i] = std::max(u0 + f_.du_dt[i] * half, 0.5 * u0);
-    }
+    for (size_t i = 0; i < N_; ++i) half_kick(i, half);
     ++steps_;
     double ngb = 0.;
     for (size_t i = 0; i < N_; ++i) ngb += f_.num_ngb[i];
