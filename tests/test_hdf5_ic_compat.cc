@@ -5,6 +5,7 @@
  * HDF5 C API. */
 #include <gtest/gtest.h>
 
+#include <dlfcn.h>
 #include <hdf5.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -31,6 +33,19 @@ using eoskit::UnitSystem;
 using eoskit::io::ParticleSet;
 using eoskit::io::SimHeader;
 using eoskit::test::TempDir;
+
+/* H5Aexists of this program counts its calls and forwards to HDF5's, so a
+ * test can see whether the IC reader still calls it (HDF5 1.10 faults in it
+ * on a corrupt file: fuzz/findings/). */
+namespace {
+long h5aexists_calls = 0;
+}
+extern "C" htri_t H5Aexists(hid_t obj, const char *name) {
+  ++h5aexists_calls;
+  using Fn = htri_t (*)(hid_t, const char *);
+  static const Fn next = reinterpret_cast<Fn>(dlsym(RTLD_NEXT, "H5Aexists"));
+  return next(obj, name);
+}
 
 namespace {
 
@@ -146,6 +161,66 @@ TEST(WomaIcs, HardLinkedSpellingsAndNoBoxLoadAndRun) {
   eoskit::sph::RunConfig c = eoskit::test::quiet_config(1.);
   c.max_steps = 2;
   EXPECT_EQ(eoskit::sph::run(p, h, c, std::cerr, nullptr).steps, 2);
+}
+
+/* The reader opens /Header's and /Units' attributes by name (H5Aopen)
+ * instead of probing each one with H5Aexists. */
+TEST(IcAttributes, ReadWithoutH5Aexists) {
+  TempDir dir;
+  write_woma_like(dir.file("planet.hdf5"), 100, "link");
+  SimHeader h;
+  h5aexists_calls = 0;
+  EXPECT_EQ(eoskit::io::read_initial_conditions(dir.file("planet.hdf5"), UnitSystem(), h, false)
+                .size(),
+            100u);
+  EXPECT_EQ(h5aexists_calls, 0);
+  /* The counter does see a call. */
+  const hid_t f = H5Fopen(dir.file("planet.hdf5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t g = H5Gopen2(f, "/Header", H5P_DEFAULT);
+  EXPECT_GT(H5Aexists(g, "BoxSize"), 0);
+  H5Gclose(g);
+  H5Fclose(f);
+  EXPECT_EQ(h5aexists_calls, 1);
+}
+
+/* A damaged dataspace in one /Units attribute (the fuzzer's second HDF5
+ * fault): after a failed H5Aiterate2 over such a group, HDF5 1.10 dereferences
+ * NULL when the file is closed.  The reader opens attributes by name and
+ * reports the damage. */
+TEST(IcAttributes, DamagedAttributeIsAnErrorNotACrash) {
+  TempDir dir;
+  const std::string path = dir.file("damaged.hdf5");
+  write_woma_like(path, 100, "link");
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  /* A version-1 attribute message: version, reserved, name, datatype and
+   * dataspace sizes (2 bytes each, little-endian), then the name, the
+   * datatype and the dataspace, each padded to 8 bytes. */
+  const std::string name("Unit current in cgs (U_I)\0", 26);
+  const size_t at = bytes.find(name);
+  ASSERT_NE(at, std::string::npos);
+  ASSERT_GE(at, 8u);
+  auto u16 = [&](size_t k) { return (size_t)(unsigned char)bytes[k] | (size_t)(unsigned char)bytes[k + 1] << 8; };
+  ASSERT_EQ(bytes[at - 8], 1) << "not a version-1 attribute message";
+  auto pad8 = [](size_t n) { return (n + 7) / 8 * 8; };
+  const size_t dataspace = at + pad8(u16(at - 6)) + pad8(u16(at - 4));
+  ASSERT_EQ(bytes[dataspace], 1) << "not a version-1 dataspace";
+  bytes[dataspace] = 7;
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  SimHeader h;
+  try {
+    eoskit::io::read_initial_conditions(path, UnitSystem(), h, false);
+    FAIL() << "accepted";
+  } catch (const Error &e) {
+    EXPECT_EQ(e.status(), EOS_EPARSE);
+    EXPECT_NE(std::string(e.what()).find("cannot look up attribute /Units/Unit current in cgs "
+                                         "(U_I) (HDF5: wrong version number in dataspace message)"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(WomaIcs, TwoSpellingsWithEqualDataAreAccepted) {

@@ -52,9 +52,10 @@ export LSAN_OPTIONS="suppressions=$PWD/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:allocator_may_return_null=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 # One test is left out here only: Hdf5IcCorrupt.CorruptedBytes feeds ~1100
 # byte-corrupted files to the IC reader, and on some of them HDF5 1.10 itself
-# reads freed memory inside H5Aexists (H5O__msg_iterate_real; the same bug
-# the ic_reader fuzzer found: fuzz/findings/).  eoskit cannot avoid it through
-# HDF5's public API; the test still runs in every normal `make check`.
+# reads past a buffer decoding a damaged attribute message
+# (H5O__msg_iterate_real; the bug the ic_reader fuzzer found: fuzz/findings/).
+# Every public attribute call (H5Aexists, H5Aopen, H5Aiterate2)
+# decodes it; the test still runs in every normal `make check`.
 export GTEST_FILTER="${GTEST_FILTER:--Hdf5IcCorrupt.CorruptedBytes}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 export EOSKIT_TABLE_MIRROR="${EOSKIT_TABLE_MIRROR:-$top/../shared/eos_tables}"

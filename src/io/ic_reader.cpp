@@ -9,7 +9,6 @@
 #include <map>
 #include <new>
 #include <numeric>
-#include <set>
 #include <string>
 #include <algorithm>
 #include <utility>
@@ -75,7 +74,7 @@ class Reader {
     return e > 0;
   }
   Handle open_group(const char *name, bool required) const;
-  std::set<std::string> attribute_names(hid_t obj, const std::string &where) const;
+  bool attr_present(hid_t obj, const std::string &objpath, const char *name) const;
   std::vector<double> attr_numbers(hid_t obj, const std::string &objpath,
                                    const char *name) const;
   double attr_scalar(hid_t obj, const std::string &objpath, const char *name) const;
@@ -124,20 +123,30 @@ Handle Reader::open_group(const char *name, bool required) const {
   return g;
 }
 
-/* The attribute names of an object, by iterating over them: HDF5 1.10's
- * H5Aexists can read freed memory on a corrupt file (found by fuzzing). */
-std::set<std::string> Reader::attribute_names(hid_t obj, const std::string &where) const {
-  std::set<std::string> names;
-  hsize_t idx = 0;
-  const herr_t r = H5Aiterate2(
-      obj, H5_INDEX_NAME, H5_ITER_NATIVE, &idx,
-      [](hid_t, const char *name, const H5A_info_t *, void *data) -> herr_t {
-        static_cast<std::set<std::string> *>(data)->insert(name);
+/* Whether obj has the attribute `name`, found by opening it: absent when
+ * the innermost HDF5 error is H5E_NOTFOUND, any other failure (a damaged
+ * message) is an error.  Neither H5Aexists nor H5Aiterate2: on corrupt files
+ * (fuzz/findings/) HDF5 1.10 over-reads in the first and dereferences NULL
+ * at H5Fclose after the second fails; H5Aopen by name does neither. */
+bool Reader::attr_present(hid_t obj, const std::string &objpath, const char *name) const {
+  const hid_t a = H5Aopen(obj, name, H5P_DEFAULT);
+  if (a >= 0) {
+    H5Aclose(a);
+    return true;
+  }
+  hid_t innermost = -1;
+  H5Ewalk2(
+      H5E_DEFAULT, H5E_WALK_DOWNWARD,
+      [](unsigned, const H5E_error2_t *e, void *data) -> herr_t {
+        *static_cast<hid_t *>(data) = e->min_num;
         return 0;
       },
-      &names);
-  if (r < 0) fail(EOS_EPARSE, "cannot list the attributes of " + where + hdf5_reason());
-  return names;
+      &innermost);
+  if (innermost == H5E_NOTFOUND) {
+    H5Eclear2(H5E_DEFAULT);
+    return false;
+  }
+  fail(EOS_EPARSE, "cannot look up attribute " + objpath + "/" + name + hdf5_reason());
 }
 
 std::vector<double> Reader::attr_numbers(hid_t obj, const std::string &objpath,
@@ -175,8 +184,7 @@ double Reader::attr_scalar(hid_t obj, const std::string &objpath, const char *na
 void Reader::read_header(SimHeader &header) {
   const Handle g = open_group(sc::group::header, true);
   const std::string hp = std::string("/") + sc::group::header;
-  const std::set<std::string> names = attribute_names(g.get(), hp);
-  auto has = [&](const char *name) { return names.count(name) > 0; };
+  auto has = [&](const char *name) { return attr_present(g.get(), hp, name); };
   auto require = [&](const char *name) {
     if (!has(name)) fail(EOS_EPARSE, "missing attribute " + hp + "/" + name);
   };
@@ -284,10 +292,9 @@ void Reader::read_units() {
   const Handle g = open_group(sc::group::units, false);
   if (!g.ok()) return;
   const std::string up = std::string("/") + sc::group::units;
-  const std::set<std::string> names = attribute_names(g.get(), up);
   for (size_t k = 0; k < sc::units::all.size(); ++k) {
     const char *name = sc::units::all[k];
-    if (!names.count(name))
+    if (!attr_present(g.get(), up, name))
       fail(EOS_EPARSE, "missing attribute " + up + "/" + name +
                            " (a /Units group must give all five base units in cgs)");
     const double v = attr_scalar(g.get(), up, name);
