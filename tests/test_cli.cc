@@ -3,6 +3,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <streambuf>
@@ -226,6 +228,39 @@ TEST(Eval, AnswersFollowTheInputLineByLine) {
   EXPECT_EQ(eoskit::cli::run_eval(in, out, err, opt), 0) << err.str();
   EXPECT_EQ(log.at, (std::vector<size_t>{1, 3, 4})) << log.str();
   EXPECT_EQ(rows(log.str()).size(), 3u);
+}
+
+/* The answers are laid out by a printf-free formatter: each field is the
+ * text printf("%.9g") gives, also where rounding moves the exponent across
+ * %g's switch between fixed and scientific notation. */
+TEST(Eval, FieldsAreFormattedAsPrintfG9) {
+  const double values[] = {1.,         2.,          0.1,         1e-4,        9.9999999996e-5,
+                           1.2345678912e-5, 123456789., 999999999.5, 1e9,   12345.6789012,
+                           3.14159265358979, 1e30,    1.5e-30,     0.000123,    100.,
+                           1.00000000049, 5e-38,     3e38,        7.77e-10,    4.2e17};
+  std::string in;
+  for (double v : values) {
+    char b[64];
+    std::snprintf(b, sizeof b, "0 %.17g 1\n", v);
+    in += b;
+  }
+  const Outcome r = eval(in);
+  EXPECT_EQ(r.status, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::string line;
+  for (double v : values) {
+    ASSERT_TRUE(std::getline(lines, line)) << v;
+    std::istringstream f(line);
+    std::string id, rho;
+    f >> id >> rho;
+    char want[64];
+    std::snprintf(want, sizeof want, "%.9g", v);
+    EXPECT_EQ(rho, want) << line;
+    for (std::string field; f >> field;) {
+      std::snprintf(want, sizeof want, "%.9g", std::strtod(field.c_str(), nullptr));
+      EXPECT_EQ(field, want) << line;
+    }
+  }
 }
 
 TEST(Eval, AnswersThatCannotBeWrittenAreAnError) {

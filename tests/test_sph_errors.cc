@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/sph_command.hpp"
 #include "eos/error.hpp"
 #include "sph/driver.hpp"
 #include "sph/neighbours.hpp"
@@ -125,6 +126,37 @@ TEST(SphDriver, HugeVelocityNamesTheFastestParticle) {
         << ", MaterialID 0): |v| = " << v;
     EXPECT_NE(m.find(who.str()), std::string::npos) << m;
   }
+}
+
+/* A fast particle that does not stop the run makes it slow (the trial's
+ * 3017 h ETA): the progress line names the particle that sets dt and its
+ * signal velocity. */
+TEST(SphDriver, ProgressNamesTheParticleThatSetsDt) {
+  ensure_eos();
+  io::SimHeader hd;
+  io::ParticleSet p = random_box(hd, 47);
+  for (size_t i = 0; i < p.size(); ++i) p.id[i] = 1000 + 3 * (long long)i;
+  const double v = 1e3;
+  p.v[p.size() / 2][0] = v;
+  RunConfig c = quiet_config(0.01);
+  c.quiet = false;
+  c.progress_interval = 0.;
+  c.max_steps = 2;
+  std::ostringstream progress;
+  EXPECT_EQ(run(p, hd, c, progress, nullptr).steps, 2);
+  const std::string out = progress.str();
+  const size_t at = out.find("[sph] step 2 ");
+  ASSERT_NE(at, std::string::npos) << out;
+  size_t index = 0;
+  long long id = 0;
+  double v_sig = 0.;
+  ASSERT_EQ(std::sscanf(out.c_str() + out.find("(particle ", at), "(particle %zu, ID %lld: v_sig %lf)",
+                        &index, &id, &v_sig),
+            3)
+      << out;
+  ASSERT_LT(index, p.size());
+  EXPECT_EQ(id, p.id[index]) << out;
+  EXPECT_GT(v_sig, v) << out; /* set by the approach of the fast particle */
 }
 
 /* A state that goes bad during the run is caught at that step: the writer
@@ -305,4 +337,32 @@ TEST(SphDriver, PeriodicRunNeedsABox) {
   RunConfig c = quiet_config(0.01);
   c.max_steps = 1;
   EXPECT_EQ(run(p, hd, c, std::cerr, nullptr).steps, 1);
+}
+
+/* A SWIFT file: one warning for the sections eoskit sph does not implement
+ * (Gravity would change a SWIFT run), one for the unused keys of the
+ * sections it reads, with the key meant for a misspelling.  Both come before
+ * the ICs are read (missing here, so the run stops after them). */
+TEST(SphCli, IgnoredSectionsAndKeysAreWarnedOnce) {
+  TempFile params(
+      "MetaData:\n  run_name: w\nGravity:\n  eta: 0.025\nScheduler:\n  max_top_level_cells: 8\n"
+      "SPH:\n  resolution_etta: 1.2\n  minimal_temperature: 100\nTimeIntegration:\n"
+      "  time_end: 1\nStatistics:\n  delta_time: 1\nInitialConditions:\n"
+      "  file_name: /nonexistent/ics.hdf5\n");
+  std::ostringstream out, err;
+  cli::SphCliOptions o;
+  o.quiet = true;
+  EXPECT_EQ(cli::run_sph(params.path(), o, out, err), 1);
+  const std::string e = err.str();
+  EXPECT_NE(e.find("eoskit sph: warning: " + params.path() +
+                   ": sections eoskit sph does not implement are ignored: Gravity (line 3), "
+                   "Statistics (line 12)\n"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find(": keys eoskit sph does not use are ignored: SPH:resolution_etta (line 8: "
+                   "did you mean SPH:resolution_eta?), SPH:minimal_temperature (line 9)\n"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("/nonexistent/ics.hdf5"), std::string::npos) << e;
+  ensure_eos();
 }

@@ -180,35 +180,36 @@ void append_g9(std::string &out, double v) {
   int X = 0; /* the exponent: [+-]digits, not NUL-terminated */
   std::from_chars(e + 2, r.ptr, X);
   if (e[1] == '-') X = -X;
+  char res[40];
+  int n = 0;
   const char *m = buf;
-  if (*m == '-') {
-    out += '-';
-    ++m;
-  }
-  char dig[9];
+  if (*m == '-') res[n++] = *m++;
+  char dig[9] = {'0', '0', '0', '0', '0', '0', '0', '0', '0'};
   int nd = 0;
   for (const char *q = m; q < e && nd < 9; ++q)
     if (*q != '.') dig[nd++] = *q;
   int last = nd - 1; /* the last significant digit */
   while (last > 0 && dig[last] == '0') --last;
   if (X < -4 || X >= 9) {
-    out += dig[0];
+    res[n++] = dig[0];
     if (last > 0) {
-      out += '.';
-      out.append(dig + 1, (size_t)last);
+      res[n++] = '.';
+      for (int k = 1; k <= last; ++k) res[n++] = dig[k];
     }
-    out.append(e, (size_t)(r.ptr - e));
+    for (const char *q = e; q < r.ptr; ++q) res[n++] = *q;
   } else if (X >= 0) {
-    out.append(dig, (size_t)X + 1);
+    for (int k = 0; k <= X; ++k) res[n++] = dig[k];
     if (last > X) {
-      out += '.';
-      out.append(dig + X + 1, (size_t)(last - X));
+      res[n++] = '.';
+      for (int k = X + 1; k <= last; ++k) res[n++] = dig[k];
     }
   } else {
-    out += "0.";
-    out.append((size_t)(-X - 1), '0');
-    out.append(dig, (size_t)last + 1);
+    res[n++] = '0';
+    res[n++] = '.';
+    for (int k = 0; k < -X - 1; ++k) res[n++] = '0';
+    for (int k = 0; k <= last; ++k) res[n++] = dig[k];
   }
+  out.append(res, (size_t)n);
 }
 
 class Evaluator {
