@@ -46,6 +46,12 @@ if [ -w /dev/full ]; then
   if [ $rc -ne 0 ] && grep -q "eoskit: cannot write standard output" "$work/err"; then
     pass "info >/dev/full: non-zero exit with a message"
   else fail "info >/dev/full (rc=$rc)"; cat "$work/err"; fi
+  if [ "$EOSKIT_EOS" != isothermal-gas ]; then # the demo needs an adiabatic gas
+    "$eoskit" sph -q --no-snapshots --demo-resolution 8 -j 1 >/dev/full 2>"$work/err"; rc=$?
+    if [ $rc -ne 0 ] && grep -q "eoskit: cannot write standard output (No space left on device)" "$work/err"; then
+      pass "sph >/dev/full: the summary that cannot be written is an error"
+    else fail "sph >/dev/full (rc=$rc)"; cat "$work/err"; fi
+  fi
 fi
 echo "0 1 1" | "$eoskit" eval "${params[@]}" >&- 2>"$work/err"; rc=$?
 if [ $rc -ne 0 ] && grep -q "cannot write the answers to standard output (Bad file descriptor)" "$work/err"; then
