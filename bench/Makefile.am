@@ -1,21 +1,26 @@
 # eoskit benchmarks: built and run only by `make bench` (never by `make all`
 # or `make check`).  The accuracy benchmark needs the planetary build and the
 # table mirror (EOSKIT_TABLE_MIRROR, default ../shared/eos_tables).
-AM_CPPFLAGS = -I$(top_builddir)/src -I$(top_srcdir)/src -I$(srcdir)
-AM_CXXFLAGS = -Wall -Wextra
+AM_CPPFLAGS = -I$(top_builddir)/src -I$(top_srcdir)/src -I$(top_srcdir)/reference
+AM_CXXFLAGS = -Wall -Wextra $(EOSKIT_WERROR)
 
-EXTRA_PROGRAMS = eoskit_bench_accuracy eoskit_speed_bench eoskit_error_bench
-eoskit_bench_accuracy_SOURCES = accuracy.cpp eval_counts.cpp eval_counts.hpp swift_reference.hpp
+EXTRA_PROGRAMS = eoskit_bench_accuracy eoskit_speed_bench eoskit_error_bench eoskit_gravity_bench
+eoskit_bench_accuracy_SOURCES = accuracy/accuracy.cpp accuracy/eval_counts.cpp \
+  accuracy/eval_counts.hpp
 eoskit_bench_accuracy_LDADD = $(top_builddir)/src/libeoskit.la
 eoskit_bench_accuracy_LDFLAGS = -pthread
 eoskit_speed_bench_SOURCES = speed/speed_bench.cpp
 eoskit_speed_bench_LDADD = $(top_builddir)/src/libeoskit.la
-eoskit_error_bench_SOURCES = error/error_bench.cpp swift_reference.hpp
+eoskit_error_bench_SOURCES = error/error_bench.cpp
 eoskit_error_bench_LDADD = $(top_builddir)/src/libeoskit.la
+eoskit_gravity_bench_SOURCES = gravity/gravity_bench.cpp
+eoskit_gravity_bench_CXXFLAGS = $(AM_CXXFLAGS) $(OPENMP_CXXFLAGS)
+eoskit_gravity_bench_LDADD = $(top_builddir)/src/libeoskit_sph.la $(top_builddir)/src/libeoskit.la
+eoskit_gravity_bench_LDFLAGS = $(OPENMP_CXXFLAGS)
 
 CLEANFILES = $(EXTRA_PROGRAMS) benchmarks-accuracy.tsv benchmarks-error.tsv \
   benchmarks-error-*.png
-EXTRA_DIST = plot_error.py
+EXTRA_DIST = error/plot_error.py
 
 EOSKIT_TABLE_MIRROR ?= $(abs_top_srcdir)/../shared/eos_tables
 
@@ -23,13 +28,26 @@ if EOS_IS_PLANETARY
 bench: eoskit_bench_accuracy$(EXEEXT) eoskit_speed_bench$(EXEEXT) eoskit_error_bench$(EXEEXT)
 	./eoskit_speed_bench$(EXEEXT) --tables '$(EOSKIT_TABLE_MIRROR)'
 	./eoskit_error_bench$(EXEEXT) --tables '$(EOSKIT_TABLE_MIRROR)' --tsv benchmarks-error.tsv
-	-/usr/bin/python3 $(srcdir)/plot_error.py benchmarks-error.tsv .
+	-/usr/bin/python3 $(srcdir)/error/plot_error.py benchmarks-error.tsv .
 	./eoskit_bench_accuracy$(EXEEXT) --tables '$(EOSKIT_TABLE_MIRROR)' --tsv benchmarks-accuracy.tsv
 else
 bench:
 	@echo "make bench: the accuracy benchmark needs --with-equation-of-state=planetary"
 endif
 .PHONY: bench
+
+# eoskit planet against WoMa and SEAGen on the same inputs, side by side
+# (doc/planets.md): `make -C bench bench-planets WOMA=DIR SEAGEN=DIR`, with DIR
+# the folders holding their public `woma` and `seagen` packages (fetched
+# outside this tree; /usr/bin/python3 with numba, scipy, h5py).  Never part of check.
+EXTRA_DIST += planets/compare_woma.py
+bench-planets:
+	@if test -z '$(WOMA)' || test -z '$(SEAGEN)'; then \
+	  echo "make bench-planets WOMA=DIR SEAGEN=DIR (folders holding the woma and seagen packages)"; \
+	  exit 2; fi
+	/usr/bin/python3 $(srcdir)/planets/compare_woma.py --woma '$(WOMA)' --seagen '$(SEAGEN)' \
+	  --eoskit $(top_builddir)/src/eoskit --tables '$(EOSKIT_TABLE_MIRROR)'
+.PHONY: bench-planets
 
 # Driver-level error against wall time (bench/driver/ladder.sh, doc/benchmarks-driver.md):
 # `make -C bench bench-driver`, never part of check.  One build runs the ladders its
@@ -41,3 +59,14 @@ bench-driver:
 	  --eoskit '$(abs_top_builddir)/src/eoskit' \
 	  $${EOSKIT_1D:+--eoskit "$$EOSKIT_1D"} $${EOSKIT_3D:+--eoskit "$$EOSKIT_3D"}
 .PHONY: bench-driver
+
+# Self-gravity cost and accuracy against N (doc/gravity.md): `make -C bench
+# bench-gravity`, on 1 thread and on all threads, never part of check.
+EXTRA_DIST += gravity/plot_gravity.py
+CLEANFILES += benchmarks-gravity-1.tsv benchmarks-gravity-all.tsv benchmarks-gravity.png
+bench-gravity: eoskit_gravity_bench$(EXEEXT)
+	OMP_NUM_THREADS=1 ./eoskit_gravity_bench$(EXEEXT) --tsv benchmarks-gravity-1.tsv
+	./eoskit_gravity_bench$(EXEEXT) --tsv benchmarks-gravity-all.tsv
+	-/usr/bin/python3 $(srcdir)/gravity/plot_gravity.py benchmarks-gravity-1.tsv \
+	  benchmarks-gravity-all.tsv benchmarks-gravity.png
+.PHONY: bench-gravity

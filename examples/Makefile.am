@@ -1,4 +1,5 @@
-EXTRA_DIST = EoSTables/get_eos_tables.sh EoSTables/README.md .gitignore \
+EXTRA_DIST = EoSTables/get_eos_tables.sh EoSTables/README.md EoSTables/materials.list \
+  .gitignore \
   README.md \
   tools/swift_ic.py \
   tools/riemann.py \
@@ -45,4 +46,29 @@ EXTRA_DIST = EoSTables/get_eos_tables.sh EoSTables/README.md .gitignore \
   LayeredShockTube/makeIC.py \
   LayeredShockTube/check.py \
   LayeredShockTube/run.sh \
-  LayeredShockTube/layered.yml
+  LayeredShockTube/layered.yml \
+  Planets/README.md \
+  Planets/run.sh \
+  Planets/check.py \
+  Planets/earth_like.yml \
+  Planets/sesame_planet.yml \
+  Planets/ice_giant.yml \
+  Planets/impact.yml
+
+# The planetary build installs the table fetcher as eoskit-get-tables, with the
+# registry's table list (materials.list) in $(pkgdatadir): the installed copy
+# reads that list and fetches into the current directory by default.
+if EOS_IS_PLANETARY
+pkgdata_DATA = EoSTables/materials.list
+
+install-exec-local:
+	$(MKDIR_P) '$(DESTDIR)$(bindir)'
+	sed -e "s|^MATERIALS_LIST=.*|MATERIALS_LIST='$(pkgdatadir)/materials.list'|" \
+	    -e 's|^DEFAULT_DEST=.*|DEFAULT_DEST=.|' \
+	    '$(srcdir)/EoSTables/get_eos_tables.sh' > '$(DESTDIR)$(bindir)/eoskit-get-tables.tmp'
+	chmod 755 '$(DESTDIR)$(bindir)/eoskit-get-tables.tmp'
+	mv -f '$(DESTDIR)$(bindir)/eoskit-get-tables.tmp' '$(DESTDIR)$(bindir)/eoskit-get-tables'
+
+uninstall-local:
+	rm -f '$(DESTDIR)$(bindir)/eoskit-get-tables'
+endif

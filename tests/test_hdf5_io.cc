@@ -215,6 +215,7 @@ ParticleSet sample_particles(size_t n) {
     p.P.push_back(1e9 + t);
     p.s.push_back(1e3 + t);
     p.T.push_back(300. + t);
+    p.table_flags.push_back(int(i % 32));
   }
   return p;
 }
@@ -267,6 +268,33 @@ TEST(Hdf5Snapshot, RoundTripIsExact) {
   EXPECT_NEAR(si.x[3][0], p.x[3][0] * 6.371e6, 1e-9 * p.x[3][0] * 6.371e6);
   EXPECT_NEAR(si.m[3], p.m[3] * 5.9724e24, 1e-12 * p.m[3] * 5.9724e24);
   EXPECT_NEAR(back_h.time, 3.75, 1e-12);  /* both units have U_t = 1 s */
+}
+
+TEST(Hdf5Snapshot, InitialConditionsUseSwiftsIcNames) {
+  /* SWIFT's IC reader asks for SmoothingLength, InternalEnergy, Density. */
+  TempDir dir;
+  const ParticleSet p = sample_particles(33);
+  const std::string path = dir.file("ics.hdf5");
+  eoskit::io::write_initial_conditions(path, p, SimHeader{{2., 2., 2.}}, UnitSystem(),
+                                       Parameters());
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t g = H5Gopen2(f, sc::group::gas, H5P_DEFAULT);
+  for (const sc::Field *fl : {&sc::field::smoothing_lengths, &sc::field::internal_energies,
+                              &sc::field::densities}) {
+    EXPECT_GT(H5Lexists(g, fl->alt_name, H5P_DEFAULT), 0) << fl->alt_name;
+    EXPECT_EQ(H5Lexists(g, fl->name, H5P_DEFAULT), 0) << fl->name;
+  }
+  for (const sc::Field *fl : {&sc::field::coordinates, &sc::field::masses,
+                              &sc::field::particle_ids, &sc::field::material_ids})
+    EXPECT_GT(H5Lexists(g, fl->name, H5P_DEFAULT), 0) << fl->name;
+  H5Gclose(g);
+  H5Fclose(f);
+  SimHeader h;
+  const ParticleSet q = eoskit::io::read_initial_conditions(path, UnitSystem(), h, true);
+  EXPECT_EQ(q.h, p.h);
+  EXPECT_EQ(q.u, p.u);
+  EXPECT_EQ(q.rho, p.rho);
+  EXPECT_EQ(q.id, p.id);
 }
 
 TEST(Hdf5Snapshot, EmptyOptionalFieldsAreNotWritten) {
@@ -863,11 +891,12 @@ TEST(Hdf5IcCorrupt, CorruptedBytes) {
               successes);
 }
 
-/* For tests/test_hdf5_snapshot_h5py.sh: writes a snapshot where
+/* For tests/test_hdf5_snapshot_h5py.sh, which runs it by name
+ * (--gtest_also_run_disabled_tests): writes a snapshot where
  * $EOSKIT_H5PY_SNAPSHOT says. */
-TEST(Hdf5Snapshot, WriteForH5py) {
+TEST(Hdf5Snapshot, DISABLED_WriteForH5py) {
   const char *out = std::getenv("EOSKIT_H5PY_SNAPSHOT");
-  if (!out) GTEST_SKIP() << "EOSKIT_H5PY_SNAPSHOT not set";
+  ASSERT_TRUE(out) << "EOSKIT_H5PY_SNAPSHOT not set";
   const Parameters params = Parameters::from_string(sample_yaml, "sample.yml");
   eoskit::io::write_snapshot(out, sample_particles(16), SimHeader{{1., 2., 3.}, 3, 0.25, true},
                              UnitSystem::from_parameters(params), params);

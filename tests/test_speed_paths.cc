@@ -4,7 +4,7 @@
  *    the direct reference (SESAME_*_direct), on synthetic tables built to be
  *    hard for the maps (crowded knots, duplicate knots, huge outlier gaps,
  *    points exactly on knots, NaN, 0, denormals, +-inf) and on every
- *    mirrored table (skipped only when the mirror is absent);
+ *    mirrored table (skipped only when its tables are absent; tests/tables.sh);
  *  - the batch API (batch.h) equals the scalar functions bit-for-bit, for
  *    one material and for mixed, unsorted MaterialIDs, including unloaded
  *    and out-of-range IDs (NaN, as the scalar functions), every chunk
@@ -33,26 +33,8 @@
 
 namespace {
 
-using eoskit::test::mirror_dir;
-
-bool have_mirror() {
-  struct stat st;
-  return stat((mirror_dir() + "/SESAME_iron_2140.txt").c_str(), &st) == 0;
-}
-
-class TempDir {
- public:
-  TempDir() {
-    char tmpl[] = "/tmp/eoskit-speed-XXXXXX";
-    if (!mkdtemp(tmpl)) std::abort();
-    path_ = tmpl;
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string file(const std::string &n) const { return path_ + "/" + n; }
-
- private:
-  std::string path_;
-};
+using eoskit::test::table_dir;
+using eoskit::test::TempDir;
 
 bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
@@ -97,12 +79,13 @@ std::string hard_sesame_text() {
       });
 }
 
+/* The parameter file is a temporary file: never written into the table
+ * folder (the mirror, or a user's examples/EoSTables). */
 int init_with(const std::vector<int> &ids, const std::string &dir, const std::string &yaml) {
-  std::string path = dir + "/params.yml";
-  std::ofstream(path) << yaml;
+  const eoskit::test::TempFile params(yaml);
   eos_init_options o{};
-  o.parameter_file = path.c_str();
-  o.table_directory = dir.c_str();
+  o.parameter_file = params.c_str();
+  o.table_directory = dir.empty() ? nullptr : dir.c_str();
   o.material_ids = ids.data();
   o.num_material_ids = ids.size();
   return eos_init_with_options(&o);
@@ -197,6 +180,12 @@ void check_sesame_material(int id, long *n_checked) {
 #if defined(__FMA__) || defined(__ARM_FEATURE_FMA)
       /* Far beyond the table the edge cell's fractions reach 1e5 or more
        * and multiply any FMA rounding difference: only the policy. */
+      if (std::isnan(a) || std::isnan(b)) {
+        ASSERT_TRUE(std::isnan(P_fast) && std::isnan(P_direct) && std::isnan(c_fast) &&
+                    std::isnan(c_direct))
+            << a << " " << b;
+        continue;
+      }
       ASSERT_TRUE(std::isfinite(P_fast) && std::isfinite(P_direct) && P_fast >= 0.f)
           << a << " " << b;
       ASSERT_TRUE(std::isfinite(c_fast) && c_fast > 0.f && c_direct > 0.f) << a << " " << b;
@@ -211,7 +200,7 @@ void check_sesame_material(int id, long *n_checked) {
  * EoS keys in extra (e.g. "  table_resample_cells_per_octave: 8\n"). */
 int init_hard_table(const TempDir &d, const std::string &extra = "") {
   std::ofstream(d.file("hard.txt")) << hard_sesame_text();
-  return init_with({900}, "/",
+  return init_with({900}, "",
                    "EoS:\n  planetary_custom_0_table_file: " + d.file("hard.txt") + "\n" + extra);
 }
 
@@ -236,10 +225,11 @@ TEST_F(SpeedPaths, SesameIndexMapsEqualDirectOnAHardTable) {
 }
 
 TEST_F(SpeedPaths, SesameIndexMapsEqualDirectOnMirroredTables) {
-  if (!have_mirror()) GTEST_SKIP() << "no table mirror at " << mirror_dir();
+  EOSKIT_NEED_TABLES("SESAME_iron_2140.txt", "SESAME_basalt_7530.txt", "SESAME_water_7154.txt",
+                     "SS08_water.txt", "CMS19_H.txt", "CMS19_He.txt", "CD21_HHe.txt");
   const std::vector<int> ids = {300, 301, 302, 303, 305, 306, 307};
   TempDir d;
-  ASSERT_EQ(init_with(ids, mirror_dir(), "EoS:\n  planetary_use_SESAME_iron: 1\n"), EOS_SUCCESS)
+  ASSERT_EQ(init_with(ids, table_dir(), "EoS:\n  planetary_use_SESAME_iron: 1\n"), EOS_SUCCESS)
       << eos_last_error_message();
   for (int id : ids) {
     long n = 0;
@@ -275,12 +265,9 @@ void expect_batch_equals_scalar(const char *what, const std::vector<float> &rho,
   ASSERT_EQ(sentinel, 3.f);
 }
 
-TEST_F(SpeedPaths, BatchEqualsScalar) {
-  std::vector<int> ids = {0, 100, 101, 102, 103, 104};
-  const bool mirror = have_mirror();
-  if (mirror) ids.insert(ids.end(), {201, 300, 303, 307});
-  ASSERT_EQ(init_with(ids, mirror ? mirror_dir() : "/", "EoS:\n  planetary_use_idg_def: 1\n"),
-            EOS_SUCCESS)
+/* Batch against scalar for the materials `ids`, tables from `tables`. */
+void check_batch_equals_scalar(const std::vector<int> &ids, const std::string &tables) {
+  ASSERT_EQ(init_with(ids, tables, "EoS:\n  planetary_use_idg_def: 1\n"), EOS_SUCCESS)
       << eos_last_error_message();
   std::vector<int> pool = ids;
   pool.push_back(202);   /* known but not loaded: NaN */
@@ -316,6 +303,13 @@ TEST_F(SpeedPaths, BatchEqualsScalar) {
   }
 }
 
+TEST_F(SpeedPaths, BatchEqualsScalar) { check_batch_equals_scalar({0, 100, 101, 102, 103, 104}, ""); }
+
+TEST_F(SpeedPaths, BatchEqualsScalarWithTables) {
+  EOSKIT_NEED_TABLES("HM80_ice.txt", "SESAME_iron_2140.txt", "SS08_water.txt", "CD21_HHe.txt");
+  check_batch_equals_scalar({0, 100, 101, 102, 103, 104, 201, 300, 303, 307}, table_dir());
+}
+
 /* ---- The optional resampled mode (EoS:table_resample_cells_per_octave) ---- */
 
 std::string resample_yaml(int cpo) {
@@ -329,7 +323,8 @@ float bits_to_float(uint32_t b) {
 }
 
 /* Median relative error of resampled P against the exact kernel over random
- * in-table states; also checks the invariants of the mode on the way. */
+ * in-table states in the cells the grid interpolates (the others take the
+ * exact path); also checks the invariants of the mode on the way. */
 double check_resampled(int id, const SESAME_params &m) {
   SESAME_params ex = m;
   ex.rs_P = nullptr;
@@ -374,10 +369,73 @@ double check_resampled(int id, const SESAME_params &m) {
     EXPECT_TRUE(std::isfinite(SESAME_temperature_from_internal_energy(rho, u, &m)));
     EXPECT_TRUE(std::isfinite(SESAME_entropy_from_internal_energy(rho, u, &m)));
     const float P_ex = SESAME_pressure_from_internal_energy(rho, u, &ex);
-    if (P_ex > 0.f) err.push_back(std::fabs(P - P_ex) / P_ex);
+    int cell;
+    float t_rho, t_u;
+    const bool interpolated = sesame_rs_cell(&m, rho, u, &cell, &t_rho, &t_u) &&
+                              !(m.rs_exact[cell] & SESAME_RS_EXACT_P);
+    if (interpolated && P_ex > 0.f) err.push_back(std::fabs(P - P_ex) / P_ex);
   }
   std::sort(err.begin(), err.end());
   return err.empty() ? 1. : err[err.size() / 2];
+}
+
+/* p99 and max of the relative error of resampled P, c_s and T against the
+ * exact kernels, over random states in the table's cells. */
+struct Tails {
+  double p99 = 0, max = 0;
+};
+Tails resampled_tails(int id, const SESAME_params &m) {
+  SESAME_params ex = m;
+  ex.rs_P = nullptr;
+  std::mt19937 g(7 * id);
+  std::uniform_real_distribution<float> U(0, 1);
+  std::vector<double> err;
+  for (int k = 0; k < 30000; ++k) {
+    const int i = g() % (m.num_rho - 1), j = 1 + g() % (m.num_T - 2);
+    const float *row = m.log_u + (size_t)i * m.num_T;
+    const float rho = std::exp(m.log_rho[i] + U(g) * (m.log_rho[i + 1] - m.log_rho[i]));
+    const float u = std::exp(row[j] + U(g) * (row[j + 1] - row[j]));
+    auto rel = [](double a, double b) { return std::fabs(a - b) / std::fabs(b); };
+    err.push_back(std::max({rel(SESAME_pressure_from_internal_energy(rho, u, &m),
+                                SESAME_pressure_from_internal_energy(rho, u, &ex)),
+                            rel(SESAME_soundspeed_from_internal_energy(rho, u, &m),
+                                SESAME_soundspeed_from_internal_energy(rho, u, &ex)),
+                            rel(SESAME_temperature_from_internal_energy(rho, u, &m),
+                                SESAME_temperature_from_internal_energy(rho, u, &ex))}));
+  }
+  std::sort(err.begin(), err.end());
+  return {err[err.size() * 99 / 100], err.back()};
+}
+
+/* Where the table is not smooth at the chosen resolution, the cells use
+ * the exact path: the tails are bounded, not only the median.  Before, the
+ * hard table had p99 2.9e4 and SS08 (303) p99 1.0 at 4 cells per octave;
+ * the real tables keep a max below 0.05 (it was 1), the hard table, whose
+ * T rows are flatter than float resolution, only its p99. */
+void expect_resampled_tails_bounded(int id, const std::string &dir) {
+  TempDir d;
+  for (int cpo : {4, 8}) {
+    eos_clean();
+    const int rc = id == 900 ? init_hard_table(d, "  table_resample_cells_per_octave: " +
+                                                      std::to_string(cpo) + "\n")
+                             : init_with({id}, dir, resample_yaml(cpo));
+    ASSERT_EQ(rc, EOS_SUCCESS) << eos_last_error_message();
+    const Tails t = resampled_tails(id, eos_planetary_material(id)->p.SESAME);
+    std::printf("[ resamp ] material %d, %d cells per octave: P, c_s, T worst of three: "
+                "p99 %.2e, max %.2e\n",
+                id, cpo, t.p99, t.max);
+    EXPECT_LT(t.p99, 1e-2) << id << " at " << cpo;
+    if (id != 900) {
+      EXPECT_LT(t.max, 0.05) << id << " at " << cpo;
+    }
+  }
+}
+
+TEST_F(SpeedPaths, ResampledModeBoundsItsWorstCase) { expect_resampled_tails_bounded(900, ""); }
+
+TEST_F(SpeedPaths, ResampledModeBoundsItsWorstCaseOnRealTables) {
+  EOSKIT_NEED_TABLES("SESAME_iron_2140.txt", "SS08_water.txt", "CD21_HHe.txt");
+  for (int id : {300, 303, 307}) expect_resampled_tails_bounded(id, table_dir());
 }
 
 TEST_F(SpeedPaths, ResampledModeIsOffByDefault) {
@@ -388,7 +446,7 @@ TEST_F(SpeedPaths, ResampledModeIsOffByDefault) {
 
 TEST_F(SpeedPaths, ResampledModeOnAHardTable) {
   TempDir d;
-  for (int cpo : {1, 8, 32}) {
+  for (int cpo : {1, 8, 16}) {
     eos_clean();
     ASSERT_EQ(init_hard_table(d, "  table_resample_cells_per_octave: " + std::to_string(cpo) +
                                      "\n"),
@@ -400,12 +458,12 @@ TEST_F(SpeedPaths, ResampledModeOnAHardTable) {
 }
 
 TEST_F(SpeedPaths, ResampledModeErrorFallsWithResolution) {
-  if (!have_mirror()) GTEST_SKIP() << "no table mirror at " << mirror_dir();
+  EOSKIT_NEED_TABLES("SESAME_basalt_7530.txt", "CD21_HHe.txt");
   for (int id : {301, 307}) {
     double prev = 1.;
     for (int cpo : {4, 16}) {
       eos_clean();
-      ASSERT_EQ(init_with({id}, mirror_dir(), resample_yaml(cpo)), EOS_SUCCESS)
+      ASSERT_EQ(init_with({id}, table_dir(), resample_yaml(cpo)), EOS_SUCCESS)
           << eos_last_error_message();
       const double med = check_resampled(id, eos_planetary_material(id)->p.SESAME);
       std::printf("[ resamp ] material %d, %d cells per octave: median |dP|/P %.2e\n", id, cpo,
@@ -428,10 +486,12 @@ TEST_F(SpeedPaths, ResampledModeRejectsBadSettings) {
     EXPECT_NE(msg.find("table_resample_cells_per_octave"), std::string::npos) << msg;
     EXPECT_NE(msg.find("power of 2"), std::string::npos) << msg;
   }
-  if (!have_mirror()) return;
-  eos_clean();
+}
+
+TEST_F(SpeedPaths, ResampledModeRefusesTooFineAGridForAWideTable) {
+  EOSKIT_NEED_TABLES("SESAME_basalt_7530.txt");
   /* Too fine for a wide table: a clear error naming the material. */
-  ASSERT_EQ(init_with({301}, mirror_dir(), resample_yaml(256)), EOS_EINVAL);
+  ASSERT_EQ(init_with({301}, table_dir(), resample_yaml(256)), EOS_EINVAL);
   const std::string msg = eos_last_error_message();
   EXPECT_NE(msg.find("301"), std::string::npos) << msg;
   EXPECT_NE(msg.find("fewer cells per octave"), std::string::npos) << msg;

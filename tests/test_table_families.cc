@@ -1,5 +1,5 @@
 /* eoskit tests: the HM80 and SESAME-style table families of the planetary
- * EoS (hm80.h, sesame.h, table_build.cpp).
+ * EoS (hm80.h, sesame.h, sesame_build.cpp, hm80_build.cpp).
  *
  *  - synthetic ideal-gas tables in both formats, where every answer is
  *    known, for the HM80 IDs, AQUA, ANEOS and the custom IDs;
@@ -8,13 +8,14 @@
  *  - every function finite on a sweep including extremes; round trips;
  *  - errors (version mismatch, missing table) naming key and path;
  *  - the ten mirrored tables load and give sane values.
- * Real-table tests are skipped only when the mirror (EOSKIT_TABLE_MIRROR)
- * does not exist. */
+ * Real-table tests are skipped (with EOSKIT_REQUIRE_TABLES=1: failed) only
+ * when their tables are not in the table folder (tests/tables.sh). */
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <chrono>
 #include <cmath>
@@ -31,7 +32,7 @@
 #include "equation_of_state.h"
 #include "tables/table_reader.hpp"
 #include "test_util.hpp"
-#include "../bench/swift_reference.hpp" /* SwiftSesame, SwiftHm80 */
+#include "swift_reference.hpp" /* SwiftSesame, SwiftHm80 */
 
 using eoskit::test::rel_err;
 using eoskit::test::TempFile;
@@ -40,28 +41,8 @@ namespace {
 
 /* ---------------------------------------------------------------- setup -- */
 
-using eoskit::test::mirror_dir;
-
-bool is_dir(const std::string &p) {
-  struct stat st;
-  return stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
-}
-
-/* A temporary directory, removed with everything in it. */
-class TempDir {
- public:
-  TempDir() {
-    char tmpl[] = "/tmp/eoskit-families-XXXXXX";
-    if (!mkdtemp(tmpl)) std::abort();
-    path_ = tmpl;
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string file(const std::string &name) const { return path_ + "/" + name; }
-  const std::string &path() const { return path_; }
-
- private:
-  std::string path_;
-};
+using eoskit::test::table_dir;
+using eoskit::test::TempDir;
 
 /* Initialises the planetary EoS with `ids`, a YAML text and a table folder. */
 int init(const std::string &yaml, std::vector<int> ids, const std::string &dir = "",
@@ -148,23 +129,9 @@ constexpr double kHmRhoLo = -6.9, kHmRhoHi = 9.2, kHmULo = 9.2, kHmUHi = 20.7;
 constexpr int kHmN = 60;
 
 std::string hm80_text(long version) {
-  std::ostringstream o;
-  o.precision(9);
-  o << std::scientific;
-  for (int k = 0; k < 11; ++k) o << "# synthetic ideal-gas HM80 table, line " << k << "\n";
-  o << version << "\n"
-    << kHmRhoLo << " " << kHmRhoHi << " " << kHmN << " " << kHmULo << " " << kHmUHi << " "
-    << kHmN << "\n";
-  for (int pass = 0; pass < 2; ++pass)
-    for (int i = 0; i < kHmN; ++i) {
-      for (int j = 0; j < kHmN; ++j) {
-        const double rho = std::exp(kHmRhoLo + (kHmRhoHi - kHmRhoLo) * i / (kHmN - 1));
-        const double u = std::exp(kHmULo + (kHmUHi - kHmULo) * j / (kHmN - 1));
-        o << (pass == 0 ? ig_P(rho, u) : u / kCv) << " ";
-      }
-      o << "\n";
-    }
-  return o.str();
+  return eoskit::test::hm80_table_text(
+      "synthetic ideal-gas HM80 table", version, kHmRhoLo, kHmRhoHi, kHmN, kHmULo, kHmUHi, kHmN,
+      [](double rho, double u) { return std::array<double, 2>{ig_P(rho, u), u / kCv}; });
 }
 
 void write_file(const std::string &path, const std::string &text) { std::ofstream(path) << text; }
@@ -192,7 +159,8 @@ const Named kFunctions[] = {
     {"density_from_pressure_and_temperature", gas_density_from_pressure_and_temperature, false},
 };
 
-/* Every function finite (c_s > 0) on a sweep of inputs including extremes. */
+/* Every function finite (c_s > 0) on a sweep of inputs including extremes;
+ * NaN where an input is NaN. */
 void expect_finite_sweep(enum eos_planetary_material_id id) {
   const float vals[] = {0.f,   -1.f,   1e-45f, FLT_MIN, 1e-30f, 1e-10f, 1e-3f,  0.5f,
                         1.f,   10.f,   1e3f,   1e5f,    1e7f,   1e10f,  1e15f,  1e20f,
@@ -202,7 +170,8 @@ void expect_finite_sweep(enum eos_planetary_material_id id) {
     for (float a : vals)
       for (float b : vals) {
         const float r = f.fn(a, b, id);
-        if (!std::isfinite(r) || (f.soundspeed && !(r > 0))) {
+        if (std::isnan(a) || std::isnan(b) ? !std::isnan(r)
+                                           : !std::isfinite(r) || (f.soundspeed && !(r > 0))) {
           if (bad++ < 10)
             ADD_FAILURE() << "material " << id << ": " << f.name << "(" << a << ", " << b
                           << ") = " << r;
@@ -211,7 +180,7 @@ void expect_finite_sweep(enum eos_planetary_material_id id) {
   for (float a : vals)
     for (float b : vals) {
       const float r = gas_density_from_pressure_and_internal_energy(a, b, 1e3f, 7.f, id);
-      if (!std::isfinite(r) && bad++ < 10)
+      if ((std::isnan(a) || std::isnan(b) ? !std::isnan(r) : !std::isfinite(r)) && bad++ < 10)
         ADD_FAILURE() << "material " << id << ": density_from_pressure_and_internal_energy(" << a
                       << ", " << b << ") = " << r;
     }
@@ -438,8 +407,8 @@ TEST_F(Families, OnlyRequestedMaterialsAreRead) {
 /* SWIFT's method, in double: the independent transcriptions of SWIFT's
  * sesame.h and hm80.h preparation and P(rho, u), shared with the accuracy
  * benchmark. */
-using bench::SwiftHm80;
-using bench::SwiftSesame;
+using swiftref::SwiftHm80;
+using swiftref::SwiftSesame;
 
 /* --------------------------------------------------------- real tables -- */
 
@@ -509,8 +478,10 @@ void compare_with_swift(const RealTable &rt, const Ref &ref, double lr_lo, doubl
 }
 
 TEST_F(Families, RealTablesMatchSwiftAndAreSane) {
-  const std::string dir = mirror_dir();
-  if (!is_dir(dir)) GTEST_SKIP() << "table mirror " << dir << " not found";
+  EOSKIT_NEED_TABLES("HM80_HHe.txt", "HM80_ice.txt", "HM80_rock.txt", "SESAME_iron_2140.txt",
+                     "SESAME_basalt_7530.txt", "SESAME_water_7154.txt", "SS08_water.txt",
+                     "CMS19_H.txt", "CMS19_He.txt", "CD21_HHe.txt");
+  const std::string dir = table_dir();
   for (const RealTable &rt : kReal) {
     SCOPED_TRACE(rt.file);
     const std::string path = dir + "/" + rt.file;
@@ -633,8 +604,8 @@ TEST_F(Families, RealTablesMatchSwiftAndAreSane) {
 }
 
 TEST_F(Families, Iron2140EntropyIsDerivedNotZero) {
-  const std::string dir = mirror_dir();
-  if (!is_dir(dir)) GTEST_SKIP() << "table mirror " << dir << " not found";
+  EOSKIT_NEED_TABLES("SESAME_iron_2140.txt");
+  const std::string dir = table_dir();
   ASSERT_EQ(init("EoS: {}\n", {300}, dir), EOS_SUCCESS) << eos_last_error_message();
   const auto id = eos_planetary_id_SESAME_iron;
   const float s1 = gas_entropy_from_internal_energy(7800.f, 1e5f, id);

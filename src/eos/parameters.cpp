@@ -10,6 +10,7 @@
 #include <cstring>
 #include <fstream>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <unordered_map>
 
@@ -40,6 +41,11 @@ struct Parameters::Item {
   std::string text; /* the scalar, or a sequence or map in flow style */
   int line;
   Kind kind;
+};
+
+struct Parameters::Reads {
+  std::mutex mutex;
+  std::set<std::string> keys;
 };
 
 struct Parameters::Data {
@@ -244,7 +250,8 @@ const std::shared_ptr<const Parameters::Data> &empty_data() {
 
 }  // namespace
 
-Parameters::Parameters() : file_("(defaults)"), d_(empty_data()) {}
+Parameters::Parameters()
+    : file_("(defaults)"), d_(empty_data()), read_(std::make_shared<Reads>()) {}
 
 Parameters Parameters::from_string(const std::string &text, const std::string &name) {
   Parameters p;
@@ -308,6 +315,27 @@ std::mutex last_file_mutex;
 LastFile last_file;
 }  // namespace
 
+Parameters Parameters::from_pairs(const std::vector<std::pair<std::string, std::string>> &pairs,
+                                  const std::string &name) {
+  Parameters p;
+  p.file_ = name;
+  auto d = std::make_shared<Data>();
+  for (const auto &kv : pairs) {
+    std::string section, key;
+    split_key(kv.first, section, key);
+    const auto [s, fresh_section] = d->section_index.emplace(section, d->sections.size());
+    if (fresh_section) d->sections.push_back(Section{section, "", 0, Kind::map, {}});
+    const auto [it, fresh] = d->item_index.emplace(kv.first, d->items.size());
+    if (!fresh)
+      throw Error(EOS_EINVAL, name + ": parameter " + kv.first +
+                                  " is given twice (expected each key once)");
+    d->sections[s->second].items.push_back(d->items.size());
+    d->items.push_back(Item{kv.first, kv.second, 0, Kind::scalar});
+  }
+  p.d_ = std::move(d);
+  return p;
+}
+
 Parameters Parameters::from_file(const std::string &path) {
   struct stat st;
   const bool known = ::stat(path.c_str(), &st) == 0;
@@ -347,7 +375,15 @@ const Parameters::Item *Parameters::lookup(const std::string &key) const {
   if (s == d_->section_index.end()) return nullptr;
   require_map(file_, d_->sections[s->second]);
   const auto it = d_->item_index.find(key);
-  return it == d_->item_index.end() ? nullptr : &d_->items[it->second];
+  if (it == d_->item_index.end()) return nullptr;
+  const std::lock_guard<std::mutex> lock(read_->mutex);
+  read_->keys.insert(key);
+  return &d_->items[it->second];
+}
+
+bool Parameters::was_read(const std::string &key) const {
+  const std::lock_guard<std::mutex> lock(read_->mutex);
+  return read_->keys.count(key) != 0;
 }
 
 bool Parameters::has_section(const std::string &section) const {
@@ -385,7 +421,9 @@ std::string Parameters::where(const std::string &key) const {
   const auto it = d_->item_index.find(key);
   if (it != d_->item_index.end()) {
     const Item &item = d_->items[it->second];
-    out += ":" + std::to_string(item.line) + ": " + key + " = '" + item.text + "'";
+    /* Host parameters (from_pairs) have no line. */
+    if (item.line > 0) out += ":" + std::to_string(item.line);
+    out += ": " + key + " = '" + item.text + "'";
   } else {
     out += ": " + key;
   }

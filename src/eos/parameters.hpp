@@ -24,6 +24,11 @@ class Parameters {
   Parameters();
   static Parameters from_file(const std::string &path);
   static Parameters from_string(const std::string &text, const std::string &name);
+  /* "Section:key" = value pairs from a host code's own parser (SWIFT's), each
+   * value read as the text of a scalar; `name` stands for the file in
+   * messages.  A key that is not Section:key, or given twice, is an error. */
+  static Parameters from_pairs(const std::vector<std::pair<std::string, std::string>> &pairs,
+                               const std::string &name);
 
   /* The file name ("(defaults)" without one), for messages. */
   const std::string &file() const { return file_; }
@@ -80,10 +85,16 @@ class Parameters {
   struct Data;
   struct Item;
 
+  /* True once a lookup has found `key` (what a host marks as used). */
+  bool was_read(const std::string &key) const;
+
  private:
   const Item *lookup(const std::string &key) const;
   std::string file_;
   std::shared_ptr<const Data> d_;
+  /* The keys lookups have found (was_read); shared by copies, guarded. */
+  struct Reads;
+  std::shared_ptr<Reads> read_;
 };
 
 }  // namespace eoskit

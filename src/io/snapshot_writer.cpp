@@ -25,10 +25,13 @@ namespace sc = schema;
 
 class Writer {
  public:
-  Writer(const std::string &path, const std::string &tmp) : path_(path), tmp_(tmp) {}
+  Writer(const std::string &path, const std::string &tmp, bool ic_names)
+      : path_(path), tmp_(tmp), ic_names_(ic_names) {}
 
   [[noreturn]] void fail(const std::string &what) const {
-    throw Error(EOS_EFILE, path_ + ": cannot write the snapshot: " + what + hdf5_reason());
+    throw Error(EOS_EFILE, path_ + ": cannot write the " +
+                               (ic_names_ ? "initial conditions: " : "snapshot: ") + what +
+                               hdf5_reason());
   }
   void check(herr_t status, const std::string &what) const {
     if (status < 0) fail(what);
@@ -79,19 +82,21 @@ class Writer {
           std::string("cannot write attribute ") + name);
   }
 
-  /* A particle dataset and its SWIFT unit attributes. */
+  /* A particle dataset and its SWIFT unit attributes, under the snapshot
+   * name or (ic_names_) SWIFT's initial-conditions spelling. */
   void field(hid_t gas, const sc::Field &f, hid_t file_type, hid_t mem_type, const void *data,
              size_t n, const UnitSystem &internal) const {
+    const char *name = ic_names_ && f.alt_name ? f.alt_name : f.name;
     const hsize_t dims[2] = {hsize_t(n), hsize_t(f.columns)};
     Handle space(H5Screate_simple(f.columns == 1 ? 1 : 2, dims, nullptr), H5Sclose);
-    if (!space.ok()) fail(std::string("cannot create the dataspace of ") + f.name);
-    Handle ds(H5Dcreate2(gas, f.name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
+    if (!space.ok()) fail(std::string("cannot create the dataspace of ") + name);
+    Handle ds(H5Dcreate2(gas, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
                          H5P_DEFAULT),
               H5Dclose);
-    if (!ds.ok()) fail(std::string("cannot create dataset ") + f.name);
+    if (!ds.ok()) fail(std::string("cannot create dataset ") + name);
     if (n > 0)
       check(H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
-            std::string("cannot write dataset ") + f.name);
+            std::string("cannot write dataset ") + name);
     const eos_unit_system &b = internal.base();
     const double cgs[5] = {b.UnitMass_in_cgs, b.UnitLength_in_cgs,
                            b.UnitLength_in_cgs / b.UnitVelocity_in_cgs, b.UnitCurrent_in_cgs,
@@ -115,6 +120,7 @@ class Writer {
 
   const std::string &path_;
   const std::string &tmp_;
+  bool ic_names_;
 };
 
 void check_size(const std::string &path, const char *name, size_t got, size_t n,
@@ -199,6 +205,9 @@ void write_file(const Writer &w, const std::string &tmp, const ParticleSet &p,
     if (!p.P.empty()) w.real_field(g.get(), sc::field::pressures, p.P.data(), n, internal);
     if (!p.s.empty()) w.real_field(g.get(), sc::field::entropies, p.s.data(), n, internal);
     if (!p.T.empty()) w.real_field(g.get(), sc::field::temperatures, p.T.data(), n, internal);
+    if (!p.table_flags.empty())
+      w.field(g.get(), sc::field::out_of_table_flags, H5T_STD_I32LE, H5T_NATIVE_INT,
+              p.table_flags.data(), n, internal);
   }
   {
     Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
@@ -209,10 +218,6 @@ void write_file(const Writer &w, const std::string &tmp, const ParticleSet &p,
   }
   if (!file.close()) w.fail("cannot close " + tmp);
 }
-
-}  // namespace
-
-namespace {
 
 /* The state the signal handler reads: fixed buffers, set before use. */
 char unfinished_path[4096];
@@ -272,8 +277,10 @@ InterruptCleanup::~InterruptCleanup() {
     }
 }
 
-void write_snapshot(const std::string &path, const ParticleSet &p, const SimHeader &h,
-                    const UnitSystem &internal, const Parameters &params) {
+namespace {
+
+void write(const std::string &path, const ParticleSet &p, const SimHeader &h,
+           const UnitSystem &internal, const Parameters &params, bool ic_names) {
   const size_t n = p.size();
   check_size(path, sc::field::velocities.name, p.v.size(), n, false);
   check_size(path, sc::field::masses.name, p.m.size(), n, false);
@@ -284,6 +291,7 @@ void write_snapshot(const std::string &path, const ParticleSet &p, const SimHead
   check_size(path, sc::field::pressures.name, p.P.size(), n, true);
   check_size(path, sc::field::entropies.name, p.s.size(), n, true);
   check_size(path, sc::field::temperatures.name, p.T.size(), n, true);
+  check_size(path, sc::field::out_of_table_flags.name, p.table_flags.size(), n, true);
 #if defined(EOS_PLANETARY)
   check_size(path, sc::field::material_ids.name, p.mat_id.size(), n, false);
   const std::vector<int> &mat = p.mat_id;
@@ -294,7 +302,7 @@ void write_snapshot(const std::string &path, const ParticleSet &p, const SimHead
 
   QuietHdf5 quiet;
   const std::string tmp = path + ".tmp." + std::to_string(long(getpid()));
-  const Writer w(path, tmp);
+  const Writer w(path, tmp, ic_names);
   UnfinishedFile unfinished(tmp);
   try {
     write_file(w, tmp, p, h, internal, params, mat);
@@ -313,6 +321,18 @@ void write_snapshot(const std::string &path, const ParticleSet &p, const SimHead
     throw Error(EOS_EFILE, path + ": cannot write the snapshot: cannot rename " + tmp +
                                " to it (" + std::strerror(e) + ")");
   }
+}
+
+}  // namespace
+
+void write_snapshot(const std::string &path, const ParticleSet &p, const SimHeader &h,
+                    const UnitSystem &internal, const Parameters &params) {
+  write(path, p, h, internal, params, false);
+}
+
+void write_initial_conditions(const std::string &path, const ParticleSet &p, const SimHeader &h,
+                              const UnitSystem &internal, const Parameters &params) {
+  write(path, p, h, internal, params, true);
 }
 
 }  // namespace eoskit::io

@@ -499,6 +499,7 @@ class Run {
       p_.s[i] = eos_call<gas_specific_entropy_from_internal_energy>(rho, u, mat);
       p_.T[i] = eos_call<gas_temperature_from_internal_energy>(rho, u, mat);
     }
+    flag_out_of_table(p_, f_.rho, sum_.out_of_table);
   }
 
   void write_snapshot() {
@@ -562,6 +563,16 @@ class Run {
 
 }  // namespace
 
+void flag_out_of_table(io::ParticleSet &p, const std::vector<double> &rho,
+                       OutOfTableCounts &counts) {
+  const size_t N = p.size();
+  p.table_flags.resize(N);
+  for (size_t i = 0; i < N; ++i) {
+    p.table_flags[i] = out_of_table((float)rho[i], (float)p.u[i], p.mat_id[i]);
+    counts.add(p.mat_id[i], p.table_flags[i]);
+  }
+}
+
 RunSummary run(io::ParticleSet &p, io::SimHeader &header, const RunConfig &config,
                std::ostream &progress, const SnapshotWriter &writer) {
   Run r(p, header, config, progress, writer);
@@ -592,6 +603,10 @@ void print_summary(std::ostream &out, const RunSummary &s) {
                 100. * s.eos_fraction, s.eos_seconds, s.snapshots_written, s.snapshot_seconds,
                 s.mean_neighbours, s.mean_h_iterations);
   out << buf;
+  const std::string outside = s.out_of_table.report("    ");
+  out << "  outside the tables  : "
+      << (outside.empty() ? "none (at every snapshot and at the end)\n"
+                          : "particle states at every snapshot and at the end:\n" + outside);
 }
 
 }  // namespace eoskit::sph

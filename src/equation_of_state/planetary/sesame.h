@@ -1,7 +1,7 @@
 /* eoskit: the SESAME-style table family of the planetary EoS (SESAME 2140,
  * 7530, 7154, SS08, AQUA, CMS19, CD21, ANEOS and the custom tables 900-909).
  *
- * The tables are prepared once by build_sesame() (table_build.cpp); these
+ * The tables are prepared once by build_SESAME() (sesame_build.cpp); these
  * kernels only read the prepared arrays.  Internal units throughout.
  *
  *  - P(rho, u) and c_s(rho, u) are SWIFT's sesame.h method: bilinear in
@@ -19,9 +19,11 @@
  *  - P(rho, T): log P bilinear in (log rho, log T).
  *  - Optional resampled mode (off by default): P, c_s, T and s(rho, u)
  *    bilinear in (rho, u) on a grid uniform in the inputs' float bits,
- *    filled from the kernels above; no search, log or exp.
- * Every kernel returns a finite number for any input; sound speeds are > 0.
- * See doc/table_families.md for the policies. */
+ *    filled from the kernels above; no search, log or exp; the cells where
+ *    the grid is not within 1e-2 of these kernels use them instead.
+ * Every kernel returns a finite number for any non-NaN input (sound speeds
+ * > 0) and NaN for a NaN input.  See doc/table_families.md for the
+ * policies. */
 #ifndef EOSKIT_PLANETARY_SESAME_H
 #define EOSKIT_PLANETARY_SESAME_H
 
@@ -30,7 +32,9 @@
 #include <stdint.h>
 #include <string.h>
 
+#include "../../eos.h"
 #include "../../inline.h"
+#include "scan_bisect.h"
 
 /* Prepared SESAME-style table.  Arrays are owned by the C++ builder;
  * index [i_rho * num_T + i_T]. */
@@ -46,7 +50,7 @@ struct SESAME_params {
   float P_tiny, c_tiny; /* SWIFT's 1e-3 x smallest positive value */
   /* Search ranges of the inverse functions (natural logs). */
   float log_u_lo, log_u_hi, log_rho_lo, log_rho_hi;
-  /* O(1) density index map, built by build_sesame() (NULL: SWIFT's binary
+  /* O(1) density index map, built by build_SESAME() (NULL: SWIFT's binary
    * search; both give the same index, see sesame_find_map): a uniform
    * auxiliary grid of idx_n_rho cells, k = floor((x - x0) * inv), with
    * idx_n_rho + 1 entries; entry k is the bracketing index at the lower
@@ -65,14 +69,23 @@ struct SESAME_params {
   int rs_shift, rs_nu;
   float rs_inv; /* 2^-rs_shift */
   const float *rs_P, *rs_c, *rs_T, *rs_s;
+  /* Per cell (index of its first node): SESAME_RS_EXACT_* bits of the
+   * functions that take the exact path there (the grid is not accurate
+   * enough in that cell, see resample_sesame). */
+  const unsigned char *rs_exact;
+};
+
+enum {
+  SESAME_RS_EXACT_P = 1,
+  SESAME_RS_EXACT_C = 2,
+  SESAME_RS_EXACT_T = 4,
+  SESAME_RS_EXACT_S = 8
 };
 
 /* Largest argument of expf() with a finite result, and the smallest one
  * that still gives a normal float. */
 #define SESAME_LOG_MAX 88.7f
 #define SESAME_LOG_MIN -87.3f
-/* Bound on bisection steps of every inverse function. */
-#define SESAME_MAX_BISECT 64
 
 /* SWIFT's find_value_in_monot_incr_array: the index i with
  * a[i] <= x < a[i+1], -1 below a[0] and n at or above a[n-1]. */
@@ -163,24 +176,32 @@ EOS_INLINE float sesame_frac(float x, float a, float b) {
   return (b != a) ? (x - a) / (b - a) : 1.f; /* SWIFT's duplicate rule */
 }
 
+/* The rest of the cell once its indices are known: density index i
+ * (clamped), raw T indices j1, j2 of log u in rows i and i + 1. */
+EOS_INLINE void sesame_cell_at(const struct SESAME_params *m, int i, int j1, int j2,
+                               float log_rho, float log_u, struct sesame_cell *c) {
+  const int nT = m->num_T;
+  const float *row1 = m->log_u + i * nT;
+  const float *row2 = row1 + nT;
+  c->i_rho = i;
+  c->o1 = j1 < 0 ? -1 : (j1 >= nT ? 1 : 0);
+  c->o2 = j2 < 0 ? -1 : (j2 >= nT ? 1 : 0);
+  c->j1 = sesame_clamp_index(j1, nT);
+  c->j2 = sesame_clamp_index(j2, nT);
+  c->w = sesame_frac(log_rho, m->log_rho[i], m->log_rho[i + 1]);
+  c->f1 = sesame_frac(log_u, row1[c->j1], row1[c->j1 + 1]);
+  c->f2 = sesame_frac(log_u, row2[c->j2], row2[c->j2 + 1]);
+}
+
 /* The cell, located with SWIFT's three binary searches (the direct
  * method; kept as the reference of the O(1) maps). */
 EOS_INLINE void sesame_locate_direct(const struct SESAME_params *m, float log_rho, float log_u,
                                      struct sesame_cell *c) {
   const int nT = m->num_T;
-  int i = sesame_clamp_index(sesame_find(log_rho, m->log_rho, m->num_rho), m->num_rho);
+  const int i = sesame_clamp_index(sesame_find(log_rho, m->log_rho, m->num_rho), m->num_rho);
   const float *row1 = m->log_u + i * nT;
-  const float *row2 = row1 + nT;
-  c->i_rho = i;
-  c->j1 = sesame_find(log_u, row1, nT);
-  c->j2 = sesame_find(log_u, row2, nT);
-  c->o1 = c->j1 < 0 ? -1 : (c->j1 >= nT ? 1 : 0);
-  c->o2 = c->j2 < 0 ? -1 : (c->j2 >= nT ? 1 : 0);
-  c->j1 = sesame_clamp_index(c->j1, nT);
-  c->j2 = sesame_clamp_index(c->j2, nT);
-  c->w = sesame_frac(log_rho, m->log_rho[i], m->log_rho[i + 1]);
-  c->f1 = sesame_frac(log_u, row1[c->j1], row1[c->j1 + 1]);
-  c->f2 = sesame_frac(log_u, row2[c->j2], row2[c->j2 + 1]);
+  sesame_cell_at(m, i, sesame_find(log_u, row1, nT), sesame_find(log_u, row1 + nT, nT), log_rho,
+                 log_u, c);
 }
 
 /* The same cell through the O(1) density map (when the builder made it)
@@ -193,22 +214,13 @@ EOS_INLINE void sesame_locate(const struct SESAME_params *m, float log_rho, floa
     return;
   }
   {
-  const int i = sesame_clamp_index(sesame_find_map(log_rho, m->log_rho, m->num_rho, m->idx_rho,
-                                                   m->idx_n_rho, m->idx_rho_x0,
-                                                   m->idx_rho_inv),
-                                   m->num_rho);
-  const float *row1 = m->log_u + i * nT;
-  const float *row2 = row1 + nT;
-  c->i_rho = i;
-  c->j1 = sesame_find_branchless(log_u, row1, nT);
-  c->j2 = sesame_find_branchless(log_u, row2, nT);
-  c->o1 = c->j1 < 0 ? -1 : (c->j1 >= nT ? 1 : 0);
-  c->o2 = c->j2 < 0 ? -1 : (c->j2 >= nT ? 1 : 0);
-  c->j1 = sesame_clamp_index(c->j1, nT);
-  c->j2 = sesame_clamp_index(c->j2, nT);
-  c->w = sesame_frac(log_rho, m->log_rho[i], m->log_rho[i + 1]);
-  c->f1 = sesame_frac(log_u, row1[c->j1], row1[c->j1 + 1]);
-  c->f2 = sesame_frac(log_u, row2[c->j2], row2[c->j2 + 1]);
+    const int i = sesame_clamp_index(sesame_find_map(log_rho, m->log_rho, m->num_rho,
+                                                     m->idx_rho, m->idx_n_rho, m->idx_rho_x0,
+                                                     m->idx_rho_inv),
+                                     m->num_rho);
+    const float *row1 = m->log_u + i * nT;
+    sesame_cell_at(m, i, sesame_find_branchless(log_u, row1, nT),
+                   sesame_find_branchless(log_u, row1 + nT, nT), log_rho, log_u, c);
   }
 }
 
@@ -310,8 +322,9 @@ EOS_INLINE float SESAME_pressure_from_internal_energy(float density, float u,
                                                       const struct SESAME_params *m) {
   int k;
   float tr, tu;
-  if (sesame_rs_cell(m, density, u, &k, &tr, &tu)) return sesame_rs_value(m, m->rs_P, k, tr, tu);
-  if (!(u > 0.f) || !(density > 0.f)) return 0.f;
+  if (sesame_rs_cell(m, density, u, &k, &tr, &tu) && !(m->rs_exact[k] & SESAME_RS_EXACT_P))
+    return sesame_rs_value(m, m->rs_P, k, tr, tu);
+  if (!(u > 0.f) || !(density > 0.f)) return eos_nan_or(density, u, 0.f);
   return sesame_exp(sesame_log_P_rho_u(m, sesame_log_input(density), sesame_log_input(u)));
 }
 
@@ -364,8 +377,9 @@ EOS_INLINE float SESAME_soundspeed_from_internal_energy(float density, float u,
                                                         const struct SESAME_params *m) {
   int k;
   float tr, tu;
-  if (sesame_rs_cell(m, density, u, &k, &tr, &tu)) return sesame_rs_value(m, m->rs_c, k, tr, tu);
-  if (!(u > 0.f) || !(density > 0.f)) return m->c_tiny;
+  if (sesame_rs_cell(m, density, u, &k, &tr, &tu) && !(m->rs_exact[k] & SESAME_RS_EXACT_C))
+    return sesame_rs_value(m, m->rs_c, k, tr, tu);
+  if (!(u > 0.f) || !(density > 0.f)) return eos_nan_or(density, u, m->c_tiny);
   {
     struct sesame_cell c;
     sesame_locate(m, sesame_log_input(density), sesame_log_input(u), &c);
@@ -378,7 +392,7 @@ EOS_INLINE float SESAME_soundspeed_from_internal_energy(float density, float u,
  * speed benchmark.  Same results. */
 EOS_INLINE float SESAME_pressure_from_internal_energy_direct(float density, float u,
                                                              const struct SESAME_params *m) {
-  if (!(u > 0.f) || !(density > 0.f)) return 0.f;
+  if (!(u > 0.f) || !(density > 0.f)) return eos_nan_or(density, u, 0.f);
   {
     struct sesame_cell c;
     sesame_locate_direct(m, sesame_log_input(density), sesame_log_input(u), &c);
@@ -388,7 +402,7 @@ EOS_INLINE float SESAME_pressure_from_internal_energy_direct(float density, floa
 
 EOS_INLINE float SESAME_soundspeed_from_internal_energy_direct(float density, float u,
                                                                const struct SESAME_params *m) {
-  if (!(u > 0.f) || !(density > 0.f)) return m->c_tiny;
+  if (!(u > 0.f) || !(density > 0.f)) return eos_nan_or(density, u, m->c_tiny);
   {
     struct sesame_cell c;
     sesame_locate_direct(m, sesame_log_input(density), sesame_log_input(u), &c);
@@ -435,8 +449,9 @@ EOS_INLINE float SESAME_temperature_from_internal_energy(float density, float u,
                                                          const struct SESAME_params *m) {
   int k;
   float tr, tu;
-  if (sesame_rs_cell(m, density, u, &k, &tr, &tu)) return sesame_rs_value(m, m->rs_T, k, tr, tu);
-  if (!(u > 0.f) || !(density > 0.f)) return 0.f;
+  if (sesame_rs_cell(m, density, u, &k, &tr, &tu) && !(m->rs_exact[k] & SESAME_RS_EXACT_T))
+    return sesame_rs_value(m, m->rs_T, k, tr, tu);
+  if (!(u > 0.f) || !(density > 0.f)) return eos_nan_or(density, u, 0.f);
   return sesame_exp(sesame_log_T_rho_u(m, sesame_log_input(density), sesame_log_input(u)));
 }
 
@@ -453,82 +468,47 @@ EOS_INLINE float sesame_s_log(const struct SESAME_params *m, float log_rho, floa
   }
 }
 
-/* Generic root finder of the inverse functions.  kind selects g(x):
- *   0: s(rho = e^a, u = e^x)         (x = log u, monotone)
- *   1: log P(rho = e^a, u = e^x)     (x = log u)
- *   2: log P(rho = e^x, T = e^a)     (x = log rho)
- *   3: log P(rho = e^x, u = e^a)     (x = log rho)
- * and F(x) = g(x) - target. */
+/* Root finding (scan_bisect.h): the residuals F = g - target, x a log. */
+enum sesame_root_kind {
+  sesame_root_u_from_s = 0, /* x = log u:   s(rho = e^a, u = e^x) (monotone) */
+  sesame_root_u_from_P,     /* x = log u:   log P(rho = e^a, u = e^x) */
+  sesame_root_rho_from_PT,  /* x = log rho: log P(rho = e^x, T = e^a) */
+  sesame_root_rho_from_Pu,  /* x = log rho: log P(rho = e^x, u = e^a) */
+  sesame_root_u_from_T      /* x = log u:   log T(rho = e^a, u = e^x) */
+};
+
 EOS_INLINE float sesame_log_P_rho_T(const struct SESAME_params *m, float log_rho,
                                     float log_T);
 
-static inline double sesame_F(int kind, float a, double x, float target,
-                           const struct SESAME_params *m) {
+static inline double sesame_F(int kind, float a, double x, float target, const void *params) {
+  const struct SESAME_params *m = (const struct SESAME_params *)params;
   /* The float argument a public kernel would see for e^x. */
   const float xf = logf((float)exp(x));
   switch (kind) {
-    case 0: return (double)sesame_s_log(m, a, xf) - target;
-    case 1: return (double)sesame_log_P_rho_u(m, a, xf) - target;
-    case 2: return (double)sesame_log_P_rho_T(m, xf, a) - target;
-    case 4: return (double)sesame_log_T_rho_u(m, a, xf) - target;
+    case sesame_root_u_from_s: return (double)sesame_s_log(m, a, xf) - target;
+    case sesame_root_u_from_P: return (double)sesame_log_P_rho_u(m, a, xf) - target;
+    case sesame_root_rho_from_PT: return (double)sesame_log_P_rho_T(m, xf, a) - target;
+    case sesame_root_u_from_T: return (double)sesame_log_T_rho_u(m, a, xf) - target;
     default: return (double)sesame_log_P_rho_u(m, xf, a) - target;
   }
 }
 
-/* Bisection of F on [lo, hi] where F(lo) and F(hi) differ in sign. */
-static inline double sesame_bisect(int kind, float a, float target, double lo, double hi,
-                                double F_lo, const struct SESAME_params *m) {
-  int it;
-  for (it = 0; it < SESAME_MAX_BISECT && hi - lo > 1e-9 * (1. + fabs(lo)); ++it) {
-    const double mid = 0.5 * (lo + hi);
-    const double F_mid = sesame_F(kind, a, mid, target, m);
-    if (F_mid == 0.) return mid;
-    if ((F_mid < 0.) == (F_lo < 0.)) {
-      lo = mid;
-      F_lo = F_mid;
-    } else {
-      hi = mid;
-    }
-  }
-  return 0.5 * (lo + hi);
-}
-
-/* Root of F on [lo, hi]: scans n intervals (from the low end, or from the
- * high end if from_top) for the first sign change and bisects it.  With no
- * sign change, returns the end where |F| is smaller (a clamp). */
-static inline double sesame_solve(int kind, float a, float target, double lo, double hi, int n,
-                               int from_top, const struct SESAME_params *m) {
-  const double h = (hi - lo) / n;
-  double x0 = from_top ? hi : lo;
-  double F0 = sesame_F(kind, a, x0, target, m);
-  const double F_first = F0;
-  int k;
-  if (F0 == 0.) return x0;
-  for (k = 1; k <= n; ++k) {
-    const double x1 = from_top ? hi - k * h : lo + k * h;
-    const double F1 = sesame_F(kind, a, x1, target, m);
-    if (F1 == 0.) return x1;
-    if ((F1 < 0.) != (F0 < 0.))
-      return from_top ? sesame_bisect(kind, a, target, x1, x0, F1, m)
-                      : sesame_bisect(kind, a, target, x0, x1, F0, m);
-    x0 = x1;
-    F0 = F1;
-  }
-  /* No root: clamp to the better end. */
-  return (fabs(F_first) <= fabs(F0)) ? (from_top ? hi : lo) : (from_top ? lo : hi);
+EOS_INLINE struct eos_root_problem sesame_problem(const struct SESAME_params *m,
+                                                  enum sesame_root_kind kind, float a,
+                                                  float target) {
+  return eos_root_problem_make(sesame_F, kind, a, target, m);
 }
 
 /* u(rho, s): inverts s(rho, u) (non-decreasing in u) by bisection in log u. */
 EOS_INLINE float SESAME_internal_energy_from_entropy(float density, float entropy,
                                                      const struct SESAME_params *m) {
-  const float log_rho = sesame_log_input(density > 0.f ? density : FLT_MIN);
-  const float s = (entropy == entropy) ? eos_minf(eos_maxf(entropy, -FLT_MAX), FLT_MAX) : 0.f;
-  const double lo = m->log_u_lo, hi = m->log_u_hi;
-  const double F_lo = sesame_F(0, log_rho, lo, s, m);
-  const double F_hi = sesame_F(0, log_rho, hi, s, m);
-  if (F_lo >= 0.) return sesame_exp_d(lo);
-  if (F_hi <= 0.) return sesame_exp_d(hi);
-  return sesame_exp_d(sesame_bisect(0, log_rho, s, lo, hi, F_lo, m));
+  if (isunordered(density, entropy)) return density + entropy;
+  {
+    const float log_rho = sesame_log_input(density > 0.f ? density : FLT_MIN);
+    const float s = eos_minf(eos_maxf(entropy, -FLT_MAX), FLT_MAX);
+    const struct eos_root_problem p = sesame_problem(m, sesame_root_u_from_s, log_rho, s);
+    return sesame_exp_d(eos_root_monotone(&p, m->log_u_lo, m->log_u_hi));
+  }
 }
 
 /* s(rho, u); for u <= 0 the entropy at the lowest searched u. */
@@ -536,25 +516,27 @@ EOS_INLINE float SESAME_entropy_from_internal_energy(float density, float u,
                                                      const struct SESAME_params *m) {
   int k;
   float tr, tu;
-  if (sesame_rs_cell(m, density, u, &k, &tr, &tu)) return sesame_rs_value(m, m->rs_s, k, tr, tu);
+  if (sesame_rs_cell(m, density, u, &k, &tr, &tu) && !(m->rs_exact[k] & SESAME_RS_EXACT_S))
+    return sesame_rs_value(m, m->rs_s, k, tr, tu);
+  if (isunordered(density, u)) return density + u;
   {
-  const float log_rho = sesame_log_input(density > 0.f ? density : FLT_MIN);
-  const float log_u = (u > 0.f) ? eos_maxf(sesame_log_input(u), m->log_u_lo) : m->log_u_lo;
-  return sesame_s_log(m, log_rho, eos_minf(log_u, m->log_u_hi));
+    const float log_rho = sesame_log_input(density > 0.f ? density : FLT_MIN);
+    const float log_u = (u > 0.f) ? eos_maxf(sesame_log_input(u), m->log_u_lo) : m->log_u_lo;
+    return sesame_s_log(m, log_rho, eos_minf(log_u, m->log_u_hi));
   }
 }
 
 /* One step of the scan of sesame_u_from_P: F at x; on a sign change
  * against the previous point, *root is set and 1 returned. */
-static inline int sesame_scan_step(float log_rho, float log_P, double x, double *x0, double *F0,
-                                   double *root, const struct SESAME_params *m) {
-  const double F1 = sesame_F(1, log_rho, x, log_P, m);
+static inline int sesame_scan_step(const struct eos_root_problem *p, double x, double *x0,
+                                   double *F0, double *root) {
+  const double F1 = eos_root_F(p, x);
   if (F1 == 0.) {
     *root = x;
     return 1;
   }
   if ((F1 < 0.) != (*F0 < 0.)) {
-    *root = sesame_bisect(1, log_rho, log_P, *x0, x, *F0, m);
+    *root = eos_root_bisect(p, *x0, x, *F0);
     return 1;
   }
   *x0 = x;
@@ -568,15 +550,14 @@ static inline int sesame_scan_step(float log_rho, float log_P, double x, double 
  * knot of both rows and the midpoints between them (at most 4 num_T + 2
  * evaluations), then bisects the first sign change (<= 64 steps).  If P is
  * never reached, the end of the search range where |F| is smaller. */
-EOS_INLINE float SESAME_internal_energy_from_pressure(float density, float pressure,
-                                                      const struct SESAME_params *m) {
-  const float log_rho = sesame_log_input(density > 0.f ? density : FLT_MIN);
-  const float log_P = (pressure > 0.f) ? sesame_log_input(pressure) : SESAME_LOG_MIN;
+static inline float sesame_u_from_log_P(const struct SESAME_params *m, float log_rho,
+                                        float log_P) {
   const int nT = m->num_T;
   const int i = sesame_clamp_index(sesame_find(log_rho, m->log_rho, m->num_rho), m->num_rho);
   const float *r1 = m->log_u + i * nT, *r2 = r1 + nT;
   const double lo = m->log_u_lo, hi = m->log_u_hi;
-  double x0 = lo, F0 = sesame_F(1, log_rho, lo, log_P, m), root = lo;
+  const struct eos_root_problem p = sesame_problem(m, sesame_root_u_from_P, log_rho, log_P);
+  double x0 = lo, F0 = eos_root_F(&p, lo), root = lo;
   const double F_lo = F0;
   int a = 0, b = 0;
   if (F0 == 0.) return sesame_exp_d(lo);
@@ -587,14 +568,21 @@ EOS_INLINE float SESAME_internal_energy_from_pressure(float density, float press
     else
       k = r2[b++];
     if (!(k > x0) || !(k < hi)) continue;
-    if (sesame_scan_step(log_rho, log_P, 0.5 * (x0 + k), &x0, &F0, &root, m) ||
-        sesame_scan_step(log_rho, log_P, k, &x0, &F0, &root, m))
+    if (sesame_scan_step(&p, 0.5 * (x0 + k), &x0, &F0, &root) ||
+        sesame_scan_step(&p, k, &x0, &F0, &root))
       return sesame_exp_d(root);
   }
-  if (sesame_scan_step(log_rho, log_P, 0.5 * (x0 + hi), &x0, &F0, &root, m) ||
-      sesame_scan_step(log_rho, log_P, hi, &x0, &F0, &root, m))
+  if (sesame_scan_step(&p, 0.5 * (x0 + hi), &x0, &F0, &root) ||
+      sesame_scan_step(&p, hi, &x0, &F0, &root))
     return sesame_exp_d(root);
   return sesame_exp_d(fabs(F_lo) <= fabs(F0) ? lo : hi);
+}
+
+EOS_INLINE float SESAME_internal_energy_from_pressure(float density, float pressure,
+                                                      const struct SESAME_params *m) {
+  if (isunordered(density, pressure)) return density + pressure;
+  return sesame_u_from_log_P(m, sesame_log_input(density > 0.f ? density : FLT_MIN),
+                             (pressure > 0.f) ? sesame_log_input(pressure) : SESAME_LOG_MIN);
 }
 
 EOS_INLINE float SESAME_pressure_from_entropy(float density, float entropy,
@@ -628,14 +616,15 @@ EOS_INLINE float SESAME_soundspeed_from_pressure(float density, float pressure,
  * P(rho, T(rho, u)) != P(rho, u); this way the table is one surface. */
 EOS_INLINE float sesame_log_P_rho_T(const struct SESAME_params *m, float log_rho,
                                     float log_T) {
-  const double log_u = sesame_solve(4, log_rho, log_T, m->log_u_lo, m->log_u_hi, 1, 0, m);
+  const struct eos_root_problem p = sesame_problem(m, sesame_root_u_from_T, log_rho, log_T);
+  const double log_u = eos_root_scan(&p, m->log_u_lo, m->log_u_hi, 1, 0);
   return sesame_log_P_rho_u(m, log_rho, (float)log_u);
 }
 
 /* P(rho, T); 0 for rho <= 0 or T <= 0. */
 EOS_INLINE float SESAME_pressure_from_density_and_temperature(float density, float T,
                                                               const struct SESAME_params *m) {
-  if (!(density > 0.f) || !(T > 0.f)) return 0.f;
+  if (!(density > 0.f) || !(T > 0.f)) return eos_nan_or(density, T, 0.f);
   return sesame_exp(sesame_log_P_rho_T(m, sesame_log_input(density), sesame_log_input(T)));
 }
 
@@ -660,73 +649,72 @@ EOS_INLINE int sesame_rho_T_bracket(const struct SESAME_params *m, float log_T, 
 
 /* rho(P, T): the highest density in the table range with P(rho, T) = P,
  * clamped to the table's density range if P is not reached, and the low end
- * of that range for P <= 0, T <= 0 or NaN (no density gives such a
- * pressure).  The bracket is first guessed on the table's density nodes
+ * of that range for P <= 0 or T <= 0 (no density gives such a pressure);
+ * NaN for a NaN input.  The bracket is first guessed on the table's density nodes
  * (sesame_rho_T_bracket); if the exact P(rho, T) has a root there (a sign
  * change and a residual below 1e-5 in ln P after bisection: about 40
  * evaluations), that root, else the full scan from the top at 2 num_rho
  * points and bisection (up to 20x more; doc/benchmarks-speed.md). */
 EOS_INLINE float SESAME_density_from_pressure_and_temperature(float P, float T,
                                                               const struct SESAME_params *m) {
-  if (!(P > 0.f) || !(T > 0.f)) return sesame_exp_d(m->log_rho_lo);
+  if (!(P > 0.f) || !(T > 0.f)) return eos_nan_or(P, T, sesame_exp_d(m->log_rho_lo));
   {
     const float log_T = sesame_log_input(T), log_P = sesame_log_input(P);
+    const struct eos_root_problem p = sesame_problem(m, sesame_root_rho_from_PT, log_T, log_P);
     const int i = m->log_P ? sesame_rho_T_bracket(m, log_T, log_P) : -1;
     if (i >= 0) {
       const double x0 = m->log_rho[i], x1 = m->log_rho[i + 1];
-      const double F1 = sesame_F(2, log_T, x1, log_P, m);
+      const double F1 = eos_root_F(&p, x1);
       if (F1 == 0.) return sesame_exp_d(x1);
       {
-        const double F0 = sesame_F(2, log_T, x0, log_P, m);
+        const double F0 = eos_root_F(&p, x0);
         if (F0 == 0.) return sesame_exp_d(x0);
         if ((F0 < 0.) != (F1 < 0.)) {
           /* A sign change across a jump of P (not a root) goes to the scan. */
-          const double x = sesame_bisect(2, log_T, log_P, x0, x1, F0, m);
-          if (fabs(sesame_F(2, log_T, x, log_P, m)) < 1e-5) return sesame_exp_d(x);
+          const double x = eos_root_bisect(&p, x0, x1, F0);
+          if (fabs(eos_root_F(&p, x)) < 1e-5) return sesame_exp_d(x);
         }
       }
     }
-    return sesame_exp_d(sesame_solve(2, log_T, log_P, m->log_rho_lo, m->log_rho_hi,
-                                     2 * m->num_rho, 1, m));
+    return sesame_exp_d(eos_root_scan(&p, m->log_rho_lo, m->log_rho_hi, 2 * m->num_rho, 1));
   }
 }
 
 /* rho(P, u): SWIFT's semantics -- the root of P(rho, u) = P closest (in
  * log rho) to rho_ref within a factor 10 either side; rho_sph if there is
- * none, or if u <= 0, P <= 0 or rho_ref <= 0. */
+ * none, or if u <= 0, P <= 0 or rho_ref <= 0; NaN if any input is NaN. */
 EOS_INLINE float SESAME_density_from_pressure_and_internal_energy(
     float P, float u, float rho_ref, float rho_sph, const struct SESAME_params *m) {
-  if (!(u > 0.f) || !(P > 0.f) || !(rho_ref > 0.f)) return rho_sph;
+  if (!(u > 0.f) || !(P > 0.f) || !(rho_ref > 0.f) || rho_sph != rho_sph)
+    return eos_nan_or(P, u, eos_nan_or(rho_ref, rho_sph, rho_sph));
   {
-    const float log_u = sesame_log_input(u), log_P = sesame_log_input(P);
-    const double x_ref = sesame_log_input(rho_ref);
-    const double range = 2.302585092994046; /* ln 10 */
-    const int n = 2 * m->num_rho;
-    const double h = (m->log_rho_hi - m->log_rho_lo) / n;
-    const int steps = (int)ceil(range / h);
-    const double F_ref = sesame_F(3, log_u, x_ref, log_P, m);
-    double up_x0 = x_ref, up_F0 = F_ref, dn_x0 = x_ref, dn_F0 = F_ref;
-    int k;
-    if (F_ref == 0.) return rho_ref;
-    for (k = 1; k <= steps; ++k) {
-      const double d = (k < steps) ? k * h : range;
-      const double xu = x_ref + d, xd = x_ref - d;
-      const double Fu = sesame_F(3, log_u, xu, log_P, m);
-      const double Fd = sesame_F(3, log_u, xd, log_P, m);
-      if ((Fu < 0.) != (up_F0 < 0.) || Fu == 0.)
-        return sesame_exp_d((Fu == 0. ? xu
-                                            : sesame_bisect(3, log_u, log_P, up_x0, xu,
-                                                            up_F0, m)));
-      if ((Fd < 0.) != (dn_F0 < 0.) || Fd == 0.)
-        return sesame_exp_d((Fd == 0. ? xd
-                                            : sesame_bisect(3, log_u, log_P, xd, dn_x0, Fd,
-                                                            m)));
-      up_x0 = xu;
-      up_F0 = Fu;
-      dn_x0 = xd;
-      dn_F0 = Fd;
+    const struct eos_root_problem p =
+        sesame_problem(m, sesame_root_rho_from_Pu, sesame_log_input(u), sesame_log_input(P));
+    double x;
+    const int found =
+        eos_root_nearest(&p, sesame_log_input(rho_ref), 2.302585092994046 /* ln 10 */,
+                         (m->log_rho_hi - m->log_rho_lo) / (2 * m->num_rho), &x);
+    return found == 2 ? rho_ref : found ? sesame_exp_d(x) : rho_sph;
+  }
+}
+
+/* Out-of-table flags (eos_table_flag): rho outside the density axis, u
+ * below or above the u range of either row of the cell (where the kernels
+ * extrapolate; rows often start at SWIFT's u_tiny floor); 0 for NaN. */
+EOS_INLINE int SESAME_out_of_table_from_internal_energy(float density, float u,
+                                                        const struct SESAME_params *m) {
+  if (isunordered(density, u)) return 0;
+  {
+    const float lr = density > 0.f ? sesame_log_input(density) : -HUGE_VALF;
+    const int flags = (lr < m->log_rho[0] ? eos_table_density_low : 0) |
+                      (lr > m->log_rho[m->num_rho - 1] ? eos_table_density_high : 0);
+    if (!(u > 0.f)) return flags | eos_table_energy_low;
+    {
+      struct sesame_cell c;
+      sesame_locate(m, eos_maxf(lr, -FLT_MAX), sesame_log_input(u), &c);
+      return flags | (c.o1 < 0 || c.o2 < 0 ? eos_table_energy_low : 0) |
+             (c.o1 > 0 || c.o2 > 0 ? eos_table_energy_high : 0);
     }
-    return rho_sph;
   }
 }
 
