@@ -36,6 +36,12 @@ EOS_INLINE double eos_min(double x, double bound) { return x < bound ? x : bound
 EOS_INLINE double eos_max(double x, double bound) { return x > bound ? x : bound; }
 #endif
 
+/* d as a float clamped to [-FLT_MAX, FLT_MAX] (NaN gives FLT_MAX, as
+ * eos_min): a derivative that overflows float stays finite. */
+EOS_INLINE float eos_finite_float(double d) {
+  return (float)eos_max(eos_min(d, 3.40282346638528859812e+38), -3.40282346638528859812e+38);
+}
+
 /* floor of a float known to lie well inside the int range, as an int:
  * (int)floor(x) without a libm call where SSE4.1 is not enabled. */
 EOS_INLINE int eos_ifloorf(float x) {

@@ -9,7 +9,7 @@ LDADD = $(top_builddir)/src/libeoskit_cli.la $(top_builddir)/src/libeoskit_sph.l
 
 # The unit tests (GoogleTest); without GoogleTest one skipped test says why.
 unit_tests = test_gas_eos test_parameters test_cli test_table_reader test_hdf5_io test_sph \
-  test_gravity
+  test_gravity test_derivatives
 planetary_unit_tests = test_tillotson test_table_families test_speed_paths test_table_cache
 if EOSKIT_HAVE_GTEST
 check_PROGRAMS = $(unit_tests)
@@ -33,6 +33,7 @@ test_table_cache_SOURCES = test_table_cache.cc test_util.hpp
 test_speed_paths_SOURCES = test_speed_paths.cc test_util.hpp
 test_tillotson_SOURCES = test_tillotson.cc test_util.hpp
 test_table_families_SOURCES = test_table_families.cc test_util.hpp
+test_derivatives_SOURCES = test_derivatives.cc test_util.hpp
 
 dist_check_SCRIPTS = test_c_compat.sh test_eoskit_program.sh test_get_eos_tables.sh \
   test_configure_errors.sh test_hdf5_snapshot_h5py.sh test_examples.sh test_stress.sh

@@ -6,6 +6,20 @@
 
 namespace eoskit {
 
+namespace {
+
+/* Relative step of the differences the derivatives are checked against,
+ * and the tolerance of that check (float differences: 6e-8 / 1e-3). */
+constexpr float kStep = 1e-3f;
+constexpr double kDerivativeTolerance = 1e-2;
+
+bool derivative(Output o) {
+  return o == Output::dP_drho || o == Output::dP_du || o == Output::gruneisen ||
+         o == Output::bulk_modulus || o == Output::specific_heat;
+}
+
+}  // namespace
+
 std::vector<ProbeResult> probe_material(const MaterialInfo &m) {
   const int id = m.id;
   const float rho = float(m.rho_ref_si / eos_internal_to_si(eos_quantity_density));
@@ -19,6 +33,14 @@ std::vector<ProbeResult> probe_material(const MaterialInfo &m) {
   const float c = find("gas_soundspeed_from_internal_energy").call(rho, u, rho, id);
   const float T = find("gas_temperature_from_internal_energy").call(rho, u, rho, id);
   const float A = find("gas_entropy_from_internal_energy").call(rho, u, rho, id);
+  /* The derivatives against one-sided differences of P and T on the side
+   * whose table cell holds the state (forward: a cell is [x_i, x_i+1)). */
+  const auto &Pf = find("gas_pressure_from_internal_energy");
+  const auto &Tf = find("gas_temperature_from_internal_energy");
+  const float rho_h = rho * (1.f + kStep), u_h = u * (1.f + kStep);
+  const double P_rho = (double(Pf.call(rho_h, u, rho, id)) - P) / (double(rho_h) - rho);
+  const double P_u = (double(Pf.call(rho, u_h, rho, id)) - P) / (double(u_h) - u);
+  const double cv = (double(u_h) - u) / (double(Tf.call(rho, u_h, rho, id)) - T);
 
   std::vector<ProbeResult> out;
   for (const auto &f : functions) {
@@ -41,11 +63,16 @@ std::vector<ProbeResult> probe_material(const MaterialInfo &m) {
       case Output::entropy: expected = A; break;
       case Output::rho: expected = rho; break;
       case Output::s: break;
+      case Output::dP_drho: expected = P_rho; break;
+      case Output::dP_du: expected = P_u; break;
+      case Output::gruneisen: expected = P_u / rho; break;
+      case Output::bulk_modulus: expected = double(rho) * c * c; break;
+      case Output::specific_heat: expected = cv; break;
     }
     ProbeResult r{std::isfinite(v), v, 0.};
     if (r.ok && std::isfinite(expected)) {
       r.rel_err = std::fabs(v - expected) / std::fmax(std::fabs(expected), 1e-30);
-      r.ok = r.rel_err < 1e-4;
+      r.ok = r.rel_err < (derivative(f.output) ? kDerivativeTolerance : 1e-4);
     }
     if (f.output == Output::P || f.output == Output::c || f.output == Output::T ||
         f.output == Output::rho)

@@ -21,8 +21,10 @@ namespace eoskit {
 /* What a function's two arguments are. */
 enum class Inputs { rho_u, rho_entropy, rho_P, rho_T, P_T, P_u };
 
-/* What a function returns. */
-enum class Output { u, P, c, T, entropy, s, rho };
+/* What a function returns (the last five: the derivatives dP/drho|_u,
+ * dP/du|_rho, the Grueneisen parameter, K_s = rho c^2, c_v). */
+enum class Output { u, P, c, T, entropy, s, rho, dP_drho, dP_du, gruneisen, bulk_modulus,
+                    specific_heat };
 
 struct Function {
   const char *name;  /* SWIFT's name */
@@ -69,6 +71,16 @@ inline const Function functions[] = {
            P, u, rho_hint, rho_hint, (enum eos_planetary_material_id)m);
      }},
 #endif
+    EOSKIT_FN(gas_internal_energy_from_density_and_temperature, "u(rho,T)", Inputs::rho_T,
+              Output::u),
+    EOSKIT_FN(gas_dP_drho_from_internal_energy, "dP/drho", Inputs::rho_u, Output::dP_drho),
+    EOSKIT_FN(gas_dP_du_from_internal_energy, "dP/du", Inputs::rho_u, Output::dP_du),
+    EOSKIT_FN(gas_gruneisen_parameter_from_internal_energy, "Gamma", Inputs::rho_u,
+              Output::gruneisen),
+    EOSKIT_FN(gas_bulk_modulus_from_internal_energy, "K_s", Inputs::rho_u,
+              Output::bulk_modulus),
+    EOSKIT_FN(gas_specific_heat_from_internal_energy, "c_v", Inputs::rho_u,
+              Output::specific_heat),
 };
 
 #undef EOSKIT_FN

@@ -91,4 +91,36 @@ EOS_INLINE float gas_specific_entropy_from_internal_energy(float density, float 
   return ideal_gas_specific_entropy_from_internal_energy(density, u, &eos.idg);
 }
 
+/* u = c_v T. */
+EOS_INLINE float gas_internal_energy_from_density_and_temperature(float density,
+                                                                  float temperature) {
+  return ideal_gas_nan_pass(
+      density, ideal_gas_internal_energy_from_temperature(density, temperature, &eos.idg));
+}
+
+/* dP/drho|_u = (gamma-1) u. */
+EOS_INLINE float gas_dP_drho_from_internal_energy(float density, float u) {
+  return ideal_gas_dP_drho_from_internal_energy(density, u);
+}
+
+/* dP/du|_rho = (gamma-1) rho. */
+EOS_INLINE float gas_dP_du_from_internal_energy(float density, float u) {
+  return ideal_gas_dP_du_from_internal_energy(density, u);
+}
+
+/* Gamma = (1/rho) dP/du|_rho = gamma - 1. */
+EOS_INLINE float gas_gruneisen_parameter_from_internal_energy(float density, float u) {
+  return ideal_gas_gruneisen_parameter_from_internal_energy(density, u);
+}
+
+/* K_s = rho c_s^2 = gamma P. */
+EOS_INLINE float gas_bulk_modulus_from_internal_energy(float density, float u) {
+  return ideal_gas_bulk_modulus_from_internal_energy(density, u);
+}
+
+/* c_v = du/dT|_rho. */
+EOS_INLINE float gas_specific_heat_from_internal_energy(float density, float u) {
+  return ideal_gas_specific_heat_from_internal_energy(density, u, &eos.idg);
+}
+
 #endif /* EOSKIT_IDEAL_GAS_EQUATION_OF_STATE_H */

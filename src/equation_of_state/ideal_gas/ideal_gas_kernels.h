@@ -152,4 +152,38 @@ EOS_INLINE float ideal_gas_specific_entropy_from_internal_energy(
           hydro_gamma_minus_one * (logf(ideal_gas_positive(density)) - p->log_density_ref));
 }
 
+/* ------------------------------------------------------------------------ */
+/* Derivatives (the same domain policy; a NaN in either input gives NaN).   */
+
+/* x if x is NaN, else v: passes a NaN of an input a formula does not use. */
+EOS_INLINE float ideal_gas_nan_pass(float x, float v) { return isnan(x) ? x : v; }
+
+/* dP/drho|_u = (gamma-1) u. */
+EOS_INLINE float ideal_gas_dP_drho_from_internal_energy(float density, float u) {
+  return ideal_gas_nan_pass(density,
+                            ideal_gas_finite(hydro_gamma_minus_one * ideal_gas_nonnegative(u)));
+}
+
+/* dP/du|_rho = (gamma-1) rho. */
+EOS_INLINE float ideal_gas_dP_du_from_internal_energy(float density, float u) {
+  return ideal_gas_nan_pass(
+      u, ideal_gas_finite(hydro_gamma_minus_one * ideal_gas_positive(density)));
+}
+
+/* Grueneisen parameter Gamma = (1/rho) dP/du|_rho = gamma - 1. */
+EOS_INLINE float ideal_gas_gruneisen_parameter_from_internal_energy(float density, float u) {
+  return ideal_gas_nan_pass(density, ideal_gas_nan_pass(u, hydro_gamma_minus_one));
+}
+
+/* Isentropic bulk modulus K_s = rho c_s^2 = gamma P = gamma (gamma-1) rho u. */
+EOS_INLINE float ideal_gas_bulk_modulus_from_internal_energy(float density, float u) {
+  return ideal_gas_finite(hydro_gamma * ideal_gas_pressure_from_internal_energy(density, u));
+}
+
+/* c_v = du/dT|_rho = k_B / ((gamma-1) mu m_p). */
+EOS_INLINE float ideal_gas_specific_heat_from_internal_energy(
+    float density, float u, const struct ideal_gas_thermal_params *p) {
+  return ideal_gas_nan_pass(density, ideal_gas_nan_pass(u, p->internal_energy_per_temperature));
+}
+
 #endif /* EOSKIT_IDEAL_GAS_KERNELS_H */

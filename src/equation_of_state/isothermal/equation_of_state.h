@@ -112,4 +112,38 @@ EOS_INLINE float gas_specific_entropy_from_internal_energy(float density, float 
       density, eos.isothermal_internal_energy, &eos.idg);
 }
 
+/* u = u_iso whatever T is asked (a NaN input gives NaN). */
+EOS_INLINE float gas_internal_energy_from_density_and_temperature(float density,
+                                                                  float temperature) {
+  return ideal_gas_nan_pass(density,
+                            ideal_gas_nan_pass(temperature, eos.isothermal_internal_energy));
+}
+
+/* dP/drho|_u = (gamma-1) u_iso. */
+EOS_INLINE float gas_dP_drho_from_internal_energy(float density, float u) {
+  return ideal_gas_nan_pass(u, ideal_gas_dP_drho_from_internal_energy(
+                                   density, eos.isothermal_internal_energy));
+}
+
+/* dP/du|_rho = 0: P does not depend on u. */
+EOS_INLINE float gas_dP_du_from_internal_energy(float density, float u) {
+  return ideal_gas_nan_pass(density, ideal_gas_nan_pass(u, 0.f));
+}
+
+/* Gamma = (1/rho) dP/du|_rho = 0. */
+EOS_INLINE float gas_gruneisen_parameter_from_internal_energy(float density, float u) {
+  return gas_dP_du_from_internal_energy(density, u);
+}
+
+/* K_s = rho c_s^2 = gamma P(rho, u_iso), with the module's c_s. */
+EOS_INLINE float gas_bulk_modulus_from_internal_energy(float density, float u) {
+  return ideal_gas_nan_pass(u, ideal_gas_bulk_modulus_from_internal_energy(
+                                   density, eos.isothermal_internal_energy));
+}
+
+/* c_v = k_B / ((gamma-1) mu m_p), the gas's (u itself is held at u_iso). */
+EOS_INLINE float gas_specific_heat_from_internal_energy(float density, float u) {
+  return ideal_gas_specific_heat_from_internal_energy(density, u, &eos.idg);
+}
+
 #endif /* EOSKIT_ISOTHERMAL_EQUATION_OF_STATE_H */

@@ -46,7 +46,12 @@
   X(pressure_from_internal_energy, arg)     \
   X(soundspeed_from_internal_energy, arg)   \
   X(temperature_from_internal_energy, arg)  \
-  X(entropy_from_internal_energy, arg)
+  X(entropy_from_internal_energy, arg)      \
+  X(dP_drho_from_internal_energy, arg)      \
+  X(dP_du_from_internal_energy, arg)        \
+  X(gruneisen_parameter_from_internal_energy, arg) \
+  X(bulk_modulus_from_internal_energy, arg) \
+  X(specific_heat_from_internal_energy, arg)
 
 enum eos_batch_function {
 #define EOS_BATCH_ENUM_(function, unused) eos_batch_fn_##function,

@@ -197,6 +197,43 @@ EOS_INLINE float gas_specific_entropy_from_internal_energy(
   return gas_entropy_from_internal_energy(density, u, mat_id);
 }
 
+/* u(rho, T): the internal energy at which P(rho, T) evaluates P(rho, u). */
+EOS_INLINE float gas_internal_energy_from_density_and_temperature(
+    float density, float temperature, enum eos_planetary_material_id mat_id) {
+  EOS_PLANETARY_DISPATCH(internal_energy_from_density_and_temperature, mat_id, density,
+                         temperature);
+}
+
+/* dP/drho|_u. */
+EOS_INLINE float gas_dP_drho_from_internal_energy(float density, float u,
+                                                  enum eos_planetary_material_id mat_id) {
+  EOS_PLANETARY_DISPATCH(dP_drho_from_internal_energy, mat_id, density, u);
+}
+
+/* dP/du|_rho. */
+EOS_INLINE float gas_dP_du_from_internal_energy(float density, float u,
+                                                enum eos_planetary_material_id mat_id) {
+  EOS_PLANETARY_DISPATCH(dP_du_from_internal_energy, mat_id, density, u);
+}
+
+/* The Grueneisen parameter Gamma = (1/rho) dP/du|_rho. */
+EOS_INLINE float gas_gruneisen_parameter_from_internal_energy(
+    float density, float u, enum eos_planetary_material_id mat_id) {
+  EOS_PLANETARY_DISPATCH(gruneisen_parameter_from_internal_energy, mat_id, density, u);
+}
+
+/* The isentropic bulk modulus K_s = rho c_s^2. */
+EOS_INLINE float gas_bulk_modulus_from_internal_energy(float density, float u,
+                                                       enum eos_planetary_material_id mat_id) {
+  EOS_PLANETARY_DISPATCH(bulk_modulus_from_internal_energy, mat_id, density, u);
+}
+
+/* The specific heat capacity c_v = du/dT|_rho. */
+EOS_INLINE float gas_specific_heat_from_internal_energy(float density, float u,
+                                                        enum eos_planetary_material_id mat_id) {
+  EOS_PLANETARY_DISPATCH(specific_heat_from_internal_energy, mat_id, density, u);
+}
+
 /* The batch (array) forms of the functions above. */
 #include "batch.h"
 

@@ -370,4 +370,108 @@ EOS_INLINE float HM80_density_from_pressure_and_internal_energy(float P, float u
   }
 }
 
+/* ------------------------------------------------------------------------ */
+/* u(rho, T) and the derivatives of the interpolant.  Finite for every      */
+/* input, as above; where an input is out of the domain (rho <= 0, u <= 0,  */
+/* T <= 0, NaN) they return what the P kernel returns there times 0, so     */
+/* they share its NaN policy.                                               */
+
+/* u(rho, T): the u at which P(rho, T) evaluates P (T non-decreasing in u;
+ * clamped to the search range).  The lowest u of the range for T <= 0. */
+EOS_INLINE float HM80_internal_energy_from_density_and_temperature(float density, float T,
+                                                                   const struct HM80_params *m) {
+  if (!(density > 0.f) || !(T > 0.f))
+    return 0.f * HM80_pressure_from_density_and_temperature(density, T, m) +
+           hm80_exp_d(m->log_u_lo);
+  {
+    const float log_rho = hm80_log_input(density);
+    return hm80_exp(hm80_log_u_from_log_T(m, log_rho, hm80_log_input(T)));
+  }
+}
+
+/* The slopes dL/dx and dL/dy (x = ln rho, y = ln u) of a table t bilinear
+ * on cell c: the differences of the bilinear form at the cell's edges. */
+EOS_INLINE void hm80_log_slopes(const struct HM80_params *m, const float *t,
+                                const struct hm80_cell *c, double *dLdx, double *dLdy) {
+  struct hm80_cell e = *c;
+  double lo, hi;
+  e.fr = 0.f;
+  lo = hm80_bilinear(t, m->num_u, &e);
+  e.fr = 1.f;
+  hi = hm80_bilinear(t, m->num_u, &e);
+  *dLdx = (hi - lo) * m->inv_log_rho_step;
+  e = *c;
+  e.fu = 0.f;
+  lo = hm80_bilinear(t, m->num_u, &e);
+  e.fu = 1.f;
+  hi = hm80_bilinear(t, m->num_u, &e);
+  *dLdy = (hi - lo) * m->inv_log_u_step;
+}
+
+/* dP/drho|_u (which = 0) or dP/du|_rho (which = 1) of P = exp(L(ln rho,
+ * ln u)): P/rho dL/dx, P/u dL/dy; 0 where P is 0 (u <= 0, rho <= 0). */
+EOS_INLINE float hm80_dP(const struct HM80_params *m, float density, float u, int which) {
+  if (!(u > 0.f) || !(density > 0.f))
+    return 0.f * HM80_pressure_from_internal_energy(density, u, m);
+  {
+    const float rho = eos_minf(density, FLT_MAX), uu = eos_minf(u, FLT_MAX);
+    struct hm80_cell c;
+    double dLdx, dLdy;
+    float P;
+    hm80_locate(m, hm80_clamp_log(logf(rho)), hm80_clamp_log(logf(uu)), &c);
+    P = hm80_exp(hm80_bilinear(m->log_P, m->num_u, &c));
+    hm80_log_slopes(m, m->log_P, &c, &dLdx, &dLdy);
+    {
+      const double d = which ? (double)P / uu * dLdy : (double)P / rho * dLdx;
+      return eos_finite_float(d);
+    }
+  }
+}
+
+/* dP/drho|_u of the interpolant. */
+EOS_INLINE float HM80_dP_drho_from_internal_energy(float density, float u,
+                                                   const struct HM80_params *m) {
+  return hm80_dP(m, density, u, 0);
+}
+
+/* dP/du|_rho of the interpolant. */
+EOS_INLINE float HM80_dP_du_from_internal_energy(float density, float u,
+                                                 const struct HM80_params *m) {
+  return hm80_dP(m, density, u, 1);
+}
+
+/* Gamma = (1/rho) dP/du|_rho. */
+EOS_INLINE float HM80_gruneisen_parameter_from_internal_energy(float density, float u,
+                                                               const struct HM80_params *m) {
+  const double r = density > 0.f ? (double)eos_minf(density, FLT_MAX) : (double)FLT_MIN;
+  return eos_finite_float((double)hm80_dP(m, density, u, 1) / r);
+}
+
+/* K_s = rho c_s^2 with the family's sound speed. */
+EOS_INLINE float HM80_bulk_modulus_from_internal_energy(float density, float u,
+                                                        const struct HM80_params *m) {
+  const double c = HM80_soundspeed_from_internal_energy(density, u, m);
+  const double r = density > 0.f ? (double)eos_minf(density, FLT_MAX) : 0.;
+  return (float)eos_min(r * c * c, (double)FLT_MAX);
+}
+
+/* c_v = du/dT|_rho = u / (T dlnT/dlnu) of T = exp(log T bilinear); FLT_MAX
+ * where T does not rise with u (the repaired flat parts of the T block);
+ * 0 where T is 0 (u <= 0, rho <= 0). */
+EOS_INLINE float HM80_specific_heat_from_internal_energy(float density, float u,
+                                                         const struct HM80_params *m) {
+  if (!(u > 0.f) || !(density > 0.f))
+    return 0.f * HM80_temperature_from_internal_energy(density, u, m);
+  {
+    const float rho = eos_minf(density, FLT_MAX), uu = eos_minf(u, FLT_MAX);
+    struct hm80_cell c;
+    double dLdx, dLdy, T;
+    hm80_locate(m, hm80_clamp_log(logf(rho)), hm80_clamp_log(logf(uu)), &c);
+    T = hm80_exp(hm80_bilinear(m->log_T, m->num_u, &c));
+    hm80_log_slopes(m, m->log_T, &c, &dLdx, &dLdy);
+    if (!(T * dLdy > 0.)) return FLT_MAX;
+    return (float)eos_min((double)uu / (T * dLdy), (double)FLT_MAX);
+  }
+}
+
 #endif /* EOSKIT_PLANETARY_HM80_H */

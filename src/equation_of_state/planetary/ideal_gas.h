@@ -113,4 +113,46 @@ EOS_INLINE float idg_density_from_pressure_and_internal_energy(
                             hydro_one_over_gamma_minus_one);
 }
 
+/* u = c_v T. */
+EOS_INLINE float idg_internal_energy_from_density_and_temperature(float density,
+                                                                  float temperature,
+                                                                  const struct idg_params *p) {
+  return ideal_gas_nan_pass(
+      density, ideal_gas_internal_energy_from_temperature(density, temperature, &p->thermal));
+}
+
+/* dP/drho|_u = (gamma-1) u. */
+EOS_INLINE float idg_dP_drho_from_internal_energy(float density, float u,
+                                                  const struct idg_params *p) {
+  (void)p;
+  return ideal_gas_dP_drho_from_internal_energy(density, u);
+}
+
+/* dP/du|_rho = (gamma-1) rho. */
+EOS_INLINE float idg_dP_du_from_internal_energy(float density, float u,
+                                                const struct idg_params *p) {
+  (void)p;
+  return ideal_gas_dP_du_from_internal_energy(density, u);
+}
+
+/* Gamma = gamma - 1. */
+EOS_INLINE float idg_gruneisen_parameter_from_internal_energy(float density, float u,
+                                                              const struct idg_params *p) {
+  (void)p;
+  return ideal_gas_gruneisen_parameter_from_internal_energy(density, u);
+}
+
+/* K_s = gamma P. */
+EOS_INLINE float idg_bulk_modulus_from_internal_energy(float density, float u,
+                                                       const struct idg_params *p) {
+  (void)p;
+  return ideal_gas_bulk_modulus_from_internal_energy(density, u);
+}
+
+/* c_v = u / T. */
+EOS_INLINE float idg_specific_heat_from_internal_energy(float density, float u,
+                                                        const struct idg_params *p) {
+  return ideal_gas_specific_heat_from_internal_energy(density, u, &p->thermal);
+}
+
 #endif /* EOSKIT_PLANETARY_IDEAL_GAS_H */

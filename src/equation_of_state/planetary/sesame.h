@@ -730,4 +730,157 @@ EOS_INLINE float SESAME_density_from_pressure_and_internal_energy(
   }
 }
 
+/* ------------------------------------------------------------------------ */
+/* u(rho, T) and the derivatives of the interpolant (exact path, or the     */
+/* resampled grid where P, c_s and T come from it).  Finite for every       */
+/* input, as above; where an input is out of the domain (rho <= 0, u <= 0,  */
+/* T <= 0, NaN) they return what the P or T kernel returns there times 0,   */
+/* so they share its NaN policy.                                            */
+
+/* u(rho, T): the u at which P(rho, T) evaluates P (the inverse of T(rho, u),
+ * non-decreasing in u, by bisection in log u; clamped to the search range).
+ * The lowest u of the range for T <= 0. */
+EOS_INLINE float SESAME_internal_energy_from_density_and_temperature(
+    float density, float T, const struct SESAME_params *m) {
+  if (!(density > 0.f) || !(T > 0.f))
+    return 0.f * SESAME_pressure_from_density_and_temperature(density, T, m) +
+           sesame_exp_d(m->log_u_lo);
+  return sesame_exp_d(sesame_solve(4, sesame_log_input(density), sesame_log_input(T),
+                                   m->log_u_lo, m->log_u_hi, 1, 0, m));
+}
+
+/* d log P / d(fraction) on cell c, for the density weight (which = 0) or
+ * the fraction in the first (1) or second (2) row: log P is affine in each
+ * fraction, and SWIFT's rules on the cell test only their signs, so the
+ * difference of log P at two values on the fraction's side of 0 is the
+ * slope.  0 where SWIFT's rules give P = 0. */
+EOS_INLINE double sesame_log_P_slope(const struct SESAME_params *m, const struct sesame_cell *c,
+                                     int which) {
+  struct sesame_cell e = *c;
+  float *f = which == 0 ? &e.w : (which == 1 ? &e.f1 : &e.f2);
+  const float v0 = *f < 0.f ? -2.f : 0.f;
+  float lo, hi;
+  *f = v0;
+  lo = sesame_log_P_cell(m, &e, 1);
+  *f = v0 + 1.f;
+  hi = sesame_log_P_cell(m, &e, 1);
+  if (!(lo > -FLT_MAX) || !(hi > -FLT_MAX)) return 0.;
+  return (double)hi - (double)lo;
+}
+
+/* d(fraction)/d(x) of sesame_frac(x, a, b): 1 / (b - a), 0 for a == b. */
+EOS_INLINE double sesame_frac_slope(float a, float b) { return b != a ? 1. / ((double)b - a) : 0.; }
+
+/* The resampled cell's width in x (rho or u) at x: 2^rs_shift float steps
+ * of x's own octave (nodes are uniform in the float bits). */
+EOS_INLINE double sesame_rs_width(const struct SESAME_params *m, float x) {
+  int e;
+  (void)frexpf(x, &e);
+  return ldexp(1., e - 24 + m->rs_shift);
+}
+
+/* dP/drho|_u (which = 0) or dP/du|_rho (which = 1) of the interpolant P
+ * comes from: the resampled grid where it holds (rho, u), else SWIFT's
+ * log P = L(ln rho, ln u), whose slopes give P/rho dL/dx, P/u dL/dy. */
+EOS_INLINE float sesame_dP(const struct SESAME_params *m, float density, float u, int which) {
+  int k;
+  float tr, tu;
+  double d;
+  if (sesame_rs_cell(m, density, u, &k, &tr, &tu)) {
+    if (which)
+      d = ((double)sesame_rs_value(m, m->rs_P, k, tr, 1.f) -
+           sesame_rs_value(m, m->rs_P, k, tr, 0.f)) / sesame_rs_width(m, u);
+    else
+      d = ((double)sesame_rs_value(m, m->rs_P, k, 1.f, tu) -
+           sesame_rs_value(m, m->rs_P, k, 0.f, tu)) / sesame_rs_width(m, density);
+  } else {
+    if (!(u > 0.f) || !(density > 0.f))
+      return 0.f * SESAME_pressure_from_internal_energy(density, u, m);
+    {
+      const float rho = eos_minf(density, FLT_MAX), uu = eos_minf(u, FLT_MAX);
+      struct sesame_cell c;
+      float P;
+      sesame_locate(m, sesame_log_input(rho), sesame_log_input(uu), &c);
+      P = sesame_exp(sesame_log_P_cell(m, &c, 1));
+      if (!(P > 0.f)) return 0.f;
+      if (which) {
+        const float *r1 = m->log_u + c.i_rho * m->num_T, *r2 = r1 + m->num_T;
+        d = (double)P / uu *
+            (sesame_log_P_slope(m, &c, 1) * sesame_frac_slope(r1[c.j1], r1[c.j1 + 1]) +
+             sesame_log_P_slope(m, &c, 2) * sesame_frac_slope(r2[c.j2], r2[c.j2 + 1]));
+      } else {
+        d = (double)P / rho * sesame_log_P_slope(m, &c, 0) *
+            sesame_frac_slope(m->log_rho[c.i_rho], m->log_rho[c.i_rho + 1]);
+      }
+    }
+  }
+  return eos_finite_float(d);
+}
+
+/* dP/drho|_u of the interpolant. */
+EOS_INLINE float SESAME_dP_drho_from_internal_energy(float density, float u,
+                                                     const struct SESAME_params *m) {
+  return sesame_dP(m, density, u, 0);
+}
+
+/* dP/du|_rho of the interpolant. */
+EOS_INLINE float SESAME_dP_du_from_internal_energy(float density, float u,
+                                                   const struct SESAME_params *m) {
+  return sesame_dP(m, density, u, 1);
+}
+
+/* Gamma = (1/rho) dP/du|_rho. */
+EOS_INLINE float SESAME_gruneisen_parameter_from_internal_energy(float density, float u,
+                                                                 const struct SESAME_params *m) {
+  const double r = density > 0.f ? (double)eos_minf(density, FLT_MAX) : (double)FLT_MIN;
+  return eos_finite_float((double)sesame_dP(m, density, u, 1) / r);
+}
+
+/* K_s = rho c_s^2 with the table's sound speed (SWIFT's interpolation of
+ * the c column, not a derivative of P: doc/table_families.md). */
+EOS_INLINE float SESAME_bulk_modulus_from_internal_energy(float density, float u,
+                                                          const struct SESAME_params *m) {
+  const double c = SESAME_soundspeed_from_internal_energy(density, u, m);
+  const double r = density > 0.f ? (double)eos_minf(density, FLT_MAX) : 0.;
+  return (float)eos_min(r * c * c, (double)FLT_MAX);
+}
+
+/* c_v = du/dT|_rho of the T(rho, u) interpolant (resampled grid where it
+ * holds (rho, u), else u / (T dlnT/dlnu) of log T on the cell; beyond a
+ * row's u range dlnT/dlnu = 1); FLT_MAX where T does not rise with u, 0
+ * where T is 0 (u <= 0, rho <= 0). */
+EOS_INLINE float SESAME_specific_heat_from_internal_energy(float density, float u,
+                                                           const struct SESAME_params *m) {
+  int k;
+  float tr, tu;
+  double dTdu;
+  if (sesame_rs_cell(m, density, u, &k, &tr, &tu)) {
+    dTdu = ((double)sesame_rs_value(m, m->rs_T, k, tr, 1.f) -
+            sesame_rs_value(m, m->rs_T, k, tr, 0.f)) / sesame_rs_width(m, u);
+  } else {
+    if (!(u > 0.f) || !(density > 0.f))
+      return 0.f * SESAME_temperature_from_internal_energy(density, u, m);
+    {
+      const float uu = eos_minf(u, FLT_MAX);
+      const float log_rho = sesame_log_input(density), log_u = sesame_log_input(uu);
+      const double T = sesame_exp(sesame_log_T_rho_u(m, log_rho, log_u));
+      const float *lT = m->log_T;
+      const float *r1, *r2;
+      struct sesame_cell c;
+      double s1, s2;
+      sesame_locate(m, log_rho, log_u, &c);
+      r1 = m->log_u + c.i_rho * m->num_T;
+      r2 = r1 + m->num_T;
+      /* d log T / d log u along each row (1 beyond the row's u range). */
+      s1 = c.o1 ? 1.
+                : (double)(lT[c.j1 + 1] - lT[c.j1]) * sesame_frac_slope(r1[c.j1], r1[c.j1 + 1]);
+      s2 = c.o2 ? 1.
+                : (double)(lT[c.j2 + 1] - lT[c.j2]) * sesame_frac_slope(r2[c.j2], r2[c.j2 + 1]);
+      dTdu = T / uu * ((1. - c.w) * s1 + c.w * s2);
+    }
+  }
+  if (!(dTdu > 0.)) return FLT_MAX;
+  return (float)eos_min(1. / dTdu, (double)FLT_MAX);
+}
+
 #endif /* EOSKIT_PLANETARY_SESAME_H */

@@ -702,4 +702,62 @@ EOS_INLINE float Til_density_from_pressure_and_internal_energy(float P, float u,
       til_density_from_pressure_and_internal_energy_d(mat, P, u, rho_ref, rho_sph));
 }
 
+/* ------------------------------------------------------------------------ */
+/* u(rho, T) and the derivatives (float, internal units).  A NaN input      */
+/* gives NaN; otherwise the same input policy as above.                      */
+
+/* u(rho, T) = u_cold(rho) + C_V T, T < 0 read as 0: the internal energy
+ * P(rho, T) evaluates P(rho, u) at. */
+EOS_INLINE float Til_internal_energy_from_density_and_temperature(float density, float T,
+                                                                  const struct Til_params *mat) {
+  if (isunordered(density, T)) return density + T;
+  return til_to_float(til_u_cold_d(mat, density) + (double)mat->C_V * (T > 0.f ? (double)T : 0.));
+}
+
+/* dP/drho|_u of SWIFT's P(rho, u) (analytic, in double: til_P_d). */
+EOS_INLINE float Til_dP_drho_from_internal_energy(float density, float u,
+                                                  const struct Til_params *mat) {
+  double P_r;
+  if (isunordered(density, u)) return density + u;
+  til_P_d(mat, density, u, &P_r, NULL);
+  return til_to_float(P_r);
+}
+
+/* dP/du|_rho of SWIFT's P(rho, u) (analytic, in double: til_P_d). */
+EOS_INLINE float Til_dP_du_from_internal_energy(float density, float u,
+                                                const struct Til_params *mat) {
+  double P_u;
+  if (isunordered(density, u)) return density + u;
+  til_P_d(mat, density, u, NULL, &P_u);
+  return til_to_float(P_u);
+}
+
+/* Gamma = (1/rho) dP/du|_rho, rho floored as in til_P_d. */
+EOS_INLINE float Til_gruneisen_parameter_from_internal_energy(float density, float u,
+                                                              const struct Til_params *mat) {
+  double P_u;
+  const double r = density > til_rho_floor(mat) ? (double)density : til_rho_floor(mat);
+  if (isunordered(density, u)) return density + u;
+  til_P_d(mat, r, u, NULL, &P_u);
+  return til_to_float(P_u / r);
+}
+
+/* K_s = rho c_s^2 with the family's sound speed (c_s >= c_s_min). */
+EOS_INLINE float Til_bulk_modulus_from_internal_energy(float density, float u,
+                                                       const struct Til_params *mat) {
+  const double r = density > til_rho_floor(mat) ? (double)density : til_rho_floor(mat);
+  double c;
+  if (isunordered(density, u)) return density + u;
+  c = til_soundspeed_d(mat, r, u);
+  return til_to_float(r * c * c);
+}
+
+/* c_v = du/dT|_rho = C_V (T is linear in u above the cold curve; below it T
+ * is floored at 0). */
+EOS_INLINE float Til_specific_heat_from_internal_energy(float density, float u,
+                                                        const struct Til_params *mat) {
+  if (isunordered(density, u)) return density + u;
+  return mat->C_V;
+}
+
 #endif /* EOSKIT_PLANETARY_TILLOTSON_H */
