@@ -1,5 +1,5 @@
 ACLOCAL_AMFLAGS = -I m4
-SUBDIRS = src tests examples doc bench
+SUBDIRS = src tests python examples doc bench
 
 # The benchmarks (bench/Makefile.am): never part of all or check.
 bench: all

@@ -87,6 +87,79 @@ PKG_CHECK_MODULES([GTEST], [gtest_main >= 1.10], [have_gtest=yes],
    AC_MSG_WARN([GoogleTest was not found: make check will skip the unit tests (install it with 'apt-get install libgtest-dev')])])
 AM_CONDITIONAL([EOSKIT_HAVE_GTEST], [test "x$have_gtest" = xyes])
 
+# The Python module (python/): pybind11 and NumPy's headers for the
+# interpreter PYTHON (default: the system python3, for which Debian's
+# python3-numpy and python3-pybind11 install).  Auto: built when they are
+# found; --enable-python without them is an error naming what is missing.
+AC_ARG_ENABLE([python],
+  [AS_HELP_STRING([--enable-python],
+    [build the Python module eoskit (pybind11, NumPy) @<:@default: when found@:>@])],
+  [], [enable_python=auto])
+AC_ARG_VAR([PYTHON], [the Python interpreter the module is built for])
+AC_ARG_WITH([python-sitedir],
+  [AS_HELP_STRING([--with-python-sitedir=DIR],
+    [where make install puts the Python module @<:@default: the interpreter's site-packages for the prefix@:>@])],
+  [PYTHON_SITEDIR="$withval"], [PYTHON_SITEDIR=])
+python_missing=
+AS_IF([test "x$enable_python" != xno], [
+  AS_IF([test "x$PYTHON" = x],
+    [AC_PATH_PROGS([PYTHON], [python3], [], [/usr/bin$PATH_SEPARATOR$PATH])])
+  AS_IF([test "x$PYTHON" = x],
+    [python_missing="python3 (apt-get install python3-dev)"],
+    [AC_MSG_CHECKING([for the Python headers of $PYTHON])
+     python_inc=`$PYTHON -c "import sysconfig; print(sysconfig.get_paths()[['include']])" 2>/dev/null`
+     AS_IF([test -f "$python_inc/Python.h"], [AC_MSG_RESULT([$python_inc])],
+       [AC_MSG_RESULT([no]); python_missing="Python.h of $PYTHON (apt-get install python3-dev)"])
+     AC_MSG_CHECKING([for NumPy's headers])
+     numpy_inc=`$PYTHON -c "import numpy; print(numpy.get_include())" 2>/dev/null`
+     AS_IF([test -n "$numpy_inc" && test -f "$numpy_inc/numpy/arrayobject.h"], [AC_MSG_RESULT([$numpy_inc])],
+       [AC_MSG_RESULT([no]); python_missing="$python_missing${python_missing:+, }NumPy for $PYTHON (apt-get install python3-numpy)"])
+     AC_MSG_CHECKING([for pybind11])
+     pybind11_inc=`$PYTHON -c "import pybind11; print(pybind11.get_include())" 2>/dev/null`
+     AS_IF([test -n "$pybind11_inc" && test -f "$pybind11_inc/pybind11/numpy.h"], [AC_MSG_RESULT([$pybind11_inc])],
+       [AC_MSG_RESULT([no]); python_missing="$python_missing${python_missing:+, }pybind11 for $PYTHON (apt-get install python3-pybind11 pybind11-dev)"])])
+  AS_IF([test -z "$python_missing"], [
+    PYTHON_CPPFLAGS="-I$pybind11_inc -I$python_inc -I$numpy_inc"
+    AC_MSG_CHECKING([whether a pybind11 module compiles])
+    AC_LANG_PUSH([C++])
+    save_CPPFLAGS="$CPPFLAGS"; CPPFLAGS="$CPPFLAGS $PYTHON_CPPFLAGS"
+    AC_COMPILE_IFELSE([AC_LANG_PROGRAM([[#include <pybind11/numpy.h>]], [[pybind11::array_t<float> a;]])],
+      [AC_MSG_RESULT([yes])],
+      [AC_MSG_RESULT([no]); python_missing="a compiling pybind11 (see config.log)"])
+    CPPFLAGS="$save_CPPFLAGS"
+    AC_LANG_POP([C++])])
+  AS_IF([test -n "$python_missing"],
+    [AS_IF([test "x$enable_python" = xyes],
+       [AC_MSG_ERROR([--enable-python: missing $python_missing])],
+       [AC_MSG_WARN([the Python module is not built: missing $python_missing]); enable_python=no])],
+    [enable_python=yes])
+])
+AS_IF([test "x$enable_python" = xyes && test "x$PYTHON_SITEDIR" = x], [
+  # The site-packages the interpreter searches for this prefix (Debian:
+  # dist-packages under /usr/local, its deb_system scheme under /usr).
+  python_prefix="$prefix"; test "x$python_prefix" = xNONE && python_prefix="$ac_default_prefix"
+  PYTHON_SITEDIR=`$PYTHON -c "
+import sys, sysconfig
+p = sys.argv[[1]]
+schemes = sysconfig.get_scheme_names()
+if p == '/usr/local' and sysconfig.get_default_scheme() == 'posix_local':
+    print(sysconfig.get_path('platlib'))
+elif p == '/usr' and 'deb_system' in schemes:
+    print(sysconfig.get_path('platlib', 'deb_system'))
+else:
+    print(sysconfig.get_path('platlib', 'posix_prefix', vars={'base': p, 'platbase': p}))
+" "$python_prefix"`
+  AS_IF([test "x$PYTHON_SITEDIR" = x], [AC_MSG_ERROR([$PYTHON did not report its site-packages: set --with-python-sitedir])])
+])
+AS_IF([test "x$enable_python" = xyes],
+  [AC_MSG_CHECKING([for pytest (make check of the Python module)])
+   AS_IF([$PYTHON -c "import pytest" 2>/dev/null], [have_pytest=yes], [have_pytest=no])
+   AC_MSG_RESULT([$have_pytest])])
+AC_SUBST([PYTHON_CPPFLAGS])
+AC_SUBST([PYTHON_SITEDIR])
+AC_SUBST([have_pytest])
+AM_CONDITIONAL([EOSKIT_BUILD_PYTHON], [test "x$enable_python" = xyes])
+
 # Developer mode: warnings are errors (check.sh --werror).
 AC_ARG_ENABLE([werror],
   [AS_HELP_STRING([--enable-werror], [treat compiler warnings as errors (developers)])],
@@ -103,11 +176,13 @@ AC_CONFIG_FILES([
   src/Makefile
   src/eoskit_config.h
   tests/Makefile
+  python/Makefile
   examples/Makefile
   doc/Makefile
   bench/Makefile
   eoskit.pc
 ])
+AC_CONFIG_FILES([python/test_python.sh], [chmod +x python/test_python.sh])
 AC_OUTPUT
 
 AC_MSG_NOTICE([
@@ -120,5 +195,6 @@ AC_MSG_NOTICE([
     yaml-cpp          : $YAML_CPP_LIBS
     eoskit program    : $enable_program
     GoogleTest        : $have_gtest
+    Python module     : $enable_python${PYTHON_SITEDIR:+ ($PYTHON, into $PYTHON_SITEDIR)}
     warnings as errors: $enable_werror
 ])

@@ -1,5 +1,5 @@
 nobase_dist_doc_DATA = architecture.md parameters.md tables.md tillotson.md table_families.md \
-  hdf5_io.md sph.md materials.md functions.md \
+  hdf5_io.md sph.md materials.md functions.md python.md \
   benchmarks-accuracy.md benchmarks-accuracy.tsv \
   benchmarks-speed.md stress.md benchmarks.md benchmarks-error.tsv benchmarks-error.txt \
   img/benchmarks-error-hm80-median.png img/benchmarks-error-hm80.png \

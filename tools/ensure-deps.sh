@@ -6,6 +6,7 @@ packages=(
   build-essential autoconf automake libtool pkg-config
   libhdf5-dev libgsl-dev libyaml-cpp-dev libcli11-dev libgtest-dev
   hdf5-tools python3 python3-h5py python3-numpy python3-matplotlib curl
+  python3-dev python3-pybind11 pybind11-dev python3-pytest
 )
 missing=()
 for p in "${packages[@]}"; do

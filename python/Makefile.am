@@ -1,0 +1,25 @@
+# The Python module eoskit (configure --enable-python; doc/python.md): the
+# package eoskit/ with its extension _eoskit.so, installed into the
+# interpreter's site-packages; make check runs its pytest suite.
+EXTRA_DIST = eoskit/__init__.py tests/test_eoskit.py tests/conftest.py
+
+if EOSKIT_BUILD_PYTHON
+eoskitpydir = $(PYTHON_SITEDIR)/eoskit
+eoskitpy_LTLIBRARIES = _eoskit.la
+eoskitpy_DATA = eoskit/__init__.py
+_eoskit_la_SOURCES = eoskit_module.cpp
+_eoskit_la_CPPFLAGS = -I$(top_builddir)/src -I$(top_srcdir)/src $(PYTHON_CPPFLAGS)
+# pybind11 asks for hidden symbols (only PyInit__eoskit is exported).
+_eoskit_la_CXXFLAGS = -Wall -Wextra -fvisibility=hidden $(EOSKIT_WERROR)
+_eoskit_la_LDFLAGS = -module -avoid-version -shared
+_eoskit_la_LIBADD = $(top_builddir)/src/libeoskit.la
+
+# The .la file is libtool's bookkeeping, not part of the Python package.
+install-data-hook:
+	rm -f $(DESTDIR)$(eoskitpydir)/_eoskit.la
+
+TESTS = test_python.sh
+endif
+
+clean-local:
+	rm -rf stage
