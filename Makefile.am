@@ -1,5 +1,5 @@
 ACLOCAL_AMFLAGS = -I m4
-SUBDIRS = src tests python examples doc bench
+SUBDIRS = src src/swift tests python examples doc bench
 
 # The benchmarks (bench/Makefile.am): never part of all or check.
 bench: all
@@ -10,6 +10,7 @@ pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = eoskit.pc
 
 EXTRA_DIST = README.md LICENSE COPYING check.sh run.sh tools/ensure-deps.sh tools/sanitize.sh tools/fuzz.sh \
+  tools/swift-check.sh tools/swift_check.py tools/swift_snapshot_check.c \
   .ci/run eoskit.pc.in m4/eoskit.m4 reference/swift_reference.hpp \
   fuzz/README.md \
   fuzz/corpus/hm80_table/crlf_2x2.txt \

@@ -3,6 +3,8 @@
 #ifndef EOSKIT_INLINE_H
 #define EOSKIT_INLINE_H
 
+#include <math.h>
+
 #if defined(__GNUC__) || defined(__clang__)
 #define EOS_INLINE __attribute__((always_inline)) static inline
 #else
@@ -36,10 +38,20 @@ EOS_INLINE double eos_min(double x, double bound) { return x < bound ? x : bound
 EOS_INLINE double eos_max(double x, double bound) { return x > bound ? x : bound; }
 #endif
 
-/* d as a float clamped to [-FLT_MAX, FLT_MAX] (NaN gives FLT_MAX, as
- * eos_min): a derivative that overflows float stays finite. */
+/* NaN inputs: every kernel returns NaN for a NaN input (doc/stress.md,
+ * "NaN inputs").  eos_nan_or(a, b, v) is v, or NaN if a or b is NaN: the
+ * value of a guard branch that NaN takes anyway (!(x > 0) holds for NaN),
+ * so that valid inputs pay nothing.  eos_nan_pass(x, v) is v, or x if x is
+ * NaN: for an input a formula does not use. */
+EOS_INLINE float eos_nan_or(float a, float b, float v) { return isunordered(a, b) ? a + b : v; }
+EOS_INLINE float eos_nan_pass(float x, float v) { return x == x ? v : x; }
+
+/* d as a float clamped to [-FLT_MAX, FLT_MAX], NaN kept: a derivative
+ * that overflows float stays finite. */
 EOS_INLINE float eos_finite_float(double d) {
-  return (float)eos_max(eos_min(d, 3.40282346638528859812e+38), -3.40282346638528859812e+38);
+  return d == d ? (float)eos_max(eos_min(d, 3.40282346638528859812e+38),
+                                 -3.40282346638528859812e+38)
+                : (float)d;
 }
 
 /* floor of a float known to lie well inside the int range, as an int:

@@ -206,6 +206,11 @@ void check_log_cell(int id, double x, double y, double hx, double hy, Worst &w) 
 /* The resampled grid at the centre (rho, u) of a cell of half-widths hr,
  * hu: P and T are linear in rho and in u there. */
 void check_linear_cell(int id, float rho, float u, double hr, double hu, Worst &w) {
+  /* Only cells inside the table: beyond its edge the kernels leave the grid. */
+  for (int k = -1; k <= 1; k += 2)
+    if (gas_out_of_table_from_internal_energy(float(rho + k * hr), u, (enum eos_planetary_material_id)id) ||
+        gas_out_of_table_from_internal_energy(rho, float(u + k * hu), (enum eos_planetary_material_id)id))
+      return;
   const Derivs v(id, rho, u);
   identities(id, rho, u, v, w);
   auto noise = [](double f) { return kNoiseUlp * ulp(f, FLT_EPSILON); };
@@ -543,8 +548,10 @@ TEST_F(Derivatives, SyntheticIdealGasTables) {
 }
 
 TEST_F(Derivatives, MirroredTables) {
-  const std::string dir = eoskit::test::mirror_dir();
-  if (!std::ifstream(dir + "/SESAME_iron_2140.txt")) GTEST_SKIP() << "no table mirror at " << dir;
+  EOSKIT_NEED_TABLES("HM80_HHe.txt", "HM80_ice.txt", "HM80_rock.txt", "SESAME_iron_2140.txt",
+                     "SESAME_basalt_7530.txt", "SESAME_water_7154.txt", "SS08_water.txt",
+                     "CMS19_H.txt", "CMS19_He.txt", "CD21_HHe.txt");
+  const std::string dir = eoskit::test::table_dir();
   const std::vector<int> ids = {200, 201, 202, 300, 301, 302, 303, 305, 306, 307};
   ASSERT_EQ(init_ids("EoS: {}\n", ids, dir), EOS_SUCCESS) << eos_last_error_message();
   for (int id : ids) {

@@ -28,17 +28,17 @@ struct MaterialInfo {
   double rho_ref_si;
   double u_ref_si;
   bool loaded;
+  /* Requested but not built (eos_init_options.allow_partial): the reason. */
+  std::string error = {};
 };
 
-/* What a family documents about its outputs (doc/stress.md checks it). */
+/* What a family documents about its outputs (doc/stress.md checks it).  A
+ * NaN input gives a NaN output in every family (doc/stress.md "NaN inputs");
+ * finite inputs are always covered. */
 struct OutputPolicy {
-  /* A finite output (and c_s > 0) for every float input, NaN and +-inf
-   * included. */
-  bool finite_for_every_input = false;
-  /* A finite output for every non-NaN input (+-inf clamped into the domain). */
+  /* A finite output (and c_s > 0) for every non-NaN float input, +-inf
+   * included (clamped into the domain). */
   bool finite_for_every_non_nan_input = false;
-  /* A NaN input gives a NaN output. */
-  bool nan_propagates = false;
 };
 
 /* The domain of a loaded material, internal units. */

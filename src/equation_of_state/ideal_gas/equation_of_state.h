@@ -94,7 +94,7 @@ EOS_INLINE float gas_specific_entropy_from_internal_energy(float density, float 
 /* u = c_v T. */
 EOS_INLINE float gas_internal_energy_from_density_and_temperature(float density,
                                                                   float temperature) {
-  return ideal_gas_nan_pass(
+  return eos_nan_pass(
       density, ideal_gas_internal_energy_from_temperature(density, temperature, &eos.idg));
 }
 
@@ -121,6 +121,13 @@ EOS_INLINE float gas_bulk_modulus_from_internal_energy(float density, float u) {
 /* c_v = du/dT|_rho. */
 EOS_INLINE float gas_specific_heat_from_internal_energy(float density, float u) {
   return ideal_gas_specific_heat_from_internal_energy(density, u, &eos.idg);
+}
+
+/* No table: always 0 (eos_table_flag in eos.h). */
+EOS_INLINE int gas_out_of_table_from_internal_energy(float density, float u) {
+  (void)density;
+  (void)u;
+  return 0;
 }
 
 #endif /* EOSKIT_IDEAL_GAS_EQUATION_OF_STATE_H */

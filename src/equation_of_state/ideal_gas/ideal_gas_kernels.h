@@ -12,8 +12,9 @@
  * pressure or temperature to [0, FLT_MAX]; results are clamped to the finite
  * float range, sound speeds are at least sqrt(FLT_MIN) ~ 1e-19 and densities
  * at least FLT_MIN.  So a finite input always gives a finite output and
- * c_s > 0; a NaN input propagates (it is the caller's to report).  Inside the
- * domain the formulas are SWIFT's, unchanged. */
+ * c_s > 0; a NaN input gives NaN, also where the formula does not use that
+ * input (it is the caller's to report).  Inside the domain the formulas are
+ * SWIFT's, unchanged. */
 #ifndef EOSKIT_IDEAL_GAS_KERNELS_H
 #define EOSKIT_IDEAL_GAS_KERNELS_H
 
@@ -100,8 +101,8 @@ EOS_INLINE float ideal_gas_internal_energy_from_pressure(float density, float pr
 
 /* c_s = sqrt(gamma (gamma-1) u). */
 EOS_INLINE float ideal_gas_soundspeed_from_internal_energy(float density, float u) {
-  (void)density;
-  return ideal_gas_soundspeed(ideal_gas_nonnegative(u) * hydro_gamma * hydro_gamma_minus_one);
+  return ideal_gas_soundspeed(eos_nan_pass(density, ideal_gas_nonnegative(u)) * hydro_gamma *
+                              hydro_gamma_minus_one);
 }
 
 /* c_s = sqrt(gamma P / rho). */
@@ -113,16 +114,15 @@ EOS_INLINE float ideal_gas_soundspeed_from_pressure(float density, float pressur
 /* T = (gamma-1) mu m_p u / k_B. */
 EOS_INLINE float ideal_gas_temperature_from_internal_energy(
     float density, float u, const struct ideal_gas_thermal_params *p) {
-  (void)density;
-  return ideal_gas_finite(p->temperature_per_internal_energy * ideal_gas_nonnegative(u));
+  return ideal_gas_finite(p->temperature_per_internal_energy *
+                          eos_nan_pass(density, ideal_gas_nonnegative(u)));
 }
 
 /* u = c_v T. */
 EOS_INLINE float ideal_gas_internal_energy_from_temperature(
     float density, float temperature, const struct ideal_gas_thermal_params *p) {
-  (void)density;
   return ideal_gas_finite(p->internal_energy_per_temperature *
-                          ideal_gas_nonnegative(temperature));
+                          eos_nan_pass(density, ideal_gas_nonnegative(temperature)));
 }
 
 /* P = (gamma-1) rho c_v T = rho k_B T / (mu m_p). */
@@ -155,24 +155,21 @@ EOS_INLINE float ideal_gas_specific_entropy_from_internal_energy(
 /* ------------------------------------------------------------------------ */
 /* Derivatives (the same domain policy; a NaN in either input gives NaN).   */
 
-/* x if x is NaN, else v: passes a NaN of an input a formula does not use. */
-EOS_INLINE float ideal_gas_nan_pass(float x, float v) { return isnan(x) ? x : v; }
-
 /* dP/drho|_u = (gamma-1) u. */
 EOS_INLINE float ideal_gas_dP_drho_from_internal_energy(float density, float u) {
-  return ideal_gas_nan_pass(density,
+  return eos_nan_pass(density,
                             ideal_gas_finite(hydro_gamma_minus_one * ideal_gas_nonnegative(u)));
 }
 
 /* dP/du|_rho = (gamma-1) rho. */
 EOS_INLINE float ideal_gas_dP_du_from_internal_energy(float density, float u) {
-  return ideal_gas_nan_pass(
+  return eos_nan_pass(
       u, ideal_gas_finite(hydro_gamma_minus_one * ideal_gas_positive(density)));
 }
 
 /* Grueneisen parameter Gamma = (1/rho) dP/du|_rho = gamma - 1. */
 EOS_INLINE float ideal_gas_gruneisen_parameter_from_internal_energy(float density, float u) {
-  return ideal_gas_nan_pass(density, ideal_gas_nan_pass(u, hydro_gamma_minus_one));
+  return eos_nan_pass(density, eos_nan_pass(u, hydro_gamma_minus_one));
 }
 
 /* Isentropic bulk modulus K_s = rho c_s^2 = gamma P = gamma (gamma-1) rho u. */
@@ -183,7 +180,7 @@ EOS_INLINE float ideal_gas_bulk_modulus_from_internal_energy(float density, floa
 /* c_v = du/dT|_rho = k_B / ((gamma-1) mu m_p). */
 EOS_INLINE float ideal_gas_specific_heat_from_internal_energy(
     float density, float u, const struct ideal_gas_thermal_params *p) {
-  return ideal_gas_nan_pass(density, ideal_gas_nan_pass(u, p->internal_energy_per_temperature));
+  return eos_nan_pass(density, eos_nan_pass(u, p->internal_energy_per_temperature));
 }
 
 #endif /* EOSKIT_IDEAL_GAS_KERNELS_H */

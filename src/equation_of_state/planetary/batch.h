@@ -104,7 +104,7 @@ EOS_INLINE void eos_batch_material(enum eos_batch_function f, size_t n, const fl
  * other). */
 EOS_INLINE unsigned int eos_batch_slot(int mat_id) {
   const unsigned int id = (unsigned int)mat_id;
-  return id < (unsigned int)eos_planetary_max_id ? eos.slot[id] : 0u;
+  return id < (unsigned int)eos_planetary_max_id ? eoskit_eos.slot[id] : 0u;
 }
 
 /* One chunk of at most EOS_BATCH_CHUNK particles with mixed materials:
@@ -134,7 +134,7 @@ EOS_INLINE void eos_batch_mixed_chunk(enum eos_batch_function f, size_t len, con
   for (s = 0; s <= eos_planetary_max_loaded; ++s)
     if (start[s + 1] > start[s])
       eos_batch_material(f, (size_t)(start[s + 1] - start[s]), ga + start[s], gb + start[s],
-                         &eos.material[s], go + start[s]);
+                         &eoskit_eos.material[s], go + start[s]);
   for (i = 0; i < len; ++i) out[order[i]] = go[i];
 }
 

@@ -16,8 +16,7 @@
 
 /* MaterialIDs, SWIFT's numbering, from the registry. */
 enum eos_planetary_material_id {
-#define EOS_MATERIAL(id, symbol, family, name, key, file, version, source) \
-  eos_planetary_id_##symbol = id,
+#define EOS_MATERIAL(id, symbol, ...) eos_planetary_id_##symbol = id,
 #include "materials.def"
 #undef EOS_MATERIAL
 };
@@ -48,7 +47,7 @@ struct eos_material {
 
 #define eos_planetary_max_loaded 64
 
-struct eos_parameters {
+struct eoskit_parameters {
   /* MaterialID -> index into material[]; 0 means not loaded. */
   unsigned char slot[eos_planetary_max_id];
   /* material[0] is the sentinel of unloaded IDs (family none). */
@@ -60,8 +59,10 @@ struct eos_parameters {
 extern "C" {
 #endif
 
-/* The parameters eos_init() fills (defined in the library). */
-extern struct eos_parameters eos;
+/* The parameters eos_init() fills (defined in the library).  Both names
+ * carry eoskit's prefix: SWIFT, which this module can replace
+ * (doc/swift.md), has its own `struct eos_parameters eos`. */
+extern struct eoskit_parameters eoskit_eos;
 
 #ifdef __cplusplus
 }
@@ -70,7 +71,8 @@ extern struct eos_parameters eos;
 /* The loaded material of an ID (the unloaded sentinel for any other ID). */
 EOS_INLINE const struct eos_material *eos_planetary_material(int mat_id) {
   const unsigned int id = (unsigned int)mat_id;
-  return &eos.material[id < (unsigned int)eos_planetary_max_id ? eos.slot[id] : 0];
+  const int slot = id < (unsigned int)eos_planetary_max_id ? eoskit_eos.slot[id] : 0;
+  return &eoskit_eos.material[slot];
 }
 
 /* The single dispatch: the loaded material's family kernel
@@ -232,6 +234,22 @@ EOS_INLINE float gas_bulk_modulus_from_internal_energy(float density, float u,
 EOS_INLINE float gas_specific_heat_from_internal_energy(float density, float u,
                                                         enum eos_planetary_material_id mat_id) {
   EOS_PLANETARY_DISPATCH(specific_heat_from_internal_energy, mat_id, density, u);
+}
+
+/* Where (rho, u) lies against the material's table: 0 inside, else
+ * eos_table_flag bits (eos_table_not_loaded for a material eos_init() did
+ * not load).  The dispatch of EOS_PLANETARY_DISPATCH for an int kernel. */
+EOS_INLINE int gas_out_of_table_from_internal_energy(float density, float u,
+                                                     enum eos_planetary_material_id mat_id) {
+  const struct eos_material *m_ = eos_planetary_material(mat_id);
+  switch (m_->family) {
+    case eos_family_idg: return idg_out_of_table_from_internal_energy(density, u, &m_->p.idg);
+    case eos_family_Til: return Til_out_of_table_from_internal_energy(density, u, &m_->p.Til);
+    case eos_family_HM80: return HM80_out_of_table_from_internal_energy(density, u, &m_->p.HM80);
+    case eos_family_SESAME:
+      return SESAME_out_of_table_from_internal_energy(density, u, &m_->p.SESAME);
+    default: return eos_table_not_loaded;
+  }
 }
 
 /* The batch (array) forms of the functions above. */

@@ -19,7 +19,7 @@
 #include "registry.hpp"
 
 extern "C" {
-struct eos_parameters eos;
+struct eoskit_parameters eoskit_eos;
 }
 
 namespace eoskit::module {
@@ -29,6 +29,8 @@ namespace {
 UnitSystem init_units;
 /* Owns the arrays (cold curves, tables) the loaded materials point into. */
 std::vector<std::unique_ptr<planetary::MaterialStorage>> storages;
+/* Requested materials that could not be built (allow_partial): the reason. */
+std::vector<std::pair<int, std::string>> failures;
 
 std::set<int> requested_materials(const Parameters &params, const eos_init_options &options) {
   std::set<int> ids;
@@ -105,18 +107,28 @@ void init(const Parameters &params, const UnitSystem &units, const eos_init_opti
     }
   }
   for (long k = 0; k < n; ++k)
-    if (failed[k]) std::rethrow_exception(failed[k]);
+    if (failed[k] && !options.allow_partial) std::rethrow_exception(failed[k]);
   int slot = 0;
   for (long k = 0; k < n; ++k) {
+    if (failed[k]) { /* allow_partial: keep the reason, load the rest */
+      try {
+        std::rethrow_exception(failed[k]);
+      } catch (const std::exception &e) {
+        failures.emplace_back(list[k], e.what());
+      } catch (...) {
+        failures.emplace_back(list[k], "an unknown failure");
+      }
+      continue;
+    }
     ++slot;
-    eos.material[slot] = built[k];
-    eos.slot[list[k]] = (unsigned char)slot;
+    eoskit_eos.material[slot] = built[k];
+    eoskit_eos.slot[list[k]] = (unsigned char)slot;
     if (owned[k]) storages.push_back(std::move(owned[k]));
     if (options.verbose)
       std::fprintf(stderr, "eoskit: loaded material %d (%s)\n", list[k],
                    planetary::find_material(list[k])->name);
   }
-  eos.num_loaded = slot;
+  eoskit_eos.num_loaded = slot;
   init_units = units;
 }
 
@@ -133,9 +145,9 @@ MaterialDescription describe_material(const eos_material &m) {
 }
 
 void print(std::ostream &out) {
-  out << "Planetary materials loaded: " << eos.num_loaded << "\n";
-  for (int s = 1; s <= eos.num_loaded; ++s) {
-    const eos_material &m = eos.material[s];
+  out << "Planetary materials loaded: " << eoskit_eos.num_loaded << "\n";
+  for (int s = 1; s <= eoskit_eos.num_loaded; ++s) {
+    const eos_material &m = eoskit_eos.material[s];
     const auto *e = planetary::find_material(m.mat_id);
     out << "  " << m.mat_id << " " << e->name << " [" << e->family << "]\n";
     std::istringstream lines(describe_material(m).details);
@@ -144,8 +156,9 @@ void print(std::ostream &out) {
 }
 
 void clean() {
-  eos = eos_parameters{};
+  eoskit_eos = eoskit_parameters{};
   storages.clear();
+  failures.clear();
 }
 
 MaterialDescription describe(int mat_id) {
@@ -157,13 +170,15 @@ std::vector<MaterialInfo> materials() {
   const double f_u = init_units.to_si(eos_quantity_specific_energy);
   std::vector<MaterialInfo> out;
   for (const auto &e : planetary::registry) {
-    const int slot = eos.slot[e.id];
+    const int slot = eoskit_eos.slot[e.id];
     MaterialInfo info{e.id, e.name, e.family, e.source, 1., 1e5, slot != 0};
     if (slot) {
-      const MaterialDomain d = describe_material(eos.material[slot]).domain;
+      const MaterialDomain d = describe_material(eoskit_eos.material[slot]).domain;
       info.rho_ref_si = d.rho_ref * f_rho;
       info.u_ref_si = d.u_ref * f_u;
     }
+    for (const auto &f : failures)
+      if (f.first == e.id) info.error = f.second;
     out.push_back(info);
   }
   return out;

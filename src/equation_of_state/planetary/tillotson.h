@@ -15,10 +15,11 @@
  * (tillotson_build.cpp) and interpolated here with cubic / bicubic Hermite
  * interpolation using the exact derivatives at the nodes.
  *
- * Input policy (every kernel returns a finite value for finite input):
- * rho <= 0 is read as a tiny positive density, u < 0 as u = 0 in P(rho, u)
- * and its derivatives (the formula has a pole at u = -u_0 eta^2), results
- * are clamped to +-FLT_MAX.  No allocation, no I/O, no abort. */
+ * Input policy (every kernel returns a finite value for finite input, and
+ * NaN for a NaN input): rho <= 0 is read as a tiny positive density, u < 0
+ * as u = 0 in P(rho, u) and its derivatives (the formula has a pole at
+ * u = -u_0 eta^2), results are clamped to +-FLT_MAX.  No allocation, no
+ * I/O, no abort. */
 #ifndef EOSKIT_PLANETARY_TILLOTSON_H
 #define EOSKIT_PLANETARY_TILLOTSON_H
 
@@ -26,6 +27,7 @@
 #include <stddef.h>
 #include <math.h>
 
+#include "../../eos.h"
 #include "../../inline.h"
 
 /* One Tillotson material, internal units.  The arrays belong to the library
@@ -38,6 +40,8 @@ struct Til_params {
   int mat_id;
   /* Sound-speed floor (see doc/tillotson.md). */
   double c_s_min;
+  /* Non-zero: SWIFT's c_s instead (EoS:planetary_soundspeed: swift). */
+  int soundspeed_swift;
   /* ln(1 K in internal temperature units): s = C_V (y - log_T_ref). */
   double log_T_ref;
   /* Cold curve: nodes x_i = cold_x0 + i cold_dx (x = ln rho), values u,
@@ -417,8 +421,55 @@ static inline double til_isen_y(const struct Til_params *m, double x, double u) 
 /* The double-precision functions the float kernels round.                  */
 
 /* c_s(rho, u) = sqrt(dP/drho|_u + P / rho^2 dP/du|_rho), >= c_s_min. */
+/* SWIFT's c_s (EoS:planetary_soundspeed: swift), float, in SWIFT's order of
+ * operations.  Per branch, with w = u/(u_0 eta^2) + 1, mu = eta - 1,
+ * nu = 1/eta - 1, E_a = exp(-alpha nu^2), E_b = exp(-beta nu), P_c tapered
+ * as in P:
+ *   c_c^2 = P_c/rho (1 + a + b/w) + b (w-1)/w^2 (2u - P_c/rho) + (A + B (eta^2-1))/rho,
+ *   c_e^2 = P_e/rho (1 + a + b E_a/w) + [b rho u/(w^2 eta^2) ((2u - P_e/rho)/(rho u_0)
+ *           + 2 alpha nu w/rho_0) + A/rho_0 (1 + mu/eta^2 (beta + 2 alpha nu - eta)) E_b] E_a;
+ * blended linearly in u over the hybrid range, like P; c^2 >= A/rho_0. */
+EOS_INLINE float Til_soundspeed_swift(float rho, float u, const struct Til_params *m) {
+  if (isunordered(rho, u)) return rho + u; /* NaN in, NaN out */
+  const float inv_rho_0 = 1.f / m->rho_0;
+  const float eta = rho * inv_rho_0;
+  const float inv_rho = 1.f / rho;
+  const float eta2 = eta * eta;
+  const float mu = eta - 1.f;
+  const float nu = 1.f / eta - 1.f;
+  const float w = u / (m->u_0 * eta2) + 1.f;
+  const float inv_w = 1.f / w;
+  const float inv_w2 = inv_w * inv_w;
+  const float E_b = expf(-m->beta * nu);
+  const float E_a = expf(-m->alpha * nu * nu);
+  float P_c = (m->a + m->b * inv_w) * rho * u + m->A * mu + m->B * mu * mu;
+  float P_e, c2_c, c2_e, c2;
+  if (eta < m->eta_zero)
+    P_c = 0.f;
+  else if (eta < m->eta_min)
+    P_c *= (eta - m->eta_zero) / (m->eta_min - m->eta_zero);
+  c2_c = P_c * inv_rho * (1.f + m->a + m->b * inv_w) +
+         m->b * (w - 1.f) * inv_w2 * (2.f * u - P_c * inv_rho) +
+         inv_rho * (m->A + m->B * (eta2 - 1.f));
+  P_e = m->a * rho * u + (m->b * rho * u * inv_w + m->A * mu * E_b) * E_a;
+  c2_e = P_e * inv_rho * (1.f + m->a + m->b * inv_w * E_a) +
+         (m->b * rho * u * inv_w2 / eta2 *
+              (inv_rho / m->u_0 * (2.f * u - P_e * inv_rho) + 2.f * m->alpha * nu * w * inv_rho_0) +
+          m->A * inv_rho_0 * (1.f + mu / eta2 * (m->beta + 2.f * m->alpha * nu - eta)) * E_b) *
+             E_a;
+  if ((1.f < eta) || (u < m->u_iv))
+    c2 = c2_c;
+  else if ((eta < 1.f) && (m->u_cv < u))
+    c2 = c2_e;
+  else
+    c2 = ((u - m->u_iv) * c2_e + (m->u_cv - u) * c2_c) / (m->u_cv - m->u_iv);
+  /* eos_maxf is fmaxf here (the bound is never NaN): a NaN c2 gives A/rho_0. */
+  return eos_minf(sqrtf(eos_maxf(c2, m->A * inv_rho_0)), FLT_MAX);
+}
+
 static inline double til_soundspeed_d(const struct Til_params *m, double rho, double u) {
   double P_r, P_u, c2;
+  if (m->soundspeed_swift) return Til_soundspeed_swift((float)rho, (float)u, m);
   const double r = rho > til_rho_floor(m) ? rho : til_rho_floor(m);
   const double P = til_P_d(m, r, u, &P_r, &P_u);
   c2 = P_r + P / (r * r) * P_u;
@@ -577,6 +628,7 @@ static inline double til_density_from_pressure_and_internal_energy_d(
  * at extreme input) is recomputed in double and clamped to FLT_MAX. */
 EOS_INLINE float Til_pressure_from_internal_energy(float density, float u,
                                                    const struct Til_params *mat) {
+  if (isunordered(density, u)) return density + u;
   if (!(u > 0.f)) u = 0.f;
   if (!(density > 0.f)) density = FLT_MIN;
   {
@@ -624,18 +676,21 @@ EOS_INLINE float Til_pressure_from_internal_energy(float density, float u,
 /* c_s(rho, u): the thermodynamic sound speed, in double, >= c_s_min. */
 EOS_INLINE float Til_soundspeed_from_internal_energy(float density, float u,
                                                      const struct Til_params *mat) {
+  if (isunordered(density, u)) return density + u;
   return til_to_float(til_soundspeed_d(mat, density, u));
 }
 
 /* T(rho, u) = (u - u_cold(rho)) / C_V, >= 0. */
 EOS_INLINE float Til_temperature_from_internal_energy(float density, float u,
                                                       const struct Til_params *mat) {
+  if (isunordered(density, u)) return density + u;
   return til_to_float(til_temperature_d(mat, density, u));
 }
 
 /* P(rho, T) = P(rho, u_cold(rho) + C_V T), T < 0 read as 0. */
 EOS_INLINE float Til_pressure_from_density_and_temperature(float density, float T,
                                                            const struct Til_params *mat) {
+  if (isunordered(density, T)) return density + T;
   const double t = T > 0.f ? (double)T : 0.;
   return Til_pressure_from_internal_energy(
       density, til_to_float(til_u_cold_d(mat, density) + (double)mat->C_V * t), mat);
@@ -644,24 +699,28 @@ EOS_INLINE float Til_pressure_from_density_and_temperature(float density, float 
 /* rho(P, T), see til_density_from_pressure_and_temperature_d. */
 EOS_INLINE float Til_density_from_pressure_and_temperature(float P, float T,
                                                            const struct Til_params *mat) {
+  if (isunordered(P, T)) return P + T;
   return til_to_float(til_density_from_pressure_and_temperature_d(mat, P, T));
 }
 
 /* s(rho, u). */
 EOS_INLINE float Til_entropy_from_internal_energy(float density, float u,
                                                   const struct Til_params *mat) {
+  if (isunordered(density, u)) return density + u;
   return til_to_float(til_entropy_d(mat, density, u));
 }
 
 /* u(rho, s). */
 EOS_INLINE float Til_internal_energy_from_entropy(float density, float entropy,
                                                   const struct Til_params *mat) {
+  if (isunordered(density, entropy)) return density + entropy;
   return til_to_float(til_internal_energy_from_entropy_d(mat, density, entropy));
 }
 
 /* P(rho, s). */
 EOS_INLINE float Til_pressure_from_entropy(float density, float entropy,
                                            const struct Til_params *mat) {
+  if (isunordered(density, entropy)) return density + entropy;
   return til_to_float(
       til_P_d(mat, density, til_internal_energy_from_entropy_d(mat, density, entropy), NULL,
               NULL));
@@ -670,6 +729,7 @@ EOS_INLINE float Til_pressure_from_entropy(float density, float entropy,
 /* c_s(rho, s). */
 EOS_INLINE float Til_soundspeed_from_entropy(float density, float entropy,
                                              const struct Til_params *mat) {
+  if (isunordered(density, entropy)) return density + entropy;
   return til_to_float(
       til_soundspeed_d(mat, density, til_internal_energy_from_entropy_d(mat, density, entropy)));
 }
@@ -677,12 +737,14 @@ EOS_INLINE float Til_soundspeed_from_entropy(float density, float entropy,
 /* u(rho, P). */
 EOS_INLINE float Til_internal_energy_from_pressure(float density, float P,
                                                    const struct Til_params *mat) {
+  if (isunordered(density, P)) return density + P;
   return til_to_float(til_internal_energy_from_pressure_d(mat, density, P));
 }
 
 /* s(rho, P) = s(rho, u(rho, P)). */
 EOS_INLINE float Til_entropy_from_pressure(float density, float P,
                                            const struct Til_params *mat) {
+  if (isunordered(density, P)) return density + P;
   return til_to_float(
       til_entropy_d(mat, density, til_internal_energy_from_pressure_d(mat, density, P)));
 }
@@ -690,6 +752,7 @@ EOS_INLINE float Til_entropy_from_pressure(float density, float P,
 /* c_s(rho, P) = c_s(rho, u(rho, P)). */
 EOS_INLINE float Til_soundspeed_from_pressure(float density, float P,
                                               const struct Til_params *mat) {
+  if (isunordered(density, P)) return density + P;
   return til_to_float(
       til_soundspeed_d(mat, density, til_internal_energy_from_pressure_d(mat, density, P)));
 }
@@ -698,6 +761,7 @@ EOS_INLINE float Til_soundspeed_from_pressure(float density, float P,
 EOS_INLINE float Til_density_from_pressure_and_internal_energy(float P, float u, float rho_ref,
                                                                float rho_sph,
                                                                const struct Til_params *mat) {
+  if (isunordered(P, u) || isunordered(rho_ref, rho_sph)) return P + u + rho_ref + rho_sph;
   return til_to_float(
       til_density_from_pressure_and_internal_energy_d(mat, P, u, rho_ref, rho_sph));
 }
@@ -758,6 +822,16 @@ EOS_INLINE float Til_specific_heat_from_internal_energy(float density, float u,
                                                         const struct Til_params *mat) {
   if (isunordered(density, u)) return density + u;
   return mat->C_V;
+}
+
+/* Out-of-table flags (eos_table_flag): rho outside [rho_min, rho_max], the
+ * range of the isentrope table (P, c_s and T are analytic everywhere);
+ * 0 for NaN. */
+EOS_INLINE int Til_out_of_table_from_internal_energy(float density, float u,
+                                                     const struct Til_params *mat) {
+  (void)u;
+  return (density < mat->rho_min ? eos_table_density_low : 0) |
+         (density > mat->rho_max ? eos_table_density_high : 0);
 }
 
 #endif /* EOSKIT_PLANETARY_TILLOTSON_H */
