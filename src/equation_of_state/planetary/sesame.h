@@ -771,13 +771,14 @@ EOS_INLINE double sesame_rs_width(const struct SESAME_params *m, float x) {
 }
 
 /* dP/drho|_u (which = 0) or dP/du|_rho (which = 1) of the interpolant P
- * comes from: the resampled grid where it holds (rho, u), else SWIFT's
+ * comes from: the resampled grid where it holds (rho, u) and P is
+ * interpolated there (not SESAME_RS_EXACT_P), else SWIFT's
  * log P = L(ln rho, ln u), whose slopes give P/rho dL/dx, P/u dL/dy. */
 EOS_INLINE float sesame_dP(const struct SESAME_params *m, float density, float u, int which) {
   int k;
   float tr, tu;
   double d;
-  if (sesame_rs_cell(m, density, u, &k, &tr, &tu)) {
+  if (sesame_rs_cell(m, density, u, &k, &tr, &tu) && !(m->rs_exact[k] & SESAME_RS_EXACT_P)) {
     if (which)
       d = ((double)sesame_rs_value(m, m->rs_P, k, tr, 1.f) -
            sesame_rs_value(m, m->rs_P, k, tr, 0.f)) / sesame_rs_width(m, u);
