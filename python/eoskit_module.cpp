@@ -56,7 +56,7 @@ struct StatusError {
 
 bool material_loaded(int id) {
 #if defined(EOS_PLANETARY)
-  return eos_planetary_material(id) != &eos.material[0];
+  return eos_planetary_material(id) != &eoskit_eos.material[0];
 #else
   return id == 0;
 #endif

@@ -526,8 +526,17 @@ TEST_F(Derivatives, SyntheticIdealGasTables) {
       auto log_cell = [&](double x, double y, double hx, double hy) { check_log_cell(id, x, y, hx, hy, w); };
       if (rs)
         resampled_cells(*rs, 2000, id, [&](float rho, float u, double hr, double hu) {
+          /* Cells where the grid missed the exact kernel take the exact
+           * path (rs_exact): P is SWIFT's log-bilinear interpolant there,
+           * not linear in the cell, and is checked by sesame_cells below. */
+          int k;
+          float tr, tu;
+          if (sesame_rs_cell(rs, rho, u, &k, &tr, &tu) &&
+              (rs->rs_exact[k] & (SESAME_RS_EXACT_P | SESAME_RS_EXACT_T)))
+            return;
           check_linear_cell(id, rho, u, hr, hu, w);
         });
+      if (rs) sesame_cells(*rs, 2000, id, log_cell);
       else if (id == 202)
         hm80_cells(eos_planetary_material(id)->p.HM80, 2000, id, log_cell);
       else
