@@ -46,6 +46,14 @@ EOS_INLINE double eos_max(double x, double bound) { return x > bound ? x : bound
 EOS_INLINE float eos_nan_or(float a, float b, float v) { return isunordered(a, b) ? a + b : v; }
 EOS_INLINE float eos_nan_pass(float x, float v) { return x == x ? v : x; }
 
+/* d as a float clamped to [-FLT_MAX, FLT_MAX], NaN kept: a derivative
+ * that overflows float stays finite. */
+EOS_INLINE float eos_finite_float(double d) {
+  return d == d ? (float)eos_max(eos_min(d, 3.40282346638528859812e+38),
+                                 -3.40282346638528859812e+38)
+                : (float)d;
+}
+
 /* floor of a float known to lie well inside the int range, as an int:
  * (int)floor(x) without a libm call where SSE4.1 is not enabled. */
 EOS_INLINE int eos_ifloorf(float x) {
