@@ -330,7 +330,9 @@ TEST(SphStatistics, ColumnsMatchTheParticles) {
   EXPECT_NEAR(last[4], ei, 1e-12 * escale);
   /* The tree's potential against direct summation. */
   EXPECT_NEAR(last[5], ep, grav ? 1e-3 * std::fabs(ep) : 0.);
-  if (grav) EXPECT_LT(last[5], 0.);
+  if (grav) {
+    EXPECT_LT(last[5], 0.);
+  }
   EXPECT_NEAR(last[6], last[3] + last[4] + last[5], 1e-12 * escale);
   double pscale = 0., lscale = 0.;
   for (size_t i = 0; i < p.size(); ++i) {
