@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 ACLOCAL_AMFLAGS = -I m4
 SUBDIRS = src src/swift tests python examples doc bench
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # eoskit: the whole test suite, every EoS configuration.
 #
 # Builds each configuration out of tree under build/check/<name> (ideal gas

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # eoskit: configure-time choice of the equation of state, SWIFT-style.
 AC_PREREQ([2.69])
 AC_INIT([eoskit], [0.1.0], [https://github.com/eoskit/eoskit/issues], [eoskit])

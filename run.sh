@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # eoskit: set up and run the main job on the built-in default.
 # Installs missing Debian packages (as root), bootstraps, builds the default
 # configuration (ideal gas, gamma = 5/3) under build/default, then runs the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # eoskit benchmarks: built and run only by `make bench` (never by `make all`
 # or `make check`).  The accuracy benchmark needs the planetary build and the
 # table mirror (EOSKIT_TABLE_MIRROR, default ../shared/eos_tables).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 nobase_dist_doc_DATA = architecture.md parameters.md tables.md tillotson.md table_families.md \
   hdf5_io.md sph.md gravity.md materials.md planets.md swift.md functions.md python.md \
   img/planets-earth_like.png \

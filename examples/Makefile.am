@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 EXTRA_DIST = EoSTables/get_eos_tables.sh EoSTables/README.md EoSTables/materials.list \
   .gitignore \
   README.md \

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* libFuzzer target: the HDF5 initial-conditions reader (src/io/ic_reader.cpp).
  * Any file -- truncated, corrupted, not HDF5 at all -- must give particles or
  * an eoskit::Error, never a crash, a hang or any other exception. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* libFuzzer target: the YAML parameter reader (src/eos/parameters.cpp) and
  * the unit system read from it (src/eos/units.cpp).  Every lookup a run makes
  * is exercised on every key of the EoS and InternalUnitSystem sections and on

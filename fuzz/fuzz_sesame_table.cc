@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* libFuzzer target: the SESAME-style table reader (src/tables/table_reader.cpp).
  * Any input must give a table or an eoskit::Error -- never a crash, a hang,
  * a leak or any other exception. */

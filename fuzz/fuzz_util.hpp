@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit fuzzers: shared helpers.  The readers take a path, so each input
  * is written to a private temporary file first. */
 #ifndef EOSKIT_FUZZ_UTIL_HPP

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # eoskit's configure helpers.
 
 # EOSKIT_CXX17: make the C++ compiler use ISO C++17.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # The Python module eoskit (configure --enable-python; doc/python.md): the
 # package eoskit/ with its extension _eoskit.so, installed into the
 # interpreter's site-packages; make check runs its pytest suite.

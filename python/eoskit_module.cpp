@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the Python extension module eoskit._eoskit (pybind11).
  *
  * A thin layer over the C API: eoskit/__init__.py broadcasts the arguments

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit reference formulas and transcriptions of SWIFT's planetary methods,
  * written independently of eoskit's kernels; shared by the tests
  * (test_table_families, test_swift_compat) and the accuracy and error

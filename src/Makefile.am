@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # eoskit: one library per layer.
 #   libeoskit      the equation of state a host code links (installed): the
 #                  kernels' cold path, parameters, units, tables, cache.

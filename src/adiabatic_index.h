@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the adiabatic index gamma and its powers, chosen at configure time
  * (--with-adiabatic-index).  Each power has an exact, fast form for each
  * allowed gamma: cube and square roots for 5/3, 4/3 and 2.  Where no closed

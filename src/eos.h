@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the library's C entry points (initialisation, units, printing).
  *
  * The kernels in equation_of_state.h read the global that eos_init() fills

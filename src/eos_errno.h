@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: status codes and the replaceable error handler (GSL-style).
  *
  * Functions that can fail come in a status-returning form: they return

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the equation of state chosen at configure time.
  *
  * Includes exactly one src/equation_of_state/<eos>/equation_of_state.h.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: how the hot-path kernels are declared.  `static inline` is C99;
  * always_inline asks GCC/Clang to inline even at -O1, as SWIFT does. */
 #ifndef EOSKIT_INLINE_H

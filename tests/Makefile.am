@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # make check: unit tests of the configured EoS, the parameter reader, the CLI,
 # and the C-compatibility programs.
 AM_CPPFLAGS = -I$(top_builddir)/src -I$(top_srcdir)/src -I$(top_srcdir)/reference $(GTEST_CFLAGS) $(YAML_CPP_CFLAGS) \

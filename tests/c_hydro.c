@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: a small C "hydro" program, built against the installed headers
  * and library in strict C99 (and as C++17), as a C host code like SWIFT
  * would be.  It initialises the EoS, computes pressures, sound speeds and a

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit planets from C (planetary build): an Earth-like Tillotson planet
  * through planet.h, built against the installed headers and library with
  * strict C99 flags.  Prints the summary; exits non-zero on any failure. */

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # eoskit: the Automake test driver of make check.  Like Automake's
 # test-driver, but it records one result per case, not per program, so that
 # a case skipped inside a test program shows in the "# SKIP:" count (and in

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """eoskit tests: opens an eoskit snapshot with h5py and checks that it has the
 layout SWIFT users and swiftsimio expect (names, shapes and types of the
 header, unit and dataset attributes).  Exit 77 (skip) without h5py/numpy."""

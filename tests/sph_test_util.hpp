@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit tests: the particle sets and run settings the SPH tests share. */
 #ifndef EOSKIT_TESTS_SPH_TEST_UTIL_HPP
 #define EOSKIT_TESTS_SPH_TEST_UTIL_HPP

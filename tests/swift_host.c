@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit's tests: a stand-in for SWIFT's programs, built against the fake
  * SWIFT tree (tests/data/fake_swift) after eoskit-swift-setup has put its
  * shim in.  It calls the adapter as SWIFT does: eos_init() as swift.c does

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # shellcheck shell=dash
 # eoskit tests: where the real EoS tables are (sourced by make check's
 # AM_TESTS_ENVIRONMENT and by the test scripts; test_util.hpp's table_dir()

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # eoskit: the C-compatibility test and the README's examples.
 #  1. The selected header (and all it includes) compiles as strict C99
 #     (-std=c99 -Wall -Wextra -pedantic -Werror) and as strict C++17, and

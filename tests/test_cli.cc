@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit tests: the eval and info subcommands, on strings. */
 #include <gtest/gtest.h>
 

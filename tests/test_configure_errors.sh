@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # eoskit: configure's error paths.  An unknown choice lists the valid ones; a
 # missing library names the Debian package.  Configuration-independent, so it
 # runs in the default configuration only (skipped, exit 77, elsewhere).

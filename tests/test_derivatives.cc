@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit tests: u(rho, T) and the derivatives of the C API
  *   gas_dP_drho_from_internal_energy              dP/drho|_u
  *   gas_dP_du_from_internal_energy                dP/du|_rho

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # eoskit: the eoskit program end to end (options, exit codes, output forms).
 set -uo pipefail
 : "${top_builddir:?}" "${EOSKIT_EOS:?}" "${EOSKIT_GAMMA:?}"

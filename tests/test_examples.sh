@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # make check: small versions of the example scenes in examples/ (seconds each).
 # Prints one PASS:/FAIL:/SKIP:/XFAIL: line per scene with its figures (N/A:
 # for a scene this build cannot run, not counted); exits 0 if all that apply

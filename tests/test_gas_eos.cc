@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit tests: the configured module's formulas against independent
  * double-precision computations, round trips, and gamma's powers.
  *

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 #
 # Test of examples/EoSTables/get_eos_tables.sh against the local table folder.
 #

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit tests: self-gravity (src/gravity): the octree against direct
  * summation, the softening kernel, conservation and the error paths. */
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit tests: HDF5 files as other tools write them and snapshot writing
  * under stress -- WoMa's layout (hard-linked spellings, BoxSize [0, 0, 0]),
  * two spellings with equal or different data, a /Parameters group of many

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit tests: SWIFT-format HDF5 initial conditions and snapshots.  Every
  * file is made here with the HDF5 C API (no external test data): round trips,
  * unit conversion, both SWIFT naming conventions and shapes, every reader

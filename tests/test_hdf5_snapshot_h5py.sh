@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # eoskit tests: a snapshot written by eoskit opens in h5py with SWIFT's layout
 # (tests/check_snapshot_h5py.py).  Skipped (77) without python3, h5py or numpy.
 set -u

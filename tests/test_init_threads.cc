@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit tests: eos_init_with_options() and eos_clean() from several threads
  * (every configuration).  Of concurrent initialisations exactly one
  * succeeds and the others return EOS_ESTATE; eos_clean() waits for an

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit tests: a NaN input gives NaN, for every function of every family
  * of the configured EoS (doc/stress.md, "NaN inputs"), so that a host
  * code's NaN is never hidden behind a number; the same calls with the NaN

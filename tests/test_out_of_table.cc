@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit tests: states outside the table of their material are flagged
  * (gas_out_of_table_from_internal_energy, eos_table_flag) and counted in
  * eoskit eval's report on stderr; the functions still answer there

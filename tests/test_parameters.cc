@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit tests: parameter files, units and the error handler, with every
  * error path provoked on purpose (GSL-style). */
 #include <gtest/gtest.h>

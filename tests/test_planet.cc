@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit planets: profiles against analytic solutions (constant density,
  * Lane-Emden polytropes), the solve modes, bad input, particles, the impact
  * orbit and the C entry points. */

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # eoskit planet: bad input gives a clear error naming the layer and the
 # reason (a table missing, an unknown key or material, a layer order that
 # inverts the density, a mass no profile reaches, a relation the material

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* Correctness of the speed paths (planetary build):
  *  - the O(1) SESAME index maps give exactly the cell of the direct method
  *    (SWIFT's three binary searches), so P and c_s are bit-for-bit those of

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit tests: the SPH driver (kernels, neighbours, density, forces,
  * conservation, Sod shock tube, NaN detection). */
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit tests: the SPH driver's error paths -- a bad state, a time step
  * below dt_min, a clock that cannot advance, absurd snapshot times, far-off
  * positions -- each stopping with a message that names the particle or the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit tests: self-gravity in the SPH driver (Gravity: keys, the KDK
  * scheme with gravity, conservation, Potentials in snapshots). */
 #include <gtest/gtest.h>

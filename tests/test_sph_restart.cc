@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit tests: checkpoints and `eoskit sph --restart` (Restarts:): a run
  * killed by SIGKILL and continued ends with the same snapshot, dataset by
  * dataset, as an uninterrupted run; checkpoints of another run or

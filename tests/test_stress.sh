@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # eoskit: the short stress run (eoskit stress) of the configured EoS -- every
 # function of every material that loads, over the probe grid and random
 # points.  Fails on any policy violation (doc/stress.md) and then prints the

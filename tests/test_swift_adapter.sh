@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # eoskit: the SWIFT adapter and eoskit-swift-setup, installed as a user
 # installs them, against a fake SWIFT tree (tests/data/fake_swift: SWIFT's
 # interfaces, written for these tests).

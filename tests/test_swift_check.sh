@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # eoskit: the SWIFT integration check (tools/swift-check.sh, doc/swift.md),
 # run only when SWIFT_SOURCE_DIR names a SWIFT source tree: it builds SWIFT
 # twice and runs its examples (tens of minutes).  Skipped (77) otherwise.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* What the SWIFT adapter (src/swift/, doc/swift.md) needs from the library:
  *  - parameters from a host's parser (eos_init_options.parameters): read as
  *    the same keys in a file, each pair's `used` set exactly when eoskit read

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* The HDF5 cache of prepared planetary materials (src/tables/table_cache.*):
  *  - XXH64 against its published value for empty input;
  *  - round trip: a material loaded from the cache gives bit-identical P, c_s,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit tests: the HM80 and SESAME-style table families of the planetary
  * EoS (hm80.h, sesame.h, sesame_build.cpp, hm80_build.cpp).
  *

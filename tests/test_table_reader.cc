@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* Tests of the HM80 and SESAME-style table readers (src/tables).
  *
  * Synthetic tables, small and written into a temporary directory, exercise

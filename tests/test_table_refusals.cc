@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit tests: planetary tables that cannot be used are refused, with a
  * message naming the file and what is wrong, and nothing replaces them:
  *  - an explicit EoS:planetary_*_table_file that is missing, a directory,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit tests: the Tillotson family (MaterialIDs 100-104, 190-199).
  *
  *  - P(rho, u) against an independent double transcription of SWIFT's

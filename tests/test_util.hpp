@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit tests: small shared helpers. */
 #ifndef EOSKIT_TEST_UTIL_HPP
 #define EOSKIT_TEST_UTIL_HPP

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # eoskit: installs the Debian packages the build and the tests need.
 # As root it runs apt-get itself; otherwise it prints the exact command.
 set -uo pipefail

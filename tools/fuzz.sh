@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # eoskit: libFuzzer runs of the input parsers -- the HM80 and SESAME-style
 # table readers, the YAML parameter reader and the HDF5 IC reader
 # (fuzz/fuzz_*.cc, seed corpora in fuzz/corpus/<target>/).

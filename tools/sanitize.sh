@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # eoskit: the test suite under AddressSanitizer + UndefinedBehaviorSanitizer.
 #
 # Configures a separate out-of-tree build (default build/sanitize/<eos>) with

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # eoskit's SWIFT integration check (doc/swift.md).
 #
 #   tools/swift-check.sh [--work DIR] [--reuse] [--jobs N] [--only CASE,...] SWIFT_SOURCE_DIR

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """Helpers of eoskit's SWIFT integration check (tools/swift-check.sh).
 
   compare A.hdf5 B.hdf5 [--require-identical]

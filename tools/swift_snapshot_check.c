@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit's SWIFT integration check (tools/swift-check.sh): every particle's
  * pressure in a SWIFT snapshot against eoskit's P(rho, u, MaterialID).
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit accuracy benchmark (planetary build): prints figures, no pass/fail.
  *
  *   eoskit_bench_accuracy [--tables DIR] [--tsv FILE]

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit accuracy benchmark: evaluation counts of the inverse functions.
  *
  * This translation unit includes eoskit's own kernel headers with the double

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit accuracy benchmark: evaluation counts of the inverse functions
  * (eval_counts.cpp explains how they are counted). */
 #ifndef EOSKIT_BENCH_EVAL_COUNTS_HPP

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """Driver-level error against wall time (issue 5): resolution ladders of the
 SPH driver on scenes with known answers.
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Driver-level error against wall time (ladder.py): Sod 1D and 3D, both kernels, and the
 # planar impact, over resolution ladders.  A benchmark, not a test (~5-10 min on 2 cores).
 #   bench/driver/ladder.sh [--eoskit PROG ...] [--tables DIR] [--threads N] [--repeats N] [--quick]

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit run-time-against-error benchmark (bench/error, issue 5).
  *
  *   eoskit_error_bench [--tables DIR] [--tsv FILE] [--repeats N] [--n N]

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """Plots of bench/error/error_bench.cpp's TSV: one PNG per family, error
 (95th percentile of the relative error, log) against ns per call (log), one
 marker per method, one colour per function (P, c_s, T), one point per

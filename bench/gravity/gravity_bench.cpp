@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit benchmark: the cost and accuracy of self-gravity as N grows.
  *
  * For each N (Plummer spheres, G = M = a = 1, epsilon = 1e-3 a) it times the

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """Plots bench/gravity's TSV: time per gravity evaluation against N, with
 the N log N and N^2 slopes for reference.
 Usage: plot_gravity.py FILE.tsv [FILE2.tsv ...] OUT.png"""

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """eoskit planet against WoMa and SEAGen, side by side in one run.
 
     compare_woma.py --woma DIR --seagen DIR [--eoskit PATH] [--tables DIR]

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit speed benchmark (bench/speed): ns per call of the planetary kernels,
  * the O(1) SESAME lookups against the direct method (SWIFT's binary
  * searches, sesame.h *_direct) measured side by side in the same run, the

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 #
 # get_eos_tables.sh -- fetch and verify the tabulated planetary equations of
 # state (SWIFT's HM80, SESAME-style, ANEOS, AQUA, CMS19 and CD21 tables) that

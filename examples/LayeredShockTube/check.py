@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """Layered shock tube check: no NaN (every field finite), mass conserved
 (sum of masses per material), total energy (kinetic + internal) conserved to
 --max-energy (default 1e-2), and pressure continuity across the iron/water

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Layered shock tube: hot SESAME iron (300) | cold SESAME water (302), 3D thin tube.
 # SI internal units.  Tables: --tables DIR (run.sh passes only the two needed).
 InternalUnitSystem:

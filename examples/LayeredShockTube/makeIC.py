@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """Layered shock tube ICs (3D, thin periodic tube [0, 2) x w x w, w = 6 a):
 hot SESAME iron (300, rho 7850, u 3e5 J/kg, P ~ 4.8 GPa) in [0, 1) against
 cold SESAME water (302, rho 1000, u 1e5 J/kg, P ~ 0) in [1, 2): one lattice

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Layered shock tube, SESAME iron (300) | SESAME water (302), 3D thin tube,
 # N = 2 x 128 x 6 x 6 = 9,216.  The run gets a table folder holding ONLY the two
 # tables it needs (symlinks), which shows the lazy loading: loading any other

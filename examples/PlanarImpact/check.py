@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """Planar impact check: the Rankine-Hugoniot state from the SAME EoS (eoskit
 eval) against the plateau of the snapshot.
 

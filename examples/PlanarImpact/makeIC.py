@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """Planar impact ICs: two slabs of one material colliding at +-v in 3D, in the
 box [0, 3L) x w x w (L = 1 m, w = nt a, periodic across): slab 1 in
 [L/2, 3L/2) moves at +v, slab 2 in [3L/2, 5L/2) at -v; they collide at

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Planar impact of two slabs of Tillotson granite (MaterialID 101) at +-500 m/s.
 # SI internal units; the run ends when each shock has crossed ~1/4 of its slab.
 InternalUnitSystem:

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Planar impact of two slabs of SESAME iron 2140 (MaterialID 300, table SESAME_iron_2140.txt) at +-500 m/s.
 # SI internal units; the run ends when each shock has crossed ~1/4 of its slab.
 InternalUnitSystem:

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Planar impact: Tillotson granite (101) and SESAME iron (300) slabs at +-500 m/s,
 # 3D, N = 20,480 each (2 x 160 x 8 x 8).  ICs, run, Rankine-Hugoniot check, plots.
 #   ./run.sh [granite|iron]   (default: both)

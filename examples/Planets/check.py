@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """Checks what `eoskit planet` wrote: the profile TSV(s) and the SWIFT IC.
     check.py --profile P.tsv [--profile Q.tsv] [--ic IC.hdf5] [--impact]
 Profile: r increasing from 0, enclosed mass increasing to M, P decreasing,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # An Earth-like planet: Tillotson iron core, Tillotson granite mantle (no tables needed).
 # eoskit planet earth_like.yml  ->  earth_like_profile.tsv, earth_like_profile.png, earth_like.hdf5
 # Given M and R, eoskit finds the core radius R_1 (WoMa's gen_prof_L2_find_R1_given_M_R).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # An ice giant (Uranus-like) of Hubbard & MacFarlane (1980) materials, three layers:
 # HM80 rock core, HM80 H2O-CH4-NH3 ice mantle, HM80 H-He atmosphere (tables needed:
 # HM80_rock.txt, HM80_ice.txt, HM80_HHe.txt; see ../EoSTables/get_eos_tables.sh).

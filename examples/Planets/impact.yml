@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # A giant impact: a 0.887 M_earth target and a 0.133 M_earth impactor, each a
 # Tillotson iron core (30 % of the mass) under a Tillotson granite mantle (no
 # tables needed), meeting at 45 degrees at the mutual escape speed, started

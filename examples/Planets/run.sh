@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Planets: profile (TSV), plot (PNG) and 1e5-particle SWIFT ICs of an Earth-like
 # Tillotson planet, a SESAME iron/basalt planet and an HM80 ice giant, and the ICs
 # of a giant impact; each with the SPH density error of its particles.

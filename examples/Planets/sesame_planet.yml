@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # A SESAME iron core and SESAME basalt mantle (tables SESAME_iron_2140.txt and
 # SESAME_basalt_7530.txt; see ../EoSTables/get_eos_tables.sh), both adiabatic.
 # Given M and R, eoskit finds the core radius.

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """Settled slab ICs: material layers stacked along x in pressure equilibrium,
 3D, periodic in every direction (box [0, 1) x nt a x nt a, a = 1 / nx, one
 cubic lattice; periodic in x too, so the last layer touches the first).

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Settled slab: Tillotson granite (101) on Tillotson iron (100) at P0 = 100 MPa, layers along
 # x, periodic in every direction, 3D, 64 x 8 x 8 = 4,096 particles.  ICs, settling rounds,
 # the stability run, its time series (../tools/stability.py) and plot.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Settled slab, stability run: 10 t_cross (t_cross = 0.5 m / 2612 m/s = 1.91e-4 s, the granite
 # layer's sound crossing), a snapshot every 1e-4 s.
 # Layers along x, periodic in every direction (makeIC.py); SI internal units.

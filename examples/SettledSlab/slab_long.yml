@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Settled slab, long stability run (run.sh --long): ~20 t_cross (t_cross = 1.91e-4 s), a
 # snapshot every 2e-4 s.
 # Layers along x, periodic in every direction (makeIC.py); SI internal units.

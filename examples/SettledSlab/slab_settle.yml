@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Settled slab, settling round: one sound crossing of the granite layer (t_cross = 0.5 m /
 # 2612 m/s = 1.91e-4 s); run.sh then restarts the last snapshot at rest (makeIC.py --from).
 # Layers along x, periodic in every direction (makeIC.py); SI internal units.

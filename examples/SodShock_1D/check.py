@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """Sod 1D check: L1(rho) of a snapshot against the exact solution (0.5 < x < 1.5)
 and the convergence slope over a resolution ladder run here.
 Usage: check.py [--snapshot sodShock_0001.hdf5] [--ladder 200,400,800] [--max-l1 X]

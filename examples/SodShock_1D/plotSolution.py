@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """Plots a Sod 1D snapshot against the exact solution.
 Usage: plotSolution.py [SNAPSHOT] [PNG]"""
 import os

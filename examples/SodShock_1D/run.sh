@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Sod shock tube 1D: ICs (N = 900: 800 | 100), run, check (L1 and a
 # convergence ladder nx = 200 ... 1600), plot.  Needs eoskit built with
 # --with-hydro-dimension=1 and ideal-gas gamma 5/3 or planetary (material 0)

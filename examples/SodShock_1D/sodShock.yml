@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Sod shock tube in 1D (SWIFT's examples/HydroTests/SodShock_1D, eoskit version).
 # SI internal units (the ICs carry /Units in SI too).
 InternalUnitSystem:

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Particle-updates per second of `eoskit sph` on the Sod 3D scene, at two sizes
 # (24,624 and 99,792 particles: SWIFT's reference runs) and 1 and 2 threads.
 # Runs t = 0 -> 0.05 (a quarter of the scene) without snapshots and prints a

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """Sod shock tube ICs in 3D: cubic lattices in the periodic box [0, 2] x Ly x Ly,
 left spacing a = 1/nx (rho = 1), right spacing 2a (rho = 0.125), equal masses,
 interface at x = 1 and its mirror at x = 0/2; Ly = nt a.  The set-up of SWIFT's

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Sod shock tube 3D: ICs, run, check (L1 and convergence ladder), plot.
 #   ./run.sh            N = 24,624 (38 x 24 x 24 | 19 x 12 x 12)
 #   ./run.sh --large    N = 99,792 (154 x 24 x 24 | 77 x 12 x 12)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Sod shock tube in 3D (SWIFT's examples/HydroTests/SodShock_3D, eoskit version).
 # eta = 1.487 (~93 neighbours with Wendland C2): the set-up of SWIFT's reference runs.
 # SI internal units (the ICs carry /Units in SI too).

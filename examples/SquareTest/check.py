@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """Square test check: pressure equilibrium, the pressure blip and the drift of
 the square.
 

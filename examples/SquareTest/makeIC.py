@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """Square test ICs (quasi-2D, in 3D): a dense square [1/4, 3/4]^2 inside a
 lighter medium in the box [0,1) x [0,1) x nz a, periodic, at rest and at one
 pressure P0.  One cubic lattice of spacing a = 1/n for both (so the particle

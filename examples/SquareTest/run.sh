@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Square test, quasi-2D in 3D (48 x 48 x 6 = 13,824 particles): a dense square in
 # pressure equilibrium should stay put.  ICs, run, check, plot.
 #   ./run.sh [--long] [ideal|planetary]   (default: the one(s) this eoskit can run)

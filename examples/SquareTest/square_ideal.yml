@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Square test: ideal gas (MaterialID 0), rho 4 in 1, P = 2.5; t = 0.5 (~2 sound crossings of the square).
 # SI internal units.
 InternalUnitSystem:

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Square test, long run (hydro stability): ideal gas (MaterialID 0), rho 4 in 1, P = 2.5;
 # t = 10 (~20 sound crossings of the square, t_cross = 0.5 / 1.02 = 0.49), a snapshot every 0.5.
 # SI internal units.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Square test: Tillotson granite (101) in Tillotson water (102), equal pressure; t = 2e-4 s (~1 sound crossing of the square in granite).
 # SI internal units.
 InternalUnitSystem:

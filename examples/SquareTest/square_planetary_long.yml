@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Square test, long run (hydro stability): Tillotson granite (101) in Tillotson water (102),
 # equal pressure; t = 4e-3 s (~20 sound crossings of the square in granite, t_cross = 0.5 m /
 # 2606 m/s = 1.92e-4 s), a snapshot every 2e-4 s.

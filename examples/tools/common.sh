@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # Sourced by the examples' run.sh: finds the eoskit program and Python.
 #   EOSKIT  the eoskit program (default: eoskit on PATH, else ../../build/default/src/eoskit)
 #   PYTHON  the interpreter with Debian's numpy, h5py, matplotlib (default /usr/bin/python3)

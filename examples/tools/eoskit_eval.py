@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """Batch access to `eoskit eval` (MAT_ID RHO U -> MAT_ID RHO U P C_S T S, SI).
 
 The examples compute their reference states from the SAME equation of state

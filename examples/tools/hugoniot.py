@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """Rankine-Hugoniot shocked state of a material from the SAME EoS as the run
 (eoskit eval, through eoskit_eval.py).
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """Exact Riemann solver for an ideal gas (Toro 2009, chapter 4).
 
     rho, v, P = solve(x, t, x0, left=(rho_L, v_L, P_L), right=(rho_R, v_R, P_R), gamma)

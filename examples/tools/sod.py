@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """The Sod shock tube of the SodShock_1D / SodShock_3D examples.
 
 SWIFT's states rho_L = 1, P_L = 1, v = 0 | rho_R = 0.125, P_R = 0.1, ideal gas

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """Check of the Sod examples: L1 errors of a snapshot against the exact
 solution and the convergence slope over a resolution ladder that this script
 runs itself (eoskit sph on small ICs in a temporary folder).

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """Hydro stability of a static scene: a time series over its snapshots.
 
 For scenes that should stay at rest (SquareTest, SettledSlab).  Components are

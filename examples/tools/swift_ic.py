@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """Shared helpers for the eoskit examples: SWIFT-format initial conditions,
 snapshot reading, lattices and the SPH density of a lattice.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """eoskit: SWIFT-style equations of state, from Python.
 
     import eoskit

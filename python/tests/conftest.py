@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """Shared set-up of the eoskit Python tests (run by python/test_python.sh)."""
 import math
 import os

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """pytest suite of the Python module eoskit: values bit for bit those of the
 C API (the scalar C functions, and eoskit eval), broadcasting, dtypes, every
 error path, threads."""

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the subcommands of the eoskit program, as functions so that the
  * tests can run them on strings. */
 #ifndef EOSKIT_CLI_COMMANDS_HPP

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit eval: the scripting interface.  Input and output forms are stable.
  *
  * The input is read and answered in blocks: a block ends after 4096 lines or

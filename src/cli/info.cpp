@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit info: configuration, units and the material x function matrix. */
 #include <algorithm>
 #include <cstdio>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit planet: YAML file -> profiles (TSV, PNG), particles, impact ICs. */
 #include "planet_command.hpp"
 

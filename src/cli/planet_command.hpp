@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit planet: profiles, particles and impact initial conditions from a
  * YAML file (see doc/planets.md). */
 #ifndef EOSKIT_CLI_PLANET_COMMAND_HPP

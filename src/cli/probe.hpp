@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: probing which functions work for a material.  Every function is
  * evaluated at the material's reference state and checked against the
  * (rho, u) state it came from, so `eoskit info` reports what really works. */

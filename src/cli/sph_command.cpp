@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit sph: parameter file (or built-in demo) -> SPH run. */
 #include "sph_command.hpp"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit sph: the SPH driver as a subcommand (see doc/sph.md). */
 #ifndef EOSKIT_CLI_SPH_COMMAND_HPP
 #define EOSKIT_CLI_SPH_COMMAND_HPP

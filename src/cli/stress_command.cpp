@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit stress (see doc/stress.md). */
 #include "cli/stress_command.hpp"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit stress: the stress suite of src/stress/ as a subcommand. */
 #ifndef EOSKIT_CLI_STRESS_COMMAND_HPP
 #define EOSKIT_CLI_STRESS_COMMAND_HPP

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the keys of the EoS: section (see eos_keys.hpp). */
 #include "eos_keys.hpp"
 

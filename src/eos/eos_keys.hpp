@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the keys of the EoS: section.
  *
  * eos_init reads EoS: in every build, so a key there that no eoskit module

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the C++ error type of the cold path.
  *
  * Every failure the library can detect (bad parameter, broken table, corrupt

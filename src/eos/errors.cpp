@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the replaceable error handler of eos_errno.h. */
 #include <cstdio>
 #include <string>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the configured module's functions behind one C++ signature,
  * f(a, b, mat_id), so that tools (eoskit info/eval, tests, benchmarks) can
  * walk them as a table.  The non-planetary builds ignore mat_id. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the ideal-gas thermal constants (mean molecular weight, T(u) and
  * entropy references) in internal units, shared by the ideal-gas,
  * isothermal and planetary ideal-gas modules. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: what each equation-of-state module's C++ side provides.
  *
  * Exactly one module is compiled into the library (the configured one): its

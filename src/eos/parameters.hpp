@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: SWIFT-style YAML parameter files (yaml-cpp's event parser).
  *
  * Keys are written "Section:key" as in SWIFT.  The file is read once into a

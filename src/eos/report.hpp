@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: turning C++ exceptions into status codes at the C boundary. */
 #ifndef EOSKIT_EOS_REPORT_HPP
 #define EOSKIT_EOS_REPORT_HPP

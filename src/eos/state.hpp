@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the library's own state behind the C entry points. */
 #ifndef EOSKIT_EOS_STATE_HPP
 #define EOSKIT_EOS_STATE_HPP

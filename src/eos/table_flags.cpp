@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: counts of states outside the tables of their materials. */
 #include "table_flags.hpp"
 

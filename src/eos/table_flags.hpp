@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: counts of states outside the tables of their materials
  * (gas_out_of_table_from_internal_energy, eos_table_flag in eos.h), for the
  * reports of eoskit eval and the SPH driver. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: SWIFT's internal unit system and the physical constants the
  * equations of state need.  Tables and the eval interface are in SI; the
  * kernels work in internal units, converted once at initialisation. */

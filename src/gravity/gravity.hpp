@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit gravity: softened Newtonian self-gravity by a Barnes-Hut octree
  * with quadrupole moments, O(N log N), OpenMP over leaf groups.
  *

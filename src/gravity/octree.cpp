@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit gravity: the octree and its walk (see gravity.hpp). */
 #include <algorithm>
 #include <cmath>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit gravity: Plummer sphere sampling (see plummer.hpp). */
 #include "gravity/plummer.hpp"
 

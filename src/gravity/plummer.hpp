@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit gravity: a Plummer sphere (Plummer 1911; sampling of Aarseth,
  * Henon & Wielen 1974), the standard self-gravitating test system.
  * Density rho(r) = 3 M / (4 pi a^3) (1 + r^2 / a^2)^(-5/2); velocities from

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the HDF5 layout of SWIFT-style initial conditions and snapshots.
  *
  * Every group, dataset and attribute name that eoskit reads or writes is named

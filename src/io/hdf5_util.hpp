@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: small RAII helpers around the HDF5 C API, shared by the IC reader,
  * the snapshot writer and the table cache. */
 #ifndef EOSKIT_IO_HDF5_UTIL_HPP

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: reader of SWIFT-format HDF5 initial conditions (see ic_reader.hpp). */
 #include "io/ic_reader.hpp"
 

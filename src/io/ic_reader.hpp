@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: reader of SWIFT-format HDF5 initial conditions (gas, PartType0).
  *
  * Reads /Header, the optional /Units and /PartType0, converts every field from

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the particles of an SPH run, as read from initial conditions and
  * written to snapshots (structure of arrays, internal units). */
 #ifndef EOSKIT_IO_PARTICLES_HPP

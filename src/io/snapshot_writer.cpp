@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: SWIFT-style HDF5 snapshots (see snapshot_writer.hpp). */
 #include "io/snapshot_writer.hpp"
 

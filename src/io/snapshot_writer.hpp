@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: SWIFT-style HDF5 snapshots of the gas particles.
  *
  * The layout (see doc/hdf5_io.md and io/hdf5_schema.hpp) is SWIFT's: /Header,

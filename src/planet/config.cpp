@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit planets: reading planet and impact files (see config.hpp). */
 #include "planet/config.hpp"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit planets: the YAML input of `eoskit planet` (SWIFT-style flat
  * sections; see doc/planets.md for every key).
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit planets: planetary materials along T-rho relations (see
  * eos_relation.hpp). */
 #include "planet/eos_relation.hpp"

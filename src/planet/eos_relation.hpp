@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit planets: a layer of a planetary material (by MaterialID) along a
  * T-rho relation, through the public gas_* functions of the planetary EoS.
  *

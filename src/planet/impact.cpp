@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit planets: the Keplerian impact orbit (see impact.hpp). */
 #include "planet/impact.hpp"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit planets: the two-body (Keplerian) orbit of an impact.
  *
  * Point masses M_t (target, at the origin) and M_i, mu = G (M_t + M_i),

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit planets: particle placement and its SPH density error (see
  * particles.hpp). */
 #include "planet/particles.hpp"

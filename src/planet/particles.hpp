@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit planets: equal-mass SPH particles that follow a profile.
  *
  * Nested spherical shells, one particle spacing d = (m / rho)^(1/3) thick:

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit planets: the C entry points (planetary build).
  *
  * Plain structs and arrays in, an eos_status code out (eos_errno.h; the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit planets: the C entry points of planet.h. */
 #include "planet/planet.h"
 

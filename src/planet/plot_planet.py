@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: LGPL-3.0-or-later
 """eoskit planet: plot a profile TSV (density, pressure, temperature against
 radius, layer boundaries marked).  Run by `eoskit planet`; also by hand:
     plot_planet.py PROFILE.tsv OUT.png [--title NAME]

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit planets: the hydrostatic profile solver (see profile.hpp). */
 #include "planet/profile.hpp"
 

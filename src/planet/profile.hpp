@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit planets: spherical hydrostatic profiles of 1-3 layers.
  *
  *   dm/dr = 4 pi r^2 rho,   dP/dr = -G m rho / r^2,   dI/dr = (8 pi / 3) rho r^4

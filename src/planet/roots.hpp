@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit planets: bracketed scalar root finding (GSL's Brent solver) and
  * GSL's error handler turned off around the planet code. */
 #ifndef EOSKIT_PLANET_ROOTS_HPP

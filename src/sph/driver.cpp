@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit SPH: the time integration loop (see driver.hpp). */
 #include "driver.hpp"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit SPH: the time integration loop.
  *
  * Kick-drift-kick leapfrog with one global time step: dt = min over the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit SPH: density, equation of state and forces (see hydro.hpp). */
 #include "hydro.hpp"
 

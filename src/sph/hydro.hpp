@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit SPH: SWIFT's planetary ("Minimal", density-energy) SPH scheme.
  *
  * density(): rho_i = sum_j m_j W(r_ij, h_i), with h_i solved per particle to

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit SPH: smoothing kernels (Wendland C2, cubic spline) in 1, 2 and 3 D.
  *
  * Conventions are SWIFT's (kernel_hydro.h, Dehnen & Aly 2012, table 1): h is

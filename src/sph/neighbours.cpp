@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit SPH: the cell grid (see neighbours.hpp). */
 #include "neighbours.hpp"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit SPH: neighbour search on a uniform cell grid, rebuilt every step.
  *
  * Particles are counting-sorted into cells (x fastest), so that the cells of

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit SPH: checkpoint files (see restart.hpp). */
 #include "restart.hpp"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit SPH: checkpoint files (SWIFT's Restarts: section).
  *
  * A checkpoint holds the whole state of a run after a step (particles,

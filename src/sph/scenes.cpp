@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit SPH: built-in scenes (see scenes.hpp). */
 #include "scenes.hpp"
 

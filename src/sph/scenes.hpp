@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit SPH: built-in scenes made in memory (no initial-conditions file). */
 #ifndef EOSKIT_SPH_SCENES_HPP
 #define EOSKIT_SPH_SCENES_HPP

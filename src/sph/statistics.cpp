@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit SPH: SWIFT's global statistics file (see statistics.hpp). */
 #include "statistics.hpp"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit SPH: SWIFT's global statistics file (Statistics:, statistics.txt).
  *
  * One line every Statistics:delta_time from Statistics:time_first (written

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the stress engine (see stress.hpp and doc/stress.md). */
 #include "stress/stress.hpp"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the stress engine -- sweeps and fuzzes every function of every
  * material of the configured equation of state and counts what breaks.
  *

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
 # eoskit's SWIFT adapter (doc/swift.md): the header SWIFT's planetary
 # equation_of_state.h includes once eoskit-swift-setup has run, and that
 # command.  Installed as $(includedir)/eoskit/swift/equation_of_state.h.

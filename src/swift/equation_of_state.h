@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit's SWIFT adapter: SWIFT's planetary equation-of-state interface
  * (what SWIFT's src/equation_of_state/planetary/equation_of_state.h gives the
  * rest of SWIFT) implemented with eoskit.  eoskit-swift-setup turns SWIFT's

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the HDF5 layout of the table cache (src/tables/table_cache.*).
  *
  * One file per prepared material, <cache dir>/<file_prefix><MaterialID>.h5:

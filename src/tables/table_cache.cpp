@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the HDF5 cache of prepared planetary materials.  See
  * table_cache.hpp; the layout is in cache_schema.hpp. */
 #include "tables/table_cache.hpp"

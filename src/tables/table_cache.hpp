@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: an HDF5 cache of prepared planetary materials (issue 4).
  *
  * A repeated start loads the arrays a builder prepared (cold curves,

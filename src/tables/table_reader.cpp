@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: readers for SWIFT's HM80 and SESAME-style text tables.
  *
  * Speed comes from reading the whole file into one buffer and parsing it

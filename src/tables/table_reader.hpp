@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: readers for SWIFT's two planetary text-table formats.
  *
  * HM80 (Hubbard & MacFarlane 1980): P(rho, u) and T(rho, u) on a grid that

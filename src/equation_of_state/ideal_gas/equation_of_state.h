@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the ideal-gas equation of state (--with-equation-of-state=ideal-gas).
  *
  * SWIFT's functions, names and argument order, in internal units.  "Entropy"

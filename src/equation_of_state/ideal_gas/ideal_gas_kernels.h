@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: ideal-gas kernels, written once and used by the ideal-gas and
  * isothermal modules and by the planetary ideal-gas material (ID 0).
  *

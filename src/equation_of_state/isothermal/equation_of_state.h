@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the isothermal-gas equation of state
  * (--with-equation-of-state=isothermal-gas).
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: initialisation of the isothermal-gas module. */
 #include "eos/error.hpp"
 #include "eos/ideal_gas_thermal.hpp"

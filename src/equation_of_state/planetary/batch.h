@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the batch API of the planetary EoS (C99 and C++17, header-inline).
  *
  * Evaluates one function for arrays of (rho, u): out[i] = f(rho[i], u[i],

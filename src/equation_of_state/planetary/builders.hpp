@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: building planetary materials (the cold path behind init.cpp).
  *
  * Each family has one builder that validates its parameters or table, does

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the planetary multi-material equation of state
  * (--with-equation-of-state=planetary).
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the Hubbard & MacFarlane (1980) table family of the planetary EoS
  * (HM80_HHe, HM80_ice, HM80_rock).
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the builder of the HM80 table family (Hubbard & MacFarlane 1980:
  * HM80_HHe, HM80_ice, HM80_rock): read (tables::read_hm80_table), detect
  * defects (tables::inspect_hm80_table), repair with one documented policy

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the planetary ideal-gas family (material 0), in the planetary
  * kernel signature f(a, b, params).
  *

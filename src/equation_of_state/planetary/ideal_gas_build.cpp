@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the planetary ideal-gas family's builder (material 0). */
 #include <sstream>
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: initialisation of the planetary module.
  *
  * Builds only the materials the run contains (eos_init_options.material_ids)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: finding a planetary table file. */
 #include <sys/stat.h>
 

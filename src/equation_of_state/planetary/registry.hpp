@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the planetary registry (materials.def) as a C++ table. */
 #ifndef EOSKIT_PLANETARY_REGISTRY_HPP
 #define EOSKIT_PLANETARY_REGISTRY_HPP

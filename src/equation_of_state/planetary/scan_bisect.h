@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the scan-and-bisect root finder of the table families (hm80.h,
  * sesame.h).  A family describes its problem by a residual
  *   F(kind, a, x, target, m) = g_kind(a, x) - target

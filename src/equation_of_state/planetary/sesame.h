@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the SESAME-style table family of the planetary EoS (SESAME 2140,
  * 7530, 7154, SS08, AQUA, CMS19, CD21, ANEOS and the custom tables 900-909).
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the builder of the SESAME-style table family (SESAME, ANEOS,
  * SS08, AQUA, CMS19, CD21, custom tables): read (tables::read_sesame_table),
  * detect defects (tables::inspect_sesame_table), repair with one documented

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the O(1) density index map and the log c table of a prepared
  * SESAME-style table (sesame_find_map, sesame_c_cell in sesame.h). */
 #include <cmath>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the optional resampled grid of a prepared SESAME-style table
  * (EoS:table_resample_cells_per_octave, sesame_rs_cell in sesame.h). */
 #include <algorithm>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: EoS:planetary_soundspeed (see swift_soundspeed.hpp). */
 #include "swift_soundspeed.hpp"
 

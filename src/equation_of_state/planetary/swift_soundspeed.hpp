@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the sound-speed choice of the planetary builders,
  * EoS:planetary_soundspeed (doc/swift.md):
  *   thermodynamic (default)  c^2 = dP/drho|_u + P/rho^2 dP/du|_rho

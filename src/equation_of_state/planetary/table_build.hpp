@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the parts the two planetary table-family builders (HM80 and
  * SESAME-style) share (private to the library).
  *   table_repair.cpp       the repair helpers and the verbose report

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the HDF5 cache entries (tables/table_cache.hpp) of the two table
  * families: try to load, else build from the text and store. */
 #include <chrono>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the repair helpers of the table builders (one documented policy
  * per defect, doc/table_families.md) and their verbose report. */
 #include <cmath>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the Tillotson family (MaterialIDs 100-104 and the custom 190-199),
  * in the planetary kernel signature f(a, b, params).  See doc/tillotson.md.
  *

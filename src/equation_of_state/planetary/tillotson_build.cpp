@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: building a Tillotson material (MaterialIDs 100-104, 190-199).
  *
  * Sets SWIFT's parameters (by ID, or from a custom parameter file in SWIFT's

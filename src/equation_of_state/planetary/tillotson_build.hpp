@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the parts of a Tillotson build shared by its files (private to
  * the library): SWIFT's 18 parameters, the storage of the tabulated cold
  * curve and isentropes, the grids and the integration tolerances.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the Tillotson cold curve u_cold(rho), du/dln(rho) = P(rho, u) / rho
  * from u_cold(rho_0) = 0, with GSL's adaptive rk8pd (Prince-Dormand 8(9)),
  * and the GSL error-handler guard both integrations use. */

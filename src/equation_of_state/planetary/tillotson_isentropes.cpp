@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: the Tillotson isentropes, du = (P / rho^2) drho at constant s, all
  * together as one vector ODE with fixed 5th-order Dormand-Prince steps, the
  * cells with a kink or a large error estimate redone with step-size

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: LGPL-3.0-or-later */
 /* eoskit: a Tillotson material's parameters: SWIFT's presets (MaterialIDs
  * 100-104), SWIFT's custom parameter file (190-199) and their validation. */
 #include <cerrno>
