@@ -179,6 +179,7 @@ void check_analytic(int id, float rho, float u, PF P, double eps, Worst &w, bool
   if (!w.add(e_rho, e_u, e_cv)) fail_state(id, rho, u, v, w, "one-sided differences");
 }
 
+#if defined(EOS_PLANETARY)
 /* Log-interpolated tables at (x, y) = (ln rho, ln u), the centre of a cell
  * of half-widths hx, hy: centred differences of ln P and ln T, whose float
  * noise is about (|ln f| + 4) FLT_EPSILON plus the input's log rounding. */
@@ -224,7 +225,6 @@ void check_linear_cell(int id, float rho, float u, double hr, double hu, Worst &
   if (!w.add(e_rho, e_u, e_cv)) fail_state(id, rho, u, v, w, "resampled cell");
 }
 
-#if defined(EOS_PLANETARY)
 /* Centres of n random cells of an HM80 table: check(x, y, hx, hy) with
  * x = ln rho, y = ln u and quarter-cell steps. */
 template <class Check>
@@ -306,6 +306,7 @@ void random_states(unsigned seed, double rho_lo, double rho_hi, double u_lo, dou
   }
 }
 
+#if defined(EOS_PLANETARY)
 /* The new functions of material id for NaN in either input: NaN if the
  * family propagates NaN itself (ideal gas, Tillotson), else NaN exactly
  * where P gives NaN (the tables share their P kernel's policy), a finite
@@ -351,6 +352,8 @@ void expect_finite_for_specials(int id) {
       EXPECT_GE(r[4], 0.f) << "c_v, material " << id << " (" << a << ", " << b << ")";
     }
 }
+
+#endif /* EOS_PLANETARY */
 
 #if !defined(EOS_PLANETARY)
 
