@@ -12,7 +12,7 @@ LDADD = $(top_builddir)/src/libeoskit_cli.la $(top_builddir)/src/libeoskit_sph.l
 unit_tests = test_gas_eos test_parameters test_cli test_table_reader test_table_inspect test_hdf5_io test_sph \
   test_sph_errors test_hdf5_ic_compat test_gravity test_sph_gravity test_sph_restart test_init_threads \
   test_nan_inputs test_out_of_table test_swift_compat test_derivatives
-planetary_unit_tests = test_tillotson test_table_families test_speed_paths test_table_cache \
+planetary_unit_tests = test_tillotson test_tillotson_custom test_table_families test_speed_paths test_table_cache \
   test_table_refusals test_planet
 check_PROGRAMS =
 if EOSKIT_HAVE_GTEST
@@ -60,6 +60,7 @@ test_out_of_table_SOURCES = test_out_of_table.cc test_util.hpp
 test_table_cache_SOURCES = test_table_cache.cc test_util.hpp
 test_speed_paths_SOURCES = test_speed_paths.cc test_util.hpp
 test_tillotson_SOURCES = test_tillotson.cc test_util.hpp
+test_tillotson_custom_SOURCES = test_tillotson_custom.cc test_util.hpp
 test_table_families_SOURCES = test_table_families.cc test_util.hpp
 test_table_refusals_SOURCES = test_table_refusals.cc test_util.hpp
 test_derivatives_SOURCES = test_derivatives.cc test_util.hpp
