@@ -346,9 +346,9 @@ TEST(SphDriver, PeriodicRunNeedsABox) {
  * the ICs are read (missing here, so the run stops after them). */
 TEST(SphCli, IgnoredSectionsAndKeysAreWarnedOnce) {
   TempFile params(
-      "MetaData:\n  run_name: w\nGravity:\n  eta: 0.025\nScheduler:\n  max_top_level_cells: 8\n"
+      "MetaData:\n  run_name: w\nCosmology:\n  h: 0.7\nScheduler:\n  max_top_level_cells: 8\n"
       "SPH:\n  resolution_etta: 1.2\n  minimal_temperature: 100\nTimeIntegration:\n"
-      "  time_end: 1\nStatistics:\n  delta_time: 1\nInitialConditions:\n"
+      "  time_end: 1\nFOF:\n  basename: fof\nInitialConditions:\n"
       "  file_name: /nonexistent/ics.hdf5\n");
   std::ostringstream out, err;
   cli::SphCliOptions o;
@@ -356,8 +356,8 @@ TEST(SphCli, IgnoredSectionsAndKeysAreWarnedOnce) {
   EXPECT_EQ(cli::run_sph(params.path(), o, out, err), 1);
   const std::string e = err.str();
   EXPECT_NE(e.find("eoskit sph: warning: " + params.path() +
-                   ": sections eoskit sph does not implement are ignored: Gravity (line 3), "
-                   "Statistics (line 12)\n"),
+                   ": sections eoskit sph does not implement are ignored: Cosmology (line 3), "
+                   "FOF (line 12)\n"),
             std::string::npos)
       << e;
   EXPECT_NE(e.find(": keys eoskit sph does not use are ignored: SPH:resolution_etta (line 8: "
