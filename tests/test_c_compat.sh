@@ -139,8 +139,14 @@ if [ "$EOSKIT_EOS" = planetary ]; then
 else
   echo "N/A: README's planetary C example: the planetary build's"
   if extract gas.c build-gas.sh; then
+    # The isothermal build runs ./gas with its parameter file (README), below.
+    if [ "$EOSKIT_EOS" = isothermal-gas ]; then
+      sed 's/ && \.\/gas .*$//; s/ && \.\/gas$//' "$work/readme/build-gas.sh" >"$work/readme/build-gas-only.sh"
+    else
+      cp "$work/readme/build-gas.sh" "$work/readme/build-gas-only.sh"
+    fi
     # shellcheck disable=SC1091
-    if (cd "$work/readme" && . ./build-gas.sh) >"$work/log" 2>&1; then
+    if (cd "$work/readme" && . ./build-gas-only.sh) >"$work/log" 2>&1; then
       pass "README's single-gas C example builds with the README's command line"
       echo "0 1 100" | "$eoskit" eval "${args[@]/#/--params=}" 2>/dev/null | awk '{ print $4, $5 }' >"$work/want"
       if (cd "$work/readme" && ./gas "${args[@]}") >"$work/out" 2>"$work/log" && same_numbers "$work/out" "$work/want"; then
