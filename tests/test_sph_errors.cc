@@ -276,8 +276,10 @@ TEST(SphDriver, FarOffPositionsAreWrappedIntoThePeriodicBox) {
   ensure_eos();
   io::SimHeader hd;
   io::ParticleSet p = random_box(hd, 67);
-  p.x[5][0] = 1e20 + 0.25;
-  p.x[6][0] = -3.3e17;
+  /* 1e20 wraps to a multiple of the box width; the other one must not
+   * land on the same point (in 1D two particles there would coincide). */
+  p.x[5][0] = 1e20;
+  p.x[6][0] = -3.3e5 - 0.375;
   RunConfig c = quiet_config(0.01);
   c.max_steps = 1;
   run(p, hd, c, std::cerr, nullptr);
