@@ -52,17 +52,7 @@ constexpr double kNoiseUlp = 4;
  * precision (float, double). */
 constexpr double kStepFloat = 1. / 4096, kStepDouble = 1. / 131072;
 
-class Derivatives : public ::testing::Test {
- protected:
-  void SetUp() override {
-    eos_set_error_handler(nullptr);
-    eos_clean();
-  }
-  void TearDown() override {
-    eos_clean();
-    eos_set_default_error_handler();
-  }
-};
+using Derivatives = eoskit::test::CleanEos;
 
 #if defined(EOS_PLANETARY)
 #define CALL(fn, a, b, id) fn(a, b, (enum eos_planetary_material_id)(id))
