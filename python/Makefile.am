@@ -16,8 +16,13 @@ _eoskit_la_LDFLAGS = -module -avoid-version -shared
 _eoskit_la_LIBADD = $(top_builddir)/src/libeoskit.la
 
 # The .la file is libtool's bookkeeping, not part of the Python package.
+# Without the .la, libtool's uninstall does not know the .so: remove it here.
 install-data-hook:
 	rm -f $(DESTDIR)$(eoskitpydir)/_eoskit.la
+
+uninstall-hook:
+	rm -f $(DESTDIR)$(eoskitpydir)/_eoskit.so
+	-rmdir $(DESTDIR)$(eoskitpydir) 2>/dev/null
 
 TESTS = test_python.sh
 endif
