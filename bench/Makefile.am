@@ -71,3 +71,15 @@ bench-gravity: eoskit_gravity_bench$(EXEEXT)
 	-/usr/bin/python3 $(srcdir)/gravity/plot_gravity.py benchmarks-gravity-1.tsv \
 	  benchmarks-gravity-all.tsv benchmarks-gravity.png
 .PHONY: bench-gravity
+
+# The giant impact in eoskit sph and in SWIFT, side by side (doc/sph.md):
+# `make -C bench bench-impact SWIFT=PATH [PARTICLES=N] [TIME_END=T]`, PATH a
+# SWIFT binary built with planetary hydro and EoS.  Never part of check.
+EXTRA_DIST += impact/compare_swift.sh impact/remnant.py
+bench-impact:
+	@if test -z '$(SWIFT)'; then \
+	  echo "make bench-impact SWIFT=PATH (a SWIFT binary built --with-hydro=planetary --with-equation-of-state=planetary)"; \
+	  exit 2; fi
+	$(SHELL) $(srcdir)/impact/compare_swift.sh --swift '$(SWIFT)' --eoskit $(abs_top_builddir)/src/eoskit \
+	  $${PARTICLES:+--particles $$PARTICLES} $${TIME_END:+--time-end $$TIME_END}
+.PHONY: bench-impact
