@@ -175,6 +175,10 @@ int run_sph(const std::string &params_file, const SphCliOptions &opt, std::ostre
     const std::set<int> present = io::material_ids_present(particles);
     init_eos(params_file.c_str(), tables, std::vector<int>(present.begin(), present.end()),
              opt.quiet);
+    /* eos_init read EoS: from the file itself (an unknown key there is an
+     * error): its keys are used, not /UnusedParameters of the snapshots. */
+    for (const std::string &key : params.keys("EoS"))
+      (void)params.has("EoS:" + key); /* a lookup marks the key read */
 
     config.time_begin = header.time;
     config = sph::run_config_from_parameters(params, config);

@@ -24,7 +24,38 @@ inline constexpr const char *gas = "PartType0";      /* the only particle type e
 inline constexpr const char *type_prefix = "PartType"; /* PartType<N>, for messages */
 inline constexpr const char *parameters = "Parameters"; /* "Section:key" -> value strings */
 inline constexpr const char *cosmology = "Cosmology";   /* written: a non-cosmological run */
+/* Written only, as SWIFT writes them (swiftsimio reads what it finds). */
+inline constexpr const char *code = "Code";                      /* code, compiler, libraries */
+inline constexpr const char *internal_code_units = "InternalCodeUnits"; /* = /Units */
+inline constexpr const char *physical_constants = "PhysicalConstants"; /* CGS/, InternalUnits/ */
+inline constexpr const char *constants_cgs = "CGS";
+inline constexpr const char *constants_internal = "InternalUnits";
+inline constexpr const char *subgrid_scheme = "SubgridScheme";   /* every model "None" */
+inline constexpr const char *named_columns = "NamedColumns";     /* empty */
+inline constexpr const char *recording_triggers = "RecordingTriggers"; /* empty */
+inline constexpr const char *unused_parameters = "UnusedParameters"; /* keys the run did not read */
+inline constexpr const char *gas_particles = "GasParticles";     /* soft link to /PartType0 */
+/* /HydroScheme, /GravityScheme, /Policy come from the driver (io::MetaGroup). */
 }  // namespace group
+
+/* ---- /Code attributes (written; SWIFT's names) ------------------------ */
+namespace code {
+inline constexpr const char *code = "Code";
+inline constexpr const char *version = "Code Version";
+inline constexpr const char *compiler_name = "Compiler Name";
+inline constexpr const char *compiler_version = "Compiler Version";
+inline constexpr const char *git_branch = "Git Branch";
+inline constexpr const char *git_revision = "Git Revision";
+inline constexpr const char *git_date = "Git Date";
+inline constexpr const char *mpi_library = "MPI library";
+inline constexpr const char *hdf5_version = "HDF5 library version";
+inline constexpr const char *gsl_version = "GSL library version";
+inline constexpr const char *fftw_version = "FFTW library version";
+}  // namespace code
+
+/* SubgridScheme's models, each "None". */
+inline constexpr std::array<const char *, 5> subgrid_models = {
+    "Chemistry Model", "Cooling Model", "Entropy floor", "Feedback Model", "Tracers"};
 
 /* ---- /Header attributes --------------------------------------------- */
 namespace header {
@@ -52,6 +83,21 @@ inline constexpr const char *output_type = "OutputType";
 inline constexpr const char *output_type_value = "FullVolume";
 inline constexpr const char *equation_of_state = "Equation of state";
 inline constexpr const char *adiabatic_index = "Adiabatic index";
+inline constexpr const char *can_have_types = "CanHaveTypes";     /* 7 int: 1 for gas */
+inline constexpr const char *initial_mass_table = "InitialMassTable"; /* 7 doubles */
+inline constexpr const char *select_output = "SelectOutput";
+inline constexpr const char *select_output_value = "Default";
+inline constexpr const char *shift = "Shift";                     /* 3 doubles, 0 */
+inline constexpr const char *snapshot_date = "SnapshotDate";      /* "%H:%M:%S %Y-%m-%d %Z" */
+inline constexpr const char *system = "System";                   /* the host name */
+inline constexpr const char *this_file = "ThisFile";
+inline constexpr const char *time_base_dt = "TimeBase_dt";        /* 0: no integer time line */
+inline constexpr const char *time_base_dloga = "TimeBase_dloga";
+inline constexpr const char *total_number_of_particles = "TotalNumberOfParticles"; /* 7 long long */
+inline constexpr const char *virtual_file = "Virtual";
+inline constexpr const char *part_type_names = "PartTypeNames";   /* dataset of 7 strings */
+inline constexpr std::array<const char *, 7> part_type_name_values = {
+    "Gas", "DM", "DMBackground", "Sink", "Stars", "BH", "Neutrino"};
 /* SWIFT's number of particle types (gas, DM, DM background, sinks, stars,
  * black holes, neutrinos); files with 6 entries (Gadget) are read too. */
 inline constexpr int num_types_written = 7;
@@ -60,6 +106,13 @@ inline constexpr int num_types_gadget = 6;
 
 /* The parameter recording the run's name (SWIFT's key). */
 inline constexpr const char *run_name_parameter = "MetaData:run_name";
+
+/* ---- Attributes of /PartType0 (written) ------------------------------ */
+namespace part_type {
+inline constexpr const char *number_of_fields = "NumberOfFields";
+inline constexpr const char *number_of_particles = "NumberOfParticles";
+inline constexpr const char *total_number_of_particles = "TotalNumberOfParticles";
+}  // namespace part_type
 
 /* ---- /Cosmology attributes (written) --------------------------------- */
 namespace cosmology {
@@ -87,6 +140,10 @@ inline constexpr const char *conversion_factor =
 inline constexpr const char *physical_conversion_factor =
     "Conversion factor to physical CGS (including cosmological corrections)";
 inline constexpr const char *description = "Description";
+inline constexpr const char *expression = "Expression for physical CGS units";
+inline constexpr const char *lossy_filter = "Lossy compression filter";  /* "None" */
+inline constexpr const char *convertible = "Property can be converted to comoving"; /* uint8 */
+inline constexpr const char *stored_physical = "Value stored as physical";          /* uint8 */
 }  // namespace dataset_attr
 
 /* ---- Particle fields (/PartType0) ------------------------------------ */

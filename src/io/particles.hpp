@@ -7,6 +7,8 @@
 #include <array>
 #include <cstddef>
 #include <set>
+#include <string>
+#include <variant>
 #include <vector>
 
 #include "eoskit_config.h"
@@ -26,12 +28,21 @@ struct ParticleSet {                         // structure of arrays, INTERNAL un
   size_t size() const { return x.size(); }
 };
 
+/* A group of run metadata written into every snapshot as SWIFT does
+ * (/HydroScheme, /GravityScheme, /Policy): one-element attributes (double
+ * -> float64, int -> int32, text -> fixed-length string). */
+struct MetaGroup {
+  std::string name;
+  std::vector<std::pair<std::string, std::variant<double, int, std::string>>> attributes;
+};
+
 struct SimHeader {
   std::array<double, 3> box{};
   int dimension = EOSKIT_HYDRO_DIMENSION; /* the build's, unless a file says otherwise */
   double time = 0;
   bool periodic = false;
   bool entropy_ics = false;
+  std::vector<MetaGroup> run_metadata{}; /* filled by the driver; not read from ICs */
 };
 
 /* The distinct MaterialIDs of the particles (to initialise only those). */

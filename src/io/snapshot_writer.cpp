@@ -10,8 +10,10 @@
 #include <utility>
 #include <vector>
 
+#include <gsl/gsl_version.h>
 #include <hdf5.h>
 #include <unistd.h>
+#include <ctime>
 
 #include "eos/error.hpp"
 #include "eoskit_config.h"
@@ -23,6 +25,71 @@ namespace eoskit::io {
 namespace {
 
 namespace sc = schema;
+
+/* SWIFT's "Expression for physical CGS units", e.g. "a^-3 U_M U_L^-3  [ g cm^-3 ]"
+ * ("[ - ] " for a number). */
+std::string unit_expression(const sc::Field &f) {
+  static const char *base[5] = {"U_M", "U_L", "U_t", "U_I", "U_T"};
+  static const char *cgs[5] = {"g", "cm", "s", "A", "K"};
+  auto power = [](const char *sym, double e) {
+    char buf[48];
+    if (e == 1.) std::snprintf(buf, sizeof buf, "%s", sym);
+    else std::snprintf(buf, sizeof buf, "%s^%.4g", sym, e);
+    return std::string(buf);
+  };
+  std::string units, symbols;
+  for (int k = 0; k < 5; ++k) {
+    if (f.units[k] == 0.) continue;
+    units += (units.empty() ? "" : " ") + power(base[k], f.units[k]);
+    symbols += (symbols.empty() ? "" : " ") + power(cgs[k], f.units[k]);
+  }
+  if (units.empty()) return "[ - ] ";
+  const std::string a = f.a_scale == 0. ? "" : power("a", f.a_scale) + " ";
+  return a + units + "  [ " + symbols + " ]";
+}
+
+/* The physical constants eoskit uses or a planetary user reads, in cgs
+ * (CODATA 2018; Earth's mass and radius as SWIFT's), with their powers of
+ * mass, length, time, current and temperature. */
+struct Constant {
+  const char *name;
+  double cgs;
+  sc::UnitExponents units;
+};
+constexpr Constant constants[] = {
+    {"newton_G", 6.67430e-8, {-1., 3., -2., 0., 0.}},
+    {"boltzmann_k", 1.380649e-16, {1., 2., -2., 0., -1.}},
+    {"proton_mass", 1.67262192369e-24, {1., 0., 0., 0., 0.}},
+    {"speed_light_c", 2.99792458e10, {0., 1., -1., 0., 0.}},
+    {"avogadro_number", 6.02214076e23, {0., 0., 0., 0., 0.}},
+    {"earth_mass", 5.97217e27, {1., 0., 0., 0., 0.}},
+    {"earth_radius", 6.3781e8, {0., 1., 0., 0., 0.}},
+    {"solar_mass", 1.98841e33, {1., 0., 0., 0., 0.}},
+    {"astronomical_unit", 1.49597870700e13, {0., 1., 0., 0., 0.}},
+    {"year", 3.15569251e7, {0., 0., 1., 0., 0.}},
+};
+
+std::string compiler_name() {
+#if defined(__clang__)
+  return "Clang";
+#elif defined(__GNUC__)
+  return "GCC";
+#else
+  return "unknown";
+#endif
+}
+
+std::string compiler_version() {
+#if defined(__clang__)
+  return std::to_string(__clang_major__) + "." + std::to_string(__clang_minor__) + "." +
+         std::to_string(__clang_patchlevel__);
+#elif defined(__GNUC__)
+  return std::to_string(__GNUC__) + "." + std::to_string(__GNUC_MINOR__) + "." +
+         std::to_string(__GNUC_PATCHLEVEL__);
+#else
+  return "unknown";
+#endif
+}
 
 class Writer {
  public:
@@ -83,6 +150,25 @@ class Writer {
           std::string("cannot write attribute ") + name);
   }
 
+  /* A 1-D dataset of fixed-length strings (SWIFT's Header/PartTypeNames: 128 bytes). */
+  void string_dataset(hid_t loc, const char *name, const char *const *values, size_t n) const {
+    constexpr size_t width = 128;
+    std::vector<char> buf(n * width, '\0');
+    for (size_t k = 0; k < n; ++k) std::strncpy(&buf[k * width], values[k], width - 1);
+    Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+    if (!type.ok() || H5Tset_size(type.get(), width) < 0)
+      fail(std::string("cannot create the type of dataset ") + name);
+    const hsize_t dims[1] = {hsize_t(n)};
+    Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose);
+    if (!space.ok()) fail(std::string("cannot create the dataspace of ") + name);
+    Handle ds(H5Dcreate2(loc, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                         H5P_DEFAULT),
+              H5Dclose);
+    if (!ds.ok()) fail(std::string("cannot create dataset ") + name);
+    check(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()),
+          std::string("cannot write dataset ") + name);
+  }
+
   /* A particle dataset and its SWIFT unit attributes, under the snapshot
    * name or (ic_names_) SWIFT's initial-conditions spelling. */
   void field(hid_t gas, const sc::Field &f, hid_t file_type, hid_t mem_type, const void *data,
@@ -113,6 +199,12 @@ class Writer {
     /* Non-cosmological: a = 1, so physical and comoving factors agree. */
     attr_d(ds.get(), sc::dataset_attr::physical_conversion_factor, conversion);
     attr_s(ds.get(), sc::dataset_attr::description, f.description);
+    attr_s(ds.get(), sc::dataset_attr::expression, unit_expression(f));
+    attr_s(ds.get(), sc::dataset_attr::lossy_filter, "None");
+    /* SWIFT: IDs are stored as they are (physical), every other field comoving. */
+    const unsigned char is_id = &f == &sc::field::particle_ids, comoving = !is_id;
+    attr(ds.get(), sc::dataset_attr::convertible, H5T_STD_U8LE, H5T_NATIVE_UCHAR, &comoving, 1);
+    attr(ds.get(), sc::dataset_attr::stored_physical, H5T_STD_U8LE, H5T_NATIVE_UCHAR, &is_id, 1);
   }
   void real_field(hid_t gas, const sc::Field &f, const double *data, size_t n,
                   const UnitSystem &internal) const {
@@ -176,7 +268,65 @@ void write_file(const Writer &w, const std::string &tmp, const ParticleSet &p,
     w.attr_s(g.get(), sc::header::output_type, sc::header::output_type_value);
     w.attr_s(g.get(), sc::header::equation_of_state, EOSKIT_EOS_NAME);
     w.attr_s(g.get(), sc::header::adiabatic_index, EOSKIT_GAMMA_NAME);
+    int can_have[nt] = {1};
+    double initial_mass[nt] = {};
+    if (n > 0) initial_mass[0] = p.m[0];
+    const double shift[3] = {0., 0., 0.};
+    long long total_ll[nt] = {};
+    total_ll[0] = static_cast<long long>(n);
+    w.attr_i(g.get(), sc::header::can_have_types, can_have, nt);
+    w.attr_d(g.get(), sc::header::initial_mass_table, initial_mass, nt);
+    w.attr_s(g.get(), sc::header::select_output, sc::header::select_output_value);
+    w.attr_d(g.get(), sc::header::shift, shift, 3);
+    char date[64] = "";
+    const std::time_t now = std::time(nullptr);
+    std::tm utc{};
+    if (gmtime_r(&now, &utc)) std::strftime(date, sizeof date, "%H:%M:%S %Y-%m-%d UTC", &utc);
+    w.attr_s(g.get(), sc::header::snapshot_date, date);
+    char host[256] = "";
+    if (gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
+    w.attr_s(g.get(), sc::header::system, host);
+    w.attr_i(g.get(), sc::header::this_file, 0);
+    w.attr_d(g.get(), sc::header::time_base_dt, 0.);
+    w.attr_d(g.get(), sc::header::time_base_dloga, 0.);
+    w.attr(g.get(), sc::header::total_number_of_particles, H5T_STD_I64LE, H5T_NATIVE_LLONG,
+           total_ll, nt);
+    w.attr_i(g.get(), sc::header::virtual_file, 0);
+    w.string_dataset(g.get(), sc::header::part_type_names, sc::header::part_type_name_values.data(),
+                     sc::header::part_type_name_values.size());
   }
+  {
+    const Handle g = w.group(file.get(), sc::group::code);
+    unsigned major = 0, minor = 0, release = 0;
+    H5get_libversion(&major, &minor, &release);
+    w.attr_s(g.get(), sc::code::code, sc::header::code_value);
+    w.attr_s(g.get(), sc::code::version, EOSKIT_VERSION);
+    w.attr_s(g.get(), sc::code::compiler_name, compiler_name());
+    w.attr_s(g.get(), sc::code::compiler_version, compiler_version());
+    w.attr_s(g.get(), sc::code::git_branch, "unknown");
+    w.attr_s(g.get(), sc::code::git_revision, "unknown");
+    w.attr_s(g.get(), sc::code::git_date, "unknown");
+    w.attr_s(g.get(), sc::code::mpi_library, "Non-MPI version of eoskit");
+    w.attr_s(g.get(), sc::code::hdf5_version, std::to_string(major) + "." +
+                                                  std::to_string(minor) + "." +
+                                                  std::to_string(release));
+    w.attr_s(g.get(), sc::code::gsl_version, gsl_version);
+    w.attr_s(g.get(), sc::code::fftw_version, "not used");
+  }
+  for (const MetaGroup &mg : h.run_metadata) {
+    const Handle g = w.group(file.get(), mg.name.c_str());
+    for (const auto &a : mg.attributes) {
+      if (const double *d = std::get_if<double>(&a.second)) w.attr_d(g.get(), a.first.c_str(), *d);
+      else if (const int *i = std::get_if<int>(&a.second)) w.attr_i(g.get(), a.first.c_str(), *i);
+      else w.attr_s(g.get(), a.first.c_str(), std::get<std::string>(a.second));
+    }
+  }
+  {
+    const Handle g = w.group(file.get(), sc::group::subgrid_scheme);
+    for (const char *model : sc::subgrid_models) w.attr_s(g.get(), model, "None");
+    w.group(g.get(), sc::group::named_columns);
+  }
+  w.group(file.get(), sc::group::recording_triggers);
   {
     const Handle g = w.group(file.get(), sc::group::cosmology);
     w.attr_i(g.get(), sc::cosmology::cosmological_run, 0);
@@ -188,6 +338,19 @@ void write_file(const Writer &w, const std::string &tmp, const ParticleSet &p,
                            b.UnitLength_in_cgs / b.UnitVelocity_in_cgs, b.UnitCurrent_in_cgs,
                            b.UnitTemp_in_cgs};
     for (size_t k = 0; k < sc::units::all.size(); ++k) w.attr_d(g.get(), sc::units::all[k], cgs[k]);
+    const Handle ic = w.group(file.get(), sc::group::internal_code_units);
+    for (size_t k = 0; k < sc::units::all.size(); ++k)
+      w.attr_d(ic.get(), sc::units::all[k], cgs[k]);
+    const Handle pc = w.group(file.get(), sc::group::physical_constants);
+    const Handle pc_cgs = w.group(pc.get(), sc::group::constants_cgs);
+    const Handle pc_int = w.group(pc.get(), sc::group::constants_internal);
+    for (const Constant &c : constants) {
+      double in_units = c.cgs;
+      for (int k = 0; k < 5; ++k)
+        if (c.units[k] != 0.) in_units /= std::pow(cgs[k], c.units[k]);
+      w.attr_d(pc_cgs.get(), c.name, c.cgs);
+      w.attr_d(pc_int.get(), c.name, in_units);
+    }
   }
   {
     const Handle g = w.group(file.get(), sc::group::gas);
@@ -210,13 +373,32 @@ void write_file(const Writer &w, const std::string &tmp, const ParticleSet &p,
     if (!p.table_flags.empty())
       w.field(g.get(), sc::field::out_of_table_flags, H5T_STD_I32LE, H5T_NATIVE_INT,
               p.table_flags.data(), n, internal);
+    H5G_info_t info{};
+    w.check(H5Gget_info(g.get(), &info), "cannot count the datasets of /PartType0");
+    const long long count = static_cast<long long>(n);
+    w.attr_i(g.get(), sc::part_type::number_of_fields, static_cast<int>(info.nlinks));
+    w.attr(g.get(), sc::part_type::number_of_particles, H5T_STD_I64LE, H5T_NATIVE_LLONG, &count, 1);
+    w.attr(g.get(), sc::part_type::total_number_of_particles, H5T_STD_I64LE, H5T_NATIVE_LLONG,
+           &count, 1);
   }
+  w.check(H5Lcreate_soft((std::string("/") + sc::group::gas).c_str(), file.get(),
+                         sc::group::gas_particles, H5P_DEFAULT, H5P_DEFAULT),
+          std::string("cannot link /") + sc::group::gas_particles);
   {
     Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
     if (!gcpl.ok() || H5Pset_attr_phase_change(gcpl.get(), 0, 0) < 0)
       w.fail(std::string("cannot set the attribute storage of /") + sc::group::parameters);
     const Handle g = w.group(file.get(), sc::group::parameters, gcpl.get());
     for (const auto &kv : params.entries()) w.attr_s(g.get(), kv.first.c_str(), kv.second);
+  }
+  {
+    /* SWIFT's /UnusedParameters: the file's keys the run has not read. */
+    Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+    if (!gcpl.ok() || H5Pset_attr_phase_change(gcpl.get(), 0, 0) < 0)
+      w.fail(std::string("cannot set the attribute storage of /") + sc::group::unused_parameters);
+    const Handle g = w.group(file.get(), sc::group::unused_parameters, gcpl.get());
+    for (const auto &kv : params.entries())
+      if (!params.was_read(kv.first)) w.attr_s(g.get(), kv.first.c_str(), kv.second);
   }
   if (!file.close()) w.fail("cannot close " + tmp);
 }

@@ -306,6 +306,7 @@ class Run {
     sum_.threads = omp_get_max_threads();
     sum_.gravity = c_.gravity.enabled;
     t_ = config.time_begin;
+    header_.run_metadata = run_metadata();
   }
 
   /* Density, EoS and forces of the initial conditions. */
@@ -729,11 +730,70 @@ class Run {
       const float rho = (float)f_.rho[i], u = (float)p_.u[i];
       const int mat = p_.mat_id[i];
       p_.P[i] = eos_call<gas_pressure_from_internal_energy>(rho, u, mat);
-      p_.s[i] = eos_call<gas_specific_entropy_from_internal_energy>(rho, u, mat);
+      /* SWIFT's Entropies: A = P / rho^gamma for the gases, the physical specific
+       * entropy in the planetary module (io/hdf5_schema.hpp's units say which). */
+      p_.s[i] = eos_call<gas_entropy_from_internal_energy>(rho, u, mat);
       p_.T[i] = eos_call<gas_temperature_from_internal_energy>(rho, u, mat);
     }
     flag_out_of_table(p_, f_.rho, sum_.out_of_table);
     if (c_.gravity.enabled) p_.phi = phi_;
+  }
+
+  /* SWIFT's /HydroScheme, /GravityScheme and /Policy of every snapshot
+   * (SWIFT's attribute names; swiftsimio's hydro_info and gas_gamma read them). */
+  std::vector<io::MetaGroup> run_metadata() const {
+    const SphSettings &s = hydro_.settings();
+    const Kernel &k = hydro_.kernel();
+    const int dim = EOSKIT_HYDRO_DIMENSION;
+    /* N_ngb = V_d (gamma eta)^d, V_d the unit ball's volume (SWIFT's definition). */
+    constexpr double pi = 3.14159265358979323846;
+    const double unit_ball = dim == 1 ? 2. : dim == 2 ? pi : 4. * pi / 3.;
+    const double ngb = unit_ball * std::pow(k.gamma() * s.eta, dim);
+    std::vector<io::MetaGroup> g;
+    g.push_back({"HydroScheme",
+                 {{"Scheme", std::string("eoskit density-energy SPH (SWIFT's planetary "
+                                         "Minimal scheme, one global time step)")},
+                  {"Kernel function", std::string(k.name())},
+                  {"Dimension", dim},
+                  {"Kernel eta", s.eta},
+                  {"Kernel gamma", k.gamma()},
+                  {"Kernel target N_ngb", ngb},
+                  {"CFL parameter", s.cfl},
+                  {"Smoothing length tolerance", s.h_tolerance},
+                  {"Maximal smoothing length [internal units]", s.h_max},
+                  {"Max ghost iterations", s.max_h_iterations},
+                  {"Alpha viscosity", s.alpha},
+                  {"Beta viscosity", s.beta},
+                  {"Viscosity Model", std::string("Monaghan (1992) with the Balsara (1995) "
+                                                  "switch")},
+                  {"Equation of state", std::string(EOSKIT_EOS_NAME)},
+                  {"Adiabatic index", double(hydro_gamma_d)}}});
+    if (c_.gravity.enabled)
+      g.push_back({"GravityScheme",
+                   {{"Scheme", std::string("Barnes-Hut octree, monopole + quadrupole")},
+                    {"Opening angle", c_.gravity.theta},
+                    {"Time integration eta", c_.gravity.eta},
+                    {"Softening style", std::string("Wendland-C2")},
+                    {"Maximal physical baryon softening length (Plummer equivalent) "
+                     "[internal units]",
+                     c_.gravity.epsilon},
+                    {"Maximal physical baryon softening length  [internal units]",
+                     3. * c_.gravity.epsilon}}});
+    /* SWIFT's engine policies: eoskit runs hydro and, with Gravity:, self gravity. */
+    io::MetaGroup policy{"Policy", {}};
+    for (const char *name :
+         {"black holes", "block", "cooling", "cosmological integration", "cpu tight", "csds",
+          "drift everything", "external gravity", "feedback", "fof search", "hydro", "keep",
+          "line of sight", "moving mesh", "moving mesh hydro", "mpi", "no_io", "numa affinity",
+          "power spectra", "rand", "reconstruct multi-poles", "rt", "self gravity", "sink",
+          "star formation", "stars", "steal", "structure finding", "temperature",
+          "time-step limiter", "time-step sync"}) {
+      const std::string n(name);
+      policy.attributes.push_back(
+          {n, (n == "hydro" || (n == "self gravity" && c_.gravity.enabled)) ? 1 : 0});
+    }
+    g.push_back(std::move(policy));
+    return g;
   }
 
   void write_snapshot() {
