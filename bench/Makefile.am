@@ -71,3 +71,22 @@ bench-gravity: eoskit_gravity_bench$(EXEEXT)
 	-/usr/bin/python3 $(srcdir)/gravity/plot_gravity.py benchmarks-gravity-1.tsv \
 	  benchmarks-gravity-all.tsv benchmarks-gravity.png
 .PHONY: bench-gravity
+
+# eoskit.pressure against a pure-NumPy Tillotson and WoMa's numba functions,
+# side by side (doc/python.md): `make -C bench bench-python [WOMA=DIR]`, DIR
+# the folder holding WoMa's public `woma` package (fetched outside this
+# tree), on the Python module just built.  Never part of check.
+EXTRA_DIST += python/tillotson_speed.py
+if EOSKIT_BUILD_PYTHON
+bench-python:
+	rm -rf py-stage && mkdir -p py-stage/eoskit
+	cp $(top_srcdir)/python/eoskit/*.py $(top_builddir)/python/.libs/_eoskit.so py-stage/eoskit/
+	woma='$(WOMA)'; PYTHONPATH=py-stage LD_LIBRARY_PATH=$(top_builddir)/src/.libs \
+	  $(PYTHON) $(srcdir)/python/tillotson_speed.py $${woma:+--woma "$$woma"}
+else
+bench-python:
+	@echo "make bench-python: configure --enable-python (the eoskit module) first"; exit 2
+endif
+clean-local:
+	rm -rf py-stage
+.PHONY: bench-python

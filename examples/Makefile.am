@@ -3,6 +3,7 @@ EXTRA_DIST = EoSTables/get_eos_tables.sh EoSTables/README.md EoSTables/materials
   .gitignore \
   README.md \
   tools/swift_ic.py \
+  python/phase_diagram.py \
   tools/riemann.py \
   tools/sod.py \
   tools/sod_check.py \

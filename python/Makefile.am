@@ -2,18 +2,26 @@
 # The Python module eoskit (configure --enable-python; doc/python.md): the
 # package eoskit/ with its extension _eoskit.so, installed into the
 # interpreter's site-packages; make check runs its pytest suite.
-EXTRA_DIST = eoskit/__init__.py tests/test_eoskit.py tests/conftest.py
+pysources = eoskit/__init__.py eoskit/_tables.py eoskit/_planet.py
+EXTRA_DIST = $(pysources) tests/test_eoskit.py tests/test_tables.py tests/test_planet.py \
+  tests/test_example_phase_diagram.py py_shared.hpp \
+  tests/conftest.py
 
 if EOSKIT_BUILD_PYTHON
 eoskitpydir = $(PYTHON_SITEDIR)/eoskit
 eoskitpy_LTLIBRARIES = _eoskit.la
-eoskitpy_DATA = eoskit/__init__.py
-_eoskit_la_SOURCES = eoskit_module.cpp
+eoskitpy_DATA = $(pysources)
+_eoskit_la_SOURCES = eoskit_module.cpp tables.cpp planet.cpp py_shared.hpp
 _eoskit_la_CPPFLAGS = -I$(top_builddir)/src -I$(top_srcdir)/src $(PYTHON_CPPFLAGS)
 # pybind11 asks for hidden symbols (only PyInit__eoskit is exported).
-_eoskit_la_CXXFLAGS = -Wall -Wextra -fvisibility=hidden $(EOSKIT_WERROR)
-_eoskit_la_LDFLAGS = -module -avoid-version -shared
+_eoskit_la_CXXFLAGS = -Wall -Wextra -fvisibility=hidden $(OPENMP_CXXFLAGS) $(EOSKIT_WERROR)
+_eoskit_la_LDFLAGS = -module -avoid-version -shared $(OPENMP_CXXFLAGS)
 _eoskit_la_LIBADD = $(top_builddir)/src/libeoskit.la
+# Planets (eoskit.planet) live in the driver layer, a convenience library
+# whose objects the module takes in.
+if EOS_IS_PLANETARY
+_eoskit_la_LIBADD += $(top_builddir)/src/libeoskit_sph.la
+endif
 
 # The .la file is libtool's bookkeeping, not part of the Python package.
 # Without the .la, libtool's uninstall does not know the .so: remove it here.
@@ -22,6 +30,7 @@ install-data-hook:
 
 uninstall-hook:
 	rm -f $(DESTDIR)$(eoskitpydir)/_eoskit.so
+	rm -rf $(DESTDIR)$(eoskitpydir)/__pycache__
 	-rmdir $(DESTDIR)$(eoskitpydir) 2>/dev/null
 
 TESTS = test_python.sh

@@ -26,14 +26,17 @@
 #include "eos/functions.hpp"
 #include "eos/module.hpp"
 #include "eoskit_config.h"
+#include "py_shared.hpp"
 
 namespace py = pybind11;
 
+namespace eoskit::python {
+std::shared_mutex state_mutex;
+}
+
 namespace {
 
-/* Evaluations hold it shared, init() and clean() exclusively: a table is
- * never freed under a running evaluation of another Python thread. */
-std::shared_mutex state_mutex;
+using eoskit::python::state_mutex;
 int num_threads = 0; /* 0: std::thread::hardware_concurrency() */
 /* Fewest states a thread is given (smaller arrays run on fewer threads). */
 constexpr size_t kMinPerThread = 32768;
@@ -149,6 +152,30 @@ py::list materials() {
     out.append(py::make_tuple(m.id, m.name, m.family, m.source, m.loaded, m.rho_ref_si,
                               m.u_ref_si));
   return out;
+}
+
+/* describe(id).domain (internal units): the reference state, the range of
+ * random states and round trips, the table's own range and the inverses'
+ * clamp ranges where the material has them (None otherwise). */
+py::dict material_domain(int id) {
+  std::shared_lock<std::shared_mutex> lock(state_mutex);
+  if (!eos_is_initialised())
+    fail(EOS_ESTATE, "eoskit.material_domain: the equation of state is not initialised "
+                     "(call eoskit.init() first)");
+  const eoskit::MaterialDomain d = eoskit::module::describe(id).domain;
+  auto range = [](bool has, double lo, double hi) -> py::object {
+    return has ? py::object(py::make_tuple(lo, hi)) : py::object(py::none());
+  };
+  py::dict o;
+  o["rho_ref"] = d.rho_ref;
+  o["u_ref"] = d.u_ref;
+  o["rho"] = py::make_tuple(d.rho_lo, d.rho_hi);
+  o["u"] = py::make_tuple(d.u_lo, d.u_hi);
+  o["table_rho"] = range(d.has_rho_table, d.trho_lo, d.trho_hi);
+  o["table_u"] = range(d.has_u_table, d.tu_lo, d.tu_hi);
+  o["clamp_rho"] = range(d.has_rho_clamp, d.crho_lo, d.crho_hi);
+  o["clamp_u"] = range(d.has_u_clamp, d.cu_lo, d.cu_hi);
+  return o;
 }
 
 const char *inputs_name(eoskit::Inputs in) {
@@ -324,6 +351,7 @@ PYBIND11_MODULE(_eoskit, m) {
   m.def("info", &info);
   m.def("materials", &materials);
   m.def("functions", &functions);
+  m.def("material_domain", &material_domain, py::arg("mat_id"));
   m.def("internal_to_si", [](int q) {
     if (q < 0 || q >= eos_quantity_count) fail(EOS_EINVAL, "eoskit: no quantity number " + std::to_string(q));
     return eos_internal_to_si(eos_quantity(q));
@@ -335,6 +363,8 @@ PYBIND11_MODULE(_eoskit, m) {
   m.def("get_num_threads", [] {
     return num_threads > 0 ? num_threads : int(std::max(1u, std::thread::hardware_concurrency()));
   });
+  eoskit::python::add_table_functions(m);
+  eoskit::python::add_planet_functions(m);
   m.def("_eval", &eval, py::arg("index"), py::arg("a").noconvert(), py::arg("b").noconvert(),
         py::arg("mat").noconvert(), py::arg("hint").noconvert(), py::arg("out").noconvert(),
         py::arg("batch") = true);

@@ -34,7 +34,8 @@ planetary_sources = equation_of_state/planetary/init.cpp \
 lib_LTLIBRARIES = libeoskit.la
 libeoskit_la_SOURCES = \
   eos/errors.cpp eos/units.cpp eos/parameters.cpp eos/eos_keys.cpp eos/eos_init.cpp \
-  eos/ideal_gas_thermal.cpp eos/table_flags.cpp tables/table_reader.cpp tables/table_cache.cpp
+  eos/ideal_gas_thermal.cpp eos/table_flags.cpp tables/table_reader.cpp tables/table_writer.cpp \
+  tables/table_cache.cpp
 # Exactly one module's C++ side is built: the configured one.
 if EOS_IS_IDEAL_GAS
 libeoskit_la_SOURCES += equation_of_state/ideal_gas/init.cpp
@@ -67,7 +68,7 @@ nodist_pkginclude_HEADERS = eoskit_config.h
 noinst_HEADERS = \
   eos/error.hpp eos/report.hpp eos/module.hpp eos/state.hpp eos/units.hpp \
   eos/parameters.hpp eos/eos_keys.hpp eos/functions.hpp eos/ideal_gas_thermal.hpp eos/table_flags.hpp \
-  tables/table_reader.hpp \
+  tables/table_reader.hpp tables/table_writer.hpp \
   tables/table_cache.hpp tables/cache_schema.hpp \
   equation_of_state/planetary/registry.hpp equation_of_state/planetary/builders.hpp \
   equation_of_state/planetary/tillotson_build.hpp equation_of_state/planetary/table_build.hpp \

@@ -9,7 +9,7 @@ LDADD = $(top_builddir)/src/libeoskit_cli.la $(top_builddir)/src/libeoskit_sph.l
   $(top_builddir)/src/libeoskit.la $(GTEST_LIBS)
 
 # The unit tests (GoogleTest); without GoogleTest one skipped test says why.
-unit_tests = test_gas_eos test_parameters test_cli test_table_reader test_table_inspect test_hdf5_io test_hdf5_ic_errors test_sph \
+unit_tests = test_gas_eos test_parameters test_cli test_table_reader test_table_inspect test_table_writer test_hdf5_io test_hdf5_ic_errors test_sph \
   test_sph_errors test_hdf5_ic_compat test_gravity test_sph_gravity test_sph_restart test_init_threads \
   test_nan_inputs test_out_of_table test_swift_compat test_derivatives
 planetary_unit_tests = test_tillotson test_tillotson_custom test_table_families test_speed_paths test_table_cache \
@@ -37,6 +37,7 @@ test_parameters_SOURCES = test_parameters.cc test_util.hpp
 test_cli_SOURCES = test_cli.cc test_util.hpp
 test_table_reader_SOURCES = test_table_reader.cc test_util.hpp
 test_table_inspect_SOURCES = test_table_inspect.cc test_util.hpp
+test_table_writer_SOURCES = test_table_writer.cc test_util.hpp
 test_hdf5_io_SOURCES = test_hdf5_io.cc test_util.hpp hdf5_test_util.hpp
 test_hdf5_ic_errors_SOURCES = test_hdf5_ic_errors.cc test_util.hpp hdf5_test_util.hpp
 test_sph_SOURCES = test_sph.cc test_util.hpp sph_test_util.hpp

@@ -13,7 +13,11 @@ take none), are evaluated in float32 as in C (float64 inputs are rounded to
 float32) and come back as an array: float32 if every value argument is
 float32, else float64 holding the float32 result exactly.  Values are in
 the internal units of the parameter file (SI by default).  Failures raise
-eoskit.Error with eoskit's message.  See doc/python.md.
+eoskit.Error with eoskit's message.
+
+Tables: read_table(), inspect_table(), write_table() (SWIFT's HM80 and
+SESAME-style text tables as NumPy arrays).  Planets: planet() (the profile
+and particles of `eoskit planet`).  See doc/python.md.
 """
 import collections
 
@@ -26,7 +30,8 @@ from ._eoskit import (EOS_SUCCESS, EOS_FAILURE, EOS_EINVAL, EOS_EFILE,  # noqa: 
                       EOS_ENOCONV, EOS_ESTATE, clean, is_initialised, set_num_threads,
                       get_num_threads)
 
-__all__ = ["Error", "init", "clean", "is_initialised", "info", "materials", "internal_to_si",
+__all__ = ["Error", "init", "clean", "is_initialised", "info", "materials", "material_domain",
+           "internal_to_si",
            "set_num_threads", "get_num_threads", "Material", "PLANETARY"]
 
 PLANETARY = _eoskit.planetary
@@ -67,6 +72,16 @@ def info():
 def materials():
     """The material registry as a list of Material records."""
     return [Material(*m) for m in _eoskit.materials()]
+
+
+def material_domain(mat_id):
+    """The domain of a loaded material (internal units), a dict: rho_ref,
+    u_ref (a typical state), rho and u (the (lo, hi) ranges eoskit's own
+    checks draw states from), table_rho and table_u (the range of the
+    material's table, None without one), clamp_rho and clamp_u (where the
+    inverses clamp, None where they do not).  Raises eoskit.Error
+    (EOS_EMATERIAL) for a material not loaded."""
+    return _eoskit.material_domain(int(mat_id))
 
 
 def internal_to_si(quantity):
@@ -159,6 +174,13 @@ def _make(index, swift_name, label, inputs):
                  "(broadcast; float32 in C).%s" % (label, name, n0, n1, swift_name, extra))
     return f
 
+
+from ._tables import (Table, TableDefect, read_table, inspect_table,  # noqa: E402
+                      table_summary, write_table, sesame_table, hm80_table)
+from ._planet import planet, Planet, DensityCheck  # noqa: E402
+
+__all__ += ["Table", "TableDefect", "read_table", "inspect_table", "table_summary",
+            "write_table", "sesame_table", "hm80_table", "planet", "Planet", "DensityCheck"]
 
 for _i, (_swift, _label, _inputs) in enumerate(_FUNCTIONS):
     _f = _make(_i, _swift, _label, _inputs)

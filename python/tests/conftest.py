@@ -69,3 +69,27 @@ def program():
     """The eoskit program of this build, or None."""
     p = os.environ.get("EOSKIT_PROGRAM")
     return p if p and os.access(p, os.X_OK) else None
+
+
+def need_tables(*files):
+    """The folder of the real tables (tests/tables.sh's rule, found by
+    test_python.sh), skipping the test when one of `files` is not there
+    (failing instead with EOSKIT_REQUIRE_TABLES=1)."""
+    d = os.environ.get("EOSKIT_TEST_TABLES", "")
+    missing = [f for f in files if not (d and os.path.isfile(os.path.join(d, f)))]
+    if missing:
+        why = ("tables not found: %s (EOSKIT_TABLE_MIRROR, or examples/EoSTables/"
+               "get_eos_tables.sh)" % ", ".join(missing))
+        if os.environ.get("EOSKIT_REQUIRE_TABLES") == "1":
+            pytest.fail(why + " (EOSKIT_REQUIRE_TABLES=1)")
+        pytest.skip(why)
+    return d
+
+
+def same_bits(a, b):
+    """float64 arrays equal bit for bit (NaN: any NaN)."""
+    a, b = np.asarray(a, np.float64), np.asarray(b, np.float64)
+    assert a.shape == b.shape
+    nan = np.isnan(a)
+    np.testing.assert_array_equal(nan, np.isnan(b))
+    np.testing.assert_array_equal(a[~nan].view(np.uint64), b[~nan].view(np.uint64))

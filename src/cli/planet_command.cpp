@@ -46,38 +46,6 @@ std::string g6(double x) {
   return o.str();
 }
 
-/* Initialises the EoS with the file's materials; when that fails, finds the
- * layer whose material cannot be loaded and names it. */
-void init_eos(const pl::PlanetFile &f, const std::string &tables) {
-  const std::vector<int> ids = pl::material_ids(f);
-  auto try_init = [&](const std::vector<int> &list) {
-    if (eos_is_initialised()) eos_clean();
-    eos_init_options o{};
-    o.parameter_file = f.path.c_str();
-    o.table_directory = tables.empty() ? nullptr : tables.c_str();
-    o.material_ids = list.data();
-    o.num_material_ids = list.size();
-    eos_error_handler_t *old = eos_set_error_handler(nullptr);
-    const int rc = eos_init_with_options(&o);
-    eos_set_error_handler(old);
-    return rc;
-  };
-  const int rc = try_init(ids);
-  if (rc == EOS_SUCCESS) return;
-  const std::string all = eos_last_error_message();
-  for (const auto &b : f.bodies)
-    for (size_t k = 0; k < b.mat_id.size(); ++k) {
-      const int rk = try_init({b.mat_id[k]});
-      if (rk != EOS_SUCCESS) {
-        const std::string why = eos_last_error_message();
-        throw Error(rk, f.path + ": " + b.section + " layer " + std::to_string(k + 1) +
-                            " (MaterialID " + std::to_string(b.mat_id[k]) + ", " +
-                            pl::material_name(b.mat_id[k]) + ") cannot be used: " + why);
-      }
-    }
-  throw Error(rc, f.path + ": " + all);
-}
-
 struct EosGuard {
   ~EosGuard() {
     if (eos_is_initialised()) eos_clean();
@@ -217,7 +185,7 @@ int run_planet(const std::string &file, const PlanetCliOptions &opt, std::ostrea
     if (!opt.output_dir.empty()) std::filesystem::create_directories(opt.output_dir);
     const std::string tables = opt.tables.empty() ? f.table_directory : opt.tables;
     EosGuard guard;
-    init_eos(f, tables);
+    pl::init_eos(f, file, tables);
     pl::bind_relations(f);
     const Parameters params = Parameters::from_file(file);
     const UnitSystem units = UnitSystem::from_parameters(params);

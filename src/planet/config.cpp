@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "eos.h"
 #include "eos/error.hpp"
 
 namespace eoskit::planet {
@@ -199,7 +200,10 @@ void read_particles(const Parameters &p, const std::string &section, ParticleCon
 }  // namespace
 
 PlanetFile read_planet_file(const std::string &path) {
-  const Parameters p = Parameters::from_file(path);
+  return read_planet_parameters(Parameters::from_file(path), path);
+}
+
+PlanetFile read_planet_parameters(const Parameters &p, const std::string &path) {
   PlanetFile f;
   f.path = path;
   const std::string stem = std::filesystem::path(path).stem().string();
@@ -276,6 +280,37 @@ std::vector<int> material_ids(const PlanetFile &f) {
   std::set<int> ids;
   for (const auto &b : f.bodies) ids.insert(b.mat_id.begin(), b.mat_id.end());
   return std::vector<int>(ids.begin(), ids.end());
+}
+
+void init_eos(const PlanetFile &f, const std::string &parameter_file,
+              const std::string &tables) {
+  const std::vector<int> ids = material_ids(f);
+  auto try_init = [&](const std::vector<int> &list) {
+    if (eos_is_initialised()) eos_clean();
+    eos_init_options o{};
+    o.parameter_file = parameter_file.empty() ? nullptr : parameter_file.c_str();
+    o.table_directory = tables.empty() ? nullptr : tables.c_str();
+    o.material_ids = list.data();
+    o.num_material_ids = list.size();
+    eos_error_handler_t *old = eos_set_error_handler(nullptr);
+    const int rc = eos_init_with_options(&o);
+    eos_set_error_handler(old);
+    return rc;
+  };
+  const int rc = try_init(ids);
+  if (rc == EOS_SUCCESS) return;
+  const std::string all = eos_last_error_message();
+  for (const auto &b : f.bodies)
+    for (size_t k = 0; k < b.mat_id.size(); ++k) {
+      const int rk = try_init({b.mat_id[k]});
+      if (rk != EOS_SUCCESS) {
+        const std::string why = eos_last_error_message();
+        throw Error(rk, f.path + ": " + b.section + " layer " + std::to_string(k + 1) +
+                            " (MaterialID " + std::to_string(b.mat_id[k]) + ", " +
+                            material_name(b.mat_id[k]) + ") cannot be used: " + why);
+      }
+    }
+  throw Error(rc, f.path + ": " + all);
 }
 
 void bind_relations(PlanetFile &f) {

@@ -61,6 +61,16 @@ struct PlanetFile {
 /* Reads and checks a planet or impact file.  Throws eoskit::Error naming the
  * file, line and key. */
 PlanetFile read_planet_file(const std::string &path);
+/* The same from parameters already read (a file's, or pairs a host made);
+ * `path` names the input in messages, its stem is the default name. */
+PlanetFile read_planet_parameters(const Parameters &p, const std::string &path);
+
+/* Initialises the EoS with every MaterialID of `f` (eos_init_with_options
+ * with `parameter_file`, "" for none, and the table folder `tables`, "" for
+ * none), cleaning a previous state first.  When that fails, finds the layer
+ * whose material cannot be loaded and throws naming it. */
+void init_eos(const PlanetFile &f, const std::string &parameter_file,
+              const std::string &tables);
 
 /* Every MaterialID the file uses (to initialise the EoS with). */
 std::vector<int> material_ids(const PlanetFile &f);

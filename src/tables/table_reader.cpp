@@ -691,10 +691,38 @@ bool TableDefects::clean() const {
   return true;
 }
 
-std::string TableDefects::summary() const {
-  std::ostringstream os;
+std::vector<TableDefects::Kind> TableDefects::kinds() const {
   const long entries = static_cast<long>(num_rho) * num_T;
   const long steps = static_cast<long>(num_rho) * (num_T > 0 ? num_T - 1 : 0);
+  const bool hm80 = format == "HM80";
+  std::vector<Kind> k = {
+      {"non_finite", "non-finite (NaN/inf) values", &non_finite, (hm80 ? 2 : 4) * entries,
+       "values"},
+      {"P_non_positive", "P <= 0", &P_non_positive, entries, "entries"},
+      {"P_too_large", "P > 1e30 Pa", &P_too_large, entries, "entries"},
+      {"P_isolated_drop", "isolated P drops (>1e6x below both neighbours)", &P_isolated_drop,
+       entries, "entries"},
+      {"P_isolated_spike", "isolated P spikes (>1e6x above both neighbours)",
+       &P_isolated_spike, entries, "entries"}};
+  const std::vector<Kind> sesame = {
+      {"u_non_positive", "u <= 0", &u_non_positive, entries, "entries"},
+      {"u_decreasing", "u falling with T", &u_decreasing, steps, "T-steps"},
+      {"u_flat", "u constant between neighbouring T", &u_flat, steps, "T-steps"},
+      {"c_non_positive", "c <= 0", &c_non_positive, entries, "entries"},
+      {"c_decreasing", "c falling with T", &c_decreasing, steps, "T-steps"},
+      {"c_independent_of_T", "rows with c independent of T", &c_independent_of_T, num_rho,
+       "rho rows"},
+      {"s_non_positive", "s <= 0", &s_non_positive, entries, "entries"}};
+  const std::vector<Kind> hm = {
+      {"P_decreasing", "P falling with u", &P_decreasing, steps, "u-steps"},
+      {"T_non_positive", "T <= 0", &T_non_positive, entries, "entries"},
+      {"T_decreasing", "T falling with u", &T_decreasing, steps, "u-steps"}};
+  k.insert(k.end(), hm80 ? hm.begin() : sesame.begin(), hm80 ? hm.end() : sesame.end());
+  return k;
+}
+
+std::string TableDefects::summary() const {
+  std::ostringstream os;
   const char *axis = (format == "HM80") ? "i_u" : "i_T";
   os << path << " (" << format << ", " << num_rho << " x " << num_T << "): ";
   if (clean()) {
@@ -702,37 +730,17 @@ std::string TableDefects::summary() const {
     return os.str();
   }
   os << "defects found";
-  auto line = [&](const Defect &d, const char *what, long of,
-                  const char *unit) {
-    if (d.count == 0) return;
+  for (const Kind &k : kinds()) {
+    const Defect &d = *k.defect;
+    if (d.count == 0) continue;
     char share[32];
     std::snprintf(share, sizeof share, "%.1f%%",
-                  of > 0 ? 100.0 * static_cast<double>(d.count) /
-                               static_cast<double>(of)
-                         : 0.0);
-    os << "\n  " << what << ": " << d.count << " of " << of << " " << unit
+                  k.of > 0 ? 100.0 * static_cast<double>(d.count) / static_cast<double>(k.of)
+                           : 0.0);
+    os << "\n  " << k.description << ": " << d.count << " of " << k.of << " " << k.unit
        << " (" << share << "), first at i_rho=" << d.i_rho;
     if (d.i_T >= 0) os << ", " << axis << "=" << d.i_T;
-  };
-  const long columns = (format == "HM80") ? 2 : 4;
-  line(non_finite, "non-finite (NaN/inf) values", columns * entries, "values");
-  line(P_non_positive, "P <= 0", entries, "entries");
-  line(P_too_large, "P > 1e30 Pa", entries, "entries");
-  line(P_isolated_drop, "isolated P drops (>1e6x below both neighbours)",
-       entries, "entries");
-  line(P_isolated_spike, "isolated P spikes (>1e6x above both neighbours)",
-       entries, "entries");
-  line(u_non_positive, "u <= 0", entries, "entries");
-  line(u_decreasing, "u falling with T", steps, "T-steps");
-  line(u_flat, "u constant between neighbouring T", steps, "T-steps");
-  line(c_non_positive, "c <= 0", entries, "entries");
-  line(c_decreasing, "c falling with T", steps, "T-steps");
-  line(c_independent_of_T, "rows with c independent of T", num_rho,
-       "rho rows");
-  line(s_non_positive, "s <= 0", entries, "entries");
-  line(P_decreasing, "P falling with u", steps, "u-steps");
-  line(T_non_positive, "T <= 0", entries, "entries");
-  line(T_decreasing, "T falling with u", steps, "u-steps");
+  }
   return os.str();
 }
 

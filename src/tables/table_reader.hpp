@@ -106,6 +106,19 @@ struct TableDefects {
   Defect T_non_positive;  /* T <= 0 (no data) */
   Defect T_decreasing;    /* T falls with u */
 
+  /* One kind of defect with what summary() says of it: the field's name
+   * ("P_non_positive"), the description ("P <= 0"), and the count it is a
+   * share of (`of` values, entries, steps or rows, named by `unit`). */
+  struct Kind {
+    const char *name;
+    const char *description;
+    const Defect *defect;
+    long of;
+    const char *unit;
+  };
+  /* The kinds of this table's format, in summary() order (found or not). */
+  std::vector<Kind> kinds() const;
+
   /* True when no defect of any kind was found. */
   bool clean() const;
   /* One line per defect kind found (count, share, first location), or a
