@@ -34,18 +34,7 @@ namespace pl = eoskit::planet;
 
 namespace {
 
-template <class T>
-py::array_t<T> to_array(std::vector<T> &&v, std::vector<py::ssize_t> shape) {
-  auto *owned = new std::vector<T>(std::move(v));
-  py::capsule owner(owned, [](void *p) { delete static_cast<std::vector<T> *>(p); });
-  return py::array_t<T>(shape, owned->data(), owner);
-}
-
-template <class T>
-py::array_t<T> to_array(std::vector<T> &&v) {
-  const py::ssize_t n = (py::ssize_t)v.size();
-  return to_array(std::move(v), {n});
-}
+using eoskit::python::to_array;
 
 using Pairs = std::vector<std::pair<std::string, std::string>>;
 

@@ -25,14 +25,8 @@ using namespace eoskit::tables;
 
 namespace {
 
+using eoskit::python::to_array;
 using DArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
-/* A NumPy array of `shape` that owns the vector's storage. */
-py::array_t<double> to_array(std::vector<double> &&v, std::vector<py::ssize_t> shape) {
-  auto *owned = new std::vector<double>(std::move(v));
-  py::capsule owner(owned, [](void *p) { delete static_cast<std::vector<double> *>(p); });
-  return py::array_t<double>(shape, owned->data(), owner);
-}
 
 std::vector<double> to_vector(const DArray &a) {
   return std::vector<double>(a.data(), a.data() + a.size());

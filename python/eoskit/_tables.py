@@ -97,12 +97,11 @@ def _detect(path):
     try:
         with open(path, "rb") as f:
             n = 0
-            for line in f:
+            while n <= 12:  # at most 13 lines of at most 64 KiB: never the whole file
+                line = f.readline(1 << 16)
                 if not line.lstrip(b"\xef\xbb\xbf \t").startswith(b"#"):
                     break
                 n += 1
-                if n > 12:
-                    break
     except OSError as e:
         raise _error(EOS_EFILE, "eoskit.read_table: cannot open '%s' (%s)"
                      % (path, e.strerror or e)) from None

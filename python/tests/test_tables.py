@@ -98,6 +98,12 @@ def test_read_errors_carry_eoskits_message(tmp_path):
     with pytest.raises(eoskit.Error) as e:
         eoskit.read_table(missing)
     assert e.value.status == eoskit.EOS_EFILE and str(missing) in str(e.value)
+    with pytest.raises(eoskit.Error) as e:
+        eoskit.read_table(tmp_path)  # a folder
+    assert e.value.status == eoskit.EOS_EFILE and str(tmp_path) in str(e.value)
+    if os.path.exists("/dev/zero"):  # no line ends: refused from its first bytes
+        with pytest.raises(eoskit.Error, match="0 '#' header lines"):
+            eoskit.read_table("/dev/zero")
     p = tmp_path / "ten.txt"
     p.write_text("# one\n" * 10 + "20230710\n")
     with pytest.raises(eoskit.Error, match="10 '#' header lines") as e:
