@@ -154,7 +154,8 @@ _FUNCTIONS = _eoskit.functions()
 _ALIASES = {"pressure_from_internal_energy": "pressure",
             "soundspeed_from_internal_energy": "soundspeed",
             "temperature_from_internal_energy": "temperature",
-            "entropy_from_internal_energy": "entropy"}
+            "entropy_from_internal_energy": "entropy",
+            "specific_entropy_from_internal_energy": "specific_entropy"}
 
 
 def _make(index, swift_name, label, inputs):

@@ -39,7 +39,8 @@ def test_info_and_materials(planetary_params):
     assert set(i) >= {"version", "adiabatic_index", "hydro_dimension", "units", "text"}
     reg = eoskit.materials()
     assert all(isinstance(m, eoskit.Material) for m in reg)
-    assert not any(m.loaded for m in reg)
+    # The gas builds' one material is built in (loaded before init).
+    assert not any(m.loaded for m in reg) if eoskit.PLANETARY else all(m.loaded for m in reg)
     init_all(planetary_params)
     loaded = {m.id for m in eoskit.materials() if m.loaded}
     assert loaded == set(IDS)
@@ -293,3 +294,10 @@ def test_gil_is_released(planetary_params):
     assert window["t1"] - window["t0"] > 0.05, "the call was too short to tell"
     inside = [x for x in ticks if window["t0"] < x < window["t1"]]
     assert len(inside) > 10
+
+
+@pytest.mark.skipif(eoskit.PLANETARY, reason="the gas builds' refusal")
+def test_planet_needs_the_planetary_build():
+    with pytest.raises(eoskit.Error, match="planets need the planetary equation of state") as e:
+        eoskit.planet(layer_1_material=101)
+    assert e.value.status == eoskit.EOS_EINVAL

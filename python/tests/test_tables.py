@@ -223,6 +223,7 @@ def random_states(rho_range, u_range, n, seed):
     return rho, u
 
 
+@pytest.mark.skipif(not eoskit.PLANETARY, reason="tables load as materials in the planetary build")
 def test_written_copy_of_a_real_table_loads_as_custom_material(tmp_path):
     """SESAME iron 2140, read and written by Python, loaded as custom table 0
     (MaterialID 900): the same bits as the original loaded as material 300."""
@@ -242,6 +243,7 @@ def test_written_copy_of_a_real_table_loads_as_custom_material(tmp_path):
         np.testing.assert_array_equal(a.view(np.uint32), b.view(np.uint32), err_msg=f.__name__)
 
 
+@pytest.mark.skipif(not eoskit.PLANETARY, reason="tables load as materials in the planetary build")
 def test_table_made_from_arrays_is_evaluated_by_eoskit(tmp_path):
     """An ideal gas written as a SESAME-style table: loaded as custom table 1
     and as ANEOS forsterite (400, its key), and as HM80 rock (202), eoskit's
