@@ -16,6 +16,10 @@
  *                           linear interpolation) and its bisection
  *                           Til_density_from_pressure_and_temperature (200
  *                           iterations at most, tolerance 0.001 rho_min).
+ *                           Also its Til_temperature_from_internal_energy and,
+ *                           as a cost model, the same bisection for rho(P, u).
+ *  - swift_hm80_lookup():   SWIFT's float hm80.h P(rho, u) (and T by the same
+ *                           method), on a prepared log table.
  *  - SwiftSesame, SwiftHm80: SWIFT's table preparation and bilinear-in-log
  *                           P(rho, u), in double on SWIFT's float log tables.
  *  - swift_hm80_cs():       SWIFT's HM80_soundspeed_from_internal_energy in float,
@@ -274,6 +278,15 @@ struct SwiftTil {
     return u_cold;
   }
 
+  /* Til_temperature_from_internal_energy: T = (u - u_cold(rho)) / C_V with
+   * compute_fast_u_cold, floored at 0. */
+  float temperature(float density, float u) const {
+    const float u_cold = fast_u_cold(density);
+    float T = (u - u_cold) / C_V;
+    if (T < 0.f) T = 0.f;
+    return T;
+  }
+
   /* Til_pressure_from_temperature. */
   float pressure_from_temperature(float density, float T) const {
     const float u = fast_u_cold(density) + C_V * T;
@@ -327,7 +340,64 @@ struct SwiftTil {
     *iterations = counter;
     return rho_mid;
   }
+
+  /* rho(P, u) by SWIFT's bisection loop of density_from_pressure_and_temperature
+   * (three P evaluations per step, cap 200, tolerance 0.001 rho_min) on
+   * P(rho, u) over [rho_min, rho_max]: the cost model of SWIFT's inverses for
+   * the speed benchmark (SWIFT's own Til rho(P, u) was not available to
+   * transcribe); 0 if P is outside [P(rho_min, u), P(rho_max, u)]. */
+  float density_from_pressure_and_internal_energy(float P, float u, int *iterations) const {
+    float r_min = rho_min, r_max = rho_max, rho_mid = (r_min + r_max) / 2.f;
+    const float tolerance = 0.001 * r_min;
+    const float P_des = P <= P_min ? P_min : P;
+    int counter = 0;
+    float Pmin = pressure(r_min, u), Pmax = pressure(r_max, u);
+    if (!(P_des >= Pmin && P_des <= Pmax)) {
+      *iterations = 0;
+      return 0.f;
+    }
+    while ((r_max - r_min) > tolerance && counter < 200) {
+      Pmin = pressure(r_min, u);
+      const float Pmid = pressure(rho_mid, u);
+      Pmax = pressure(r_max, u);
+      if ((P_des - Pmin) * (P_des - Pmid) > 0)
+        r_min = rho_mid;
+      else
+        r_max = rho_mid;
+      rho_mid = (r_min + r_max) / 2.f;
+      counter += 1;
+    }
+    (void)Pmax;
+    *iterations = counter;
+    return rho_mid;
+  }
 };
+
+/* SWIFT's hm80.h lookup in float on a prepared log table t (log P for
+ * HM80_pressure_from_internal_energy; the same method on log T for T):
+ * idx = floor((log x - log x_min) / step), -1 -> 0, >= n - 1 -> n - 2,
+ * bilinear in (log rho, log u), expf; 0 for u <= 0. */
+inline float swift_hm80_lookup(const HM80_params &m, const float *t, float density, float u) {
+  if (u <= 0.f) return 0.f;
+  const float log_rho = logf(density), log_u = logf(u);
+  int idx_rho = (int)floor((log_rho - m.log_rho_min) * m.inv_log_rho_step);
+  int idx_u = (int)floor((log_u - m.log_u_min) * m.inv_log_u_step);
+  if (idx_rho <= -1)
+    idx_rho = 0;
+  else if (idx_rho >= m.num_rho - 1)
+    idx_rho = m.num_rho - 2;
+  if (idx_u <= -1)
+    idx_u = 0;
+  else if (idx_u >= m.num_u - 1)
+    idx_u = m.num_u - 2;
+  const float intp_rho = (log_rho - m.log_rho_min - idx_rho * m.log_rho_step) * m.inv_log_rho_step;
+  const float intp_u = (log_u - m.log_u_min - idx_u * m.log_u_step) * m.inv_log_u_step;
+  const float L1 = t[idx_rho * m.num_u + idx_u], L2 = t[idx_rho * m.num_u + idx_u + 1];
+  const float L3 = t[(idx_rho + 1) * m.num_u + idx_u], L4 = t[(idx_rho + 1) * m.num_u + idx_u + 1];
+  const float L = (1.f - intp_rho) * ((1.f - intp_u) * L1 + intp_u * L2) +
+                  intp_rho * ((1.f - intp_u) * L3 + intp_u * L4);
+  return expf(L);
+}
 
 /* ------------------------------------------------------------------------ */
 /* SWIFT's sesame.h preparation and P(rho, u), in double on SWIFT's float log

@@ -494,3 +494,58 @@ TEST_F(SpeedPaths, ResampledModeRefusesTooFineAGridForAWideTable) {
 }
 
 }  // namespace
+
+/* The fast Tillotson inverses against the sampling methods they replace
+ * (til_density_from_pressure_and_*_scan_d, kept as the reference): the same
+ * root to 1e-9 in rho, over a dense sample of every preset material --
+ * densities from rho_min to rho_max and beyond, every region (cold, hybrid,
+ * hot, the water/ice taper), pressures at and below the P_min floor, above
+ * P(rho_max), references on either side of multiple roots. */
+TEST_F(SpeedPaths, TillotsonFastInversesEqualTheSamplingMethods) {
+  ASSERT_EQ(init_with({100, 101, 102, 103, 104}, "", ""), EOS_SUCCESS) << eos_last_error_message();
+  for (int id : {100, 101, 102, 103, 104}) {
+    const Til_params &p = eos_planetary_material(id)->p.Til;
+    const double lr0 = std::log((double)p.rho_min) - 0.3, lr1 = std::log((double)p.rho_max) + 0.3;
+    long n_PT = 0, n_Pu = 0, same_PT = 0, same_Pu = 0;
+    double worst_PT = 0, worst_Pu = 0;
+    auto rel = [](double a, double b) {
+      return a == b ? 0. : std::fabs(a - b) / std::fmax(std::fabs(b), 1e-300);
+    };
+    std::mt19937 g(id);
+    std::uniform_real_distribution<double> U(0, 1);
+    for (int i = 0; i <= 400; ++i) {
+      const double rho = std::exp(lr0 + (lr1 - lr0) * i / 400);
+      for (double T : {0., 1., 30., 300., 1e3, 3e3, 1e4, 3e4, 1e5, 1e6}) {
+        const double u = til_u_cold_d(&p, rho) + p.C_V * T;
+        for (double f : {1., 0.5, 1.5, 1e-3, -1.})
+          for (double P : {til_P_d(&p, rho, u, nullptr, nullptr) * f, (double)p.P_min,
+                           (double)p.P_min * (1 - 1e-7) - 1.}) {
+            const double a = til_density_from_pressure_and_temperature_d(&p, P, T);
+            const double b = til_density_from_pressure_and_temperature_scan_d(&p, P, T);
+            ASSERT_LE(rel(a, b), 1e-9) << id << " rho(P,T): P=" << P << " T=" << T;
+            worst_PT = std::fmax(worst_PT, rel(a, b));
+            same_PT += (float)a == (float)b;
+            ++n_PT;
+          }
+      }
+      for (int j = 0; j < 12; ++j) {
+        const double u = j == 0 ? 0. : p.u_iv * std::exp(std::log(1e-3) + std::log(3e5) * U(g));
+        const double P = til_P_d(&p, rho, u, nullptr, nullptr) * (j % 5 == 4 ? 0.7 : 1.);
+        for (double f : {1., 0.9, 0.999, 1.001, 1.1, 0.5, 2., 10., 0.1})
+          for (double rr : {rho * f, std::exp(lr0 + (lr1 - lr0) * U(g))}) {
+            const double a = til_density_from_pressure_and_internal_energy_d(&p, P, u, rr, -1.);
+            const double b =
+                til_density_from_pressure_and_internal_energy_scan_d(&p, P, u, rr, -1.);
+            ASSERT_LE(rel(a, b), 1e-9)
+                << id << " rho(P,u): P=" << P << " u=" << u << " rho_ref=" << rr;
+            worst_Pu = std::fmax(worst_Pu, rel(a, b));
+            same_Pu += (float)a == (float)b;
+            ++n_Pu;
+          }
+      }
+    }
+    std::printf("[ inverse ] %d rho(P,T): %ld states, %ld equal in float, max rel. diff %.1e; "
+                "rho(P,u): %ld states, %ld equal in float, max rel. diff %.1e\n",
+                id, n_PT, same_PT, worst_PT, n_Pu, same_Pu, worst_Pu);
+  }
+}

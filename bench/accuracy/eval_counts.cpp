@@ -4,12 +4,9 @@
  * This translation unit includes eoskit's own kernel headers with the double
  * exp() and log() of <math.h> replaced by counting wrappers, so the counts
  * come from the unmodified kernel code, not from a copy of it:
- *  - Tillotson rho(P, T): every evaluation of the isotherm calls
- *    til_u_cold_d -> til_log_rho -> log() once; the function itself calls
- *    log() twice (the search range): evaluations = log calls - 2.
- *  - Tillotson rho(P, u): every evaluation calls exp() three times (exp(x)
- *    and the two exponentials of til_P_d); the result adds at most one:
- *    evaluations = floor(exp calls / 3).
+ *  - Tillotson rho(P, T) and rho(P, u): the kernel's own evaluation hook
+ *    TIL_COUNT_EVAL() (one per residual, in til_residual and
+ *    til_residual_dx), defined here to count.
  *  - SESAME: every evaluation of the residual (sesame_F) calls exp() once,
  *    the nested u(rho, T) solve of P(rho, T) included; the result adds one
  *    (sesame_exp_d): evaluations = exp calls - 1 (or exp calls when the
@@ -31,7 +28,7 @@
 #include "eval_counts.hpp"
 
 namespace {
-long n_exp = 0, n_log = 0;
+long n_exp = 0, n_log = 0, n_til = 0;
 inline double counted_exp(double x) {
   ++n_exp;
   return std::exp(x);
@@ -42,6 +39,7 @@ inline double counted_log(double x) {
 }
 }  // namespace
 
+#define TIL_COUNT_EVAL() (++n_til)
 #define exp counted_exp
 #define log counted_log
 #include "equation_of_state/planetary/tillotson.h"
@@ -52,15 +50,15 @@ inline double counted_log(double x) {
 namespace bench {
 
 Counted count_til_rho_PT(const Til_params *m, double P, double T) {
-  n_exp = n_log = 0;
+  n_til = 0;
   const double r = til_density_from_pressure_and_temperature_d(m, P, T);
-  return {r, n_log - 2};
+  return {r, n_til};
 }
 
 Counted count_til_rho_Pu(const Til_params *m, double P, double u, double rho_ref) {
-  n_exp = n_log = 0;
+  n_til = 0;
   const double r = til_density_from_pressure_and_internal_energy_d(m, P, u, rho_ref, -1.);
-  return {r, n_exp / 3};
+  return {r, n_til};
 }
 
 Counted count_sesame_rho_PT(const SESAME_params *m, float P, float T) {

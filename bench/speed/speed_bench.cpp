@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: LGPL-3.0-or-later */
-/* eoskit speed benchmark (bench/speed): ns per call of the planetary kernels,
- * the O(1) SESAME lookups against the direct method (SWIFT's binary
+/* eoskit speed benchmark (bench/speed): ns per call of the planetary kernels
+ * against SWIFT's algorithms (reference/swift_reference.hpp: the SWIFT column,
+ * ratio SWIFT / eoskit, SLOWER below 1), the fast inverses against the
+ * sampling paths they replaced, the O(1) SESAME lookups against the direct method (SWIFT's binary
  * searches, sesame.h *_direct) measured side by side in the same run, the
  * batch API against the scalar loop, and initialisation times.
  *
@@ -30,6 +32,7 @@
 #include "equation_of_state.h"
 #include "equation_of_state/planetary/batch.h"
 #include "equation_of_state/planetary/builders.hpp"
+#include "swift_reference.hpp"
 
 namespace {
 
@@ -163,6 +166,86 @@ double prepared_bytes(const eos_material &m) {
   return 0;
 }
 
+/* One row of the SWIFT column: SWIFT's algorithm (swift_reference.hpp or
+ * the direct method) and eoskit's kernel on the same inputs, interleaved;
+ * the ratio SWIFT-time / eoskit-time, flagged when below 1.  `check` is
+ * printed as it is (what the two sides agree on). */
+int g_slower = 0;
+void swift_row(const char *family, int id, const char *op,
+               const std::function<float(size_t)> &swift,
+               const std::function<float(size_t)> &eoskit, size_t n, int repeats,
+               const std::string &check) {
+  const auto t = time_pair(swift, eoskit, n, repeats);
+  const double r = t.first / t.second;
+  const bool slow = r < 1.;
+  g_slower += slow;
+  auto fmt = [](double ns) {
+    char b[32];
+    if (ns >= 1e4)
+      std::snprintf(b, sizeof b, "%7.2f us", ns / 1e3);
+    else
+      std::snprintf(b, sizeof b, "%7.1f ns", ns);
+    return std::string(b);
+  };
+  std::printf("  %-6s %-4d %-16s | %s %s %6.2fx %-8s | %s\n", family, id, op,
+              fmt(t.first).c_str(), fmt(t.second).c_str(), r, slow ? "SLOWER" : "", check.c_str());
+}
+
+/* A loop over precomputed argument tuples, summed. */
+template <class F>
+std::function<float(size_t)> index_loop(F f) {
+  return [f](size_t n) {
+    float s = 0;
+    for (size_t k = 0; k < n; ++k) s += f(k);
+    return s;
+  };
+}
+
+/* T(rho, u) of a SESAME-style table on the cell of SWIFT's binary searches
+ * (the direct method), else the kernel's formula. */
+float sesame_T_direct(float rho, float u, const SESAME_params *m) {
+  if (!(u > 0.f) || !(rho > 0.f)) return 0.f;
+  const float lu = sesame_log_input(u);
+  sesame_cell c;
+  sesame_locate_direct(m, sesame_log_input(rho), lu, &c);
+  const float T1 = sesame_row_log_T(m, c.i_rho, c.j1, c.o1, c.f1, lu);
+  const float T2 = sesame_row_log_T(m, c.i_rho + 1, c.j2, c.o2, c.f2, lu);
+  return sesame_exp(T1 + c.w * (T2 - T1));
+}
+
+/* s(rho, u) likewise. */
+float sesame_s_direct(float rho, float u, const SESAME_params *m) {
+  if (!(u > 0.f) || !(rho > 0.f)) return 0.f;
+  const float lu = eos_minf(eos_maxf(sesame_log_input(u), m->log_u_lo), m->log_u_hi);
+  sesame_cell c;
+  sesame_locate_direct(m, sesame_log_input(rho), lu, &c);
+  const float w = eos_minf(eos_maxf(c.w, 0.f), 1.f);
+  const float a = sesame_row_s(m, c.i_rho, c.j1, c.o1, c.f1, lu);
+  const float b = sesame_row_s(m, c.i_rho + 1, c.j2, c.o2, c.f2, lu);
+  return a + w * (b - a);
+}
+
+std::string diff_str(long d, size_t n) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%ld of %zu differ", d, n);
+  return b;
+}
+
+/* Relative differences of two result vectors: "max |d|/x" and how many
+ * exceed tol. */
+std::string rel_str(const std::vector<float> &a, const std::vector<float> &b, double tol) {
+  double mx = 0;
+  long over = 0;
+  for (size_t k = 0; k < a.size(); ++k) {
+    const double d = std::fabs((double)a[k] - b[k]) / std::fmax(std::fabs((double)b[k]), 1e-30);
+    if (!(d <= tol)) ++over;
+    if (d > mx || d != d) mx = d;
+  }
+  char s[96];
+  std::snprintf(s, sizeof s, "max rel. diff %.1e, %ld of %zu above %.0e", mx, over, a.size(), tol);
+  return s;
+}
+
 }  // namespace
 
 int main(int argc, char **argv) {
@@ -278,6 +361,165 @@ int main(int argc, char **argv) {
     std::remove(dir);
     init(all);
   }
+
+  /* ---- the SWIFT column ---- */
+  std::printf("== eoskit against SWIFT's published algorithms (reference/swift_reference.hpp; "
+              "SESAME: the direct method),\n   same random states, interleaved; ratio = "
+              "SWIFT time / eoskit time, SLOWER where eoskit is slower ==\n");
+  std::printf("  %-6s %-4s %-16s | %10s %10s %7s %-8s | %s\n", "family", "ID", "operation",
+              "SWIFT", "eoskit", "ratio", "", "check");
+  const size_t n_inv = std::min<size_t>(n, 2048);
+  for (int id : til_ids) {
+    const Til_params *m = &eos_planetary_material(id)->p.Til;
+    swiftref::SwiftTil sw(*m);
+    sw.set_u_cold();
+    const Inputs in = til_inputs(*m, n, id);
+    auto sP = [&sw](float r, float u) { return sw.pressure(r, u); };
+    auto eP = [m](float r, float u) { return Til_pressure_from_internal_energy(r, u, m); };
+    std::vector<float> vs(n), ve(n);
+    for (size_t k = 0; k < n; ++k) {
+      vs[k] = sP(in.rho[k], in.u[k]);
+      ve[k] = eP(in.rho[k], in.u[k]);
+    }
+    /* The same float formula; FMA contraction may round the two copies apart. */
+    swift_row("Til", id, "P(rho,u)", scalar_loop(in, sP), scalar_loop(in, eP), n, repeats,
+              rel_str(ve, vs, 1e-5));
+    auto sc = [m](float r, float u) { return swiftref::swift_til_cs<float>(*m, r, u); };
+    auto ec = [m](float r, float u) { return Til_soundspeed_from_internal_energy(r, u, m); };
+    swift_row("Til", id, "c_s(rho,u)", scalar_loop(in, sc), scalar_loop(in, ec), n, repeats,
+              "thermodynamic (eoskit) vs SWIFT's formula");
+    auto sT = [&sw](float r, float u) { return sw.temperature(r, u); };
+    auto eT = [m](float r, float u) { return Til_temperature_from_internal_energy(r, u, m); };
+    swift_row("Til", id, "T(rho,u)", scalar_loop(in, sT), scalar_loop(in, eT), n, repeats,
+              "cold curve: ODE + quintic (eoskit) vs Euler + linear");
+    /* Inverses: (P, T) and (P, u) of the same states. */
+    std::vector<float> P_T(n_inv), T(n_inv), P_u(n_inv), rref(n_inv);
+    std::mt19937 g(id + 1000);
+    std::uniform_real_distribution<float> U(-0.05f, 0.05f);
+    for (size_t k = 0; k < n_inv; ++k) {
+      T[k] = Til_temperature_from_internal_energy(in.rho[k], in.u[k], m);
+      P_T[k] = Til_pressure_from_density_and_temperature(in.rho[k], T[k], m);
+      P_u[k] = Til_pressure_from_internal_energy(in.rho[k], in.u[k], m);
+      rref[k] = in.rho[k] * std::exp(U(g));
+    }
+    int it = 0;
+    bool err = false;
+    swift_row("Til", id, "rho(P,T)",
+              index_loop([&, sw](size_t k) {
+                return sw.density_from_pressure_and_temperature(P_T[k], T[k], &it, &err);
+              }),
+              index_loop([&](size_t k) {
+                return Til_density_from_pressure_and_temperature(P_T[k], T[k], m);
+              }),
+              n_inv, repeats, "bisection (SWIFT) vs eoskit's root");
+    swift_row("Til", id, "rho(P,u)",
+              index_loop([&, sw](size_t k) {
+                return sw.density_from_pressure_and_internal_energy(P_u[k], in.u[k], &it);
+              }),
+              index_loop([&](size_t k) {
+                return Til_density_from_pressure_and_internal_energy(P_u[k], in.u[k], rref[k],
+                                                                    in.rho[k], m);
+              }),
+              n_inv, repeats, "bisection model (SWIFT) vs root nearest rho_ref");
+  }
+  for (int id : {200, 201, 202}) {
+    const HM80_params *m = &eos_planetary_material(id)->p.HM80;
+    const Inputs in = hm80_inputs(*m, n, id);
+    auto sP = [m](float r, float u) { return swiftref::swift_hm80_lookup(*m, m->log_P, r, u); };
+    auto eP = [m](float r, float u) { return HM80_pressure_from_internal_energy(r, u, m); };
+    swift_row("HM80", id, "P(rho,u)", scalar_loop(in, sP), scalar_loop(in, eP), n, repeats,
+              diff_str(count_diff(in, sP, eP), n));
+    auto sc = [m](float r, float u) {
+      return swiftref::swift_hm80_cs(m->swift_bulk_modulus, m->swift_P_min_for_c, m->swift_gamma,
+                                     m->swift_bulk_modulus != 0.f
+                                         ? 0.f
+                                         : swiftref::swift_hm80_lookup(*m, m->log_P, r, u),
+                                     r);
+    };
+    auto ec = [m](float r, float u) { return HM80_soundspeed_from_internal_energy(r, u, m); };
+    swift_row("HM80", id, "c_s(rho,u)", scalar_loop(in, sc), scalar_loop(in, ec), n, repeats,
+              m->swift_bulk_modulus != 0.f ? "thermodynamic vs SWIFT's sqrt(K/rho)"
+                                           : "thermodynamic vs SWIFT's sqrt(gamma P/rho)");
+    auto sT = [m](float r, float u) { return swiftref::swift_hm80_lookup(*m, m->log_T, r, u); };
+    auto eT = [m](float r, float u) { return HM80_temperature_from_internal_energy(r, u, m); };
+    swift_row("HM80", id, "T(rho,u)", scalar_loop(in, sT), scalar_loop(in, eT), n, repeats,
+              diff_str(count_diff(in, sT, eT), n));
+  }
+  for (int id : {300, 301, 302, 303, 305, 306, 307}) {
+    const SESAME_params *m = &eos_planetary_material(id)->p.SESAME;
+    const Inputs in = sesame_inputs(*m, n, id);
+    auto sP = [m](float r, float u) { return SESAME_pressure_from_internal_energy_direct(r, u, m); };
+    auto eP = [m](float r, float u) { return SESAME_pressure_from_internal_energy(r, u, m); };
+    swift_row("SESAME", id, "P(rho,u)", scalar_loop(in, sP), scalar_loop(in, eP), n, repeats,
+              diff_str(count_diff(in, sP, eP), n));
+    auto sc = [m](float r, float u) {
+      return SESAME_soundspeed_from_internal_energy_direct(r, u, m);
+    };
+    auto ec = [m](float r, float u) { return SESAME_soundspeed_from_internal_energy(r, u, m); };
+    swift_row("SESAME", id, "c_s(rho,u)", scalar_loop(in, sc), scalar_loop(in, ec), n, repeats,
+              diff_str(count_diff(in, sc, ec), n));
+    auto sT = [m](float r, float u) { return sesame_T_direct(r, u, m); };
+    auto eT = [m](float r, float u) { return SESAME_temperature_from_internal_energy(r, u, m); };
+    swift_row("SESAME", id, "T(rho,u)", scalar_loop(in, sT), scalar_loop(in, eT), n, repeats,
+              diff_str(count_diff(in, sT, eT), n));
+    auto ss = [m](float r, float u) { return sesame_s_direct(r, u, m); };
+    auto es = [m](float r, float u) { return SESAME_entropy_from_internal_energy(r, u, m); };
+    swift_row("SESAME", id, "s(rho,u)", scalar_loop(in, ss), scalar_loop(in, es), n, repeats,
+              diff_str(count_diff(in, ss, es), n));
+  }
+  std::printf("  %d operation(s) SLOWER than SWIFT's algorithm (doc/benchmarks-speed.md says "
+              "why)\n\n", g_slower);
+
+  /* ---- inverses: the fast paths against the sampling paths they replace ---- */
+  std::printf("== inverses: fast path vs the previous (sampling) path, same states; ratio = "
+              "previous / fast ==\n");
+  std::printf("  %-6s %-4s %-16s | %10s %10s %7s | %s\n", "family", "ID", "operation",
+              "previous", "fast", "ratio", "same roots?");
+  for (int id : til_ids) {
+    const Til_params *m = &eos_planetary_material(id)->p.Til;
+    const Inputs in = til_inputs(*m, n_inv, id);
+    std::vector<float> P_T(n_inv), T(n_inv), P_u(n_inv), rref(n_inv);
+    std::mt19937 g(id + 1000);
+    std::uniform_real_distribution<float> U(-0.05f, 0.05f);
+    for (size_t k = 0; k < n_inv; ++k) {
+      T[k] = Til_temperature_from_internal_energy(in.rho[k], in.u[k], m);
+      P_T[k] = Til_pressure_from_density_and_temperature(in.rho[k], T[k], m);
+      P_u[k] = Til_pressure_from_internal_energy(in.rho[k], in.u[k], m);
+      rref[k] = in.rho[k] * std::exp(U(g));
+    }
+    std::vector<float> a(n_inv), b(n_inv), c(n_inv), d(n_inv);
+    for (size_t k = 0; k < n_inv; ++k) {
+      a[k] = (float)til_density_from_pressure_and_temperature_scan_d(m, P_T[k], T[k]);
+      b[k] = (float)til_density_from_pressure_and_temperature_d(m, P_T[k], T[k]);
+      c[k] = (float)til_density_from_pressure_and_internal_energy_scan_d(m, P_u[k], in.u[k],
+                                                                          rref[k], in.rho[k]);
+      d[k] = (float)til_density_from_pressure_and_internal_energy_d(m, P_u[k], in.u[k], rref[k],
+                                                                     in.rho[k]);
+    }
+    auto row = [&](const char *op, const std::function<float(size_t)> &fa,
+                   const std::function<float(size_t)> &fb, const std::string &chk) {
+      const auto t = time_pair(fa, fb, n_inv, repeats);
+      std::printf("  %-6s %-4d %-16s | %7.1f ns %7.1f ns %6.2fx | %s\n", "Til", id, op, t.first,
+                  t.second, t.first / t.second, chk.c_str());
+    };
+    row("rho(P,T)", index_loop([&](size_t k) {
+          return (float)til_density_from_pressure_and_temperature_scan_d(m, P_T[k], T[k]);
+        }),
+        index_loop([&](size_t k) {
+          return (float)til_density_from_pressure_and_temperature_d(m, P_T[k], T[k]);
+        }),
+        rel_str(b, a, 1e-6));
+    row("rho(P,u)", index_loop([&](size_t k) {
+          return (float)til_density_from_pressure_and_internal_energy_scan_d(
+              m, P_u[k], in.u[k], rref[k], in.rho[k]);
+        }),
+        index_loop([&](size_t k) {
+          return (float)til_density_from_pressure_and_internal_energy_d(m, P_u[k], in.u[k],
+                                                                         rref[k], in.rho[k]);
+        }),
+        rel_str(d, c, 1e-6));
+  }
+  std::printf("\n");
 
   /* ---- SESAME-style: O(1) maps vs direct ---- */
   std::printf("== SESAME-style P(rho,u), c_s(rho,u): O(1) index maps vs direct (SWIFT) ==\n");

@@ -191,6 +191,12 @@ struct til_root_ctx {
   double F0, G0, F1, G1, h; /* the cubic of til_root_isen_cell */
 };
 
+/* Counts the residual evaluations of the root finders where a benchmark
+ * defines it (bench/accuracy/eval_counts.cpp); nothing by default. */
+#ifndef TIL_COUNT_EVAL
+#define TIL_COUNT_EVAL() ((void)0)
+#endif
+
 /* Iteration bound of til_brent (each iteration is one evaluation). */
 #define TIL_BRENT_MAX_ITER 100
 
@@ -206,6 +212,7 @@ static inline double til_hermite(double F0, double G0, double F1, double G1, dou
 
 static inline double til_residual(const struct til_root_ctx *c, double x) {
   const struct Til_params *m = c->mat;
+  TIL_COUNT_EVAL();
   switch (c->kind) {
     case til_root_u_from_P:
       return til_P_d(m, c->rho, x, NULL, NULL) - c->target;
@@ -304,8 +311,14 @@ static inline double til_hermite5(double y0, double d0, double s0, double y1, do
 /* u_cold(rho): quintic Hermite in x = ln rho on the tabulated nodes (the
  * ODE gives u' and u'' exactly there); outside the table, linear in ln rho
  * with the end slope P / rho (C1). */
+static inline double til_u_cold_x(const struct Til_params *m, double x);
+
 static inline double til_u_cold_d(const struct Til_params *m, double rho) {
-  const double x = til_log_rho(m, rho);
+  return til_u_cold_x(m, til_log_rho(m, rho));
+}
+
+/* u_cold at x = ln rho (til_u_cold_d without the log). */
+static inline double til_u_cold_x(const struct Til_params *m, double x) {
   const double q = (x - m->cold_x0) * m->cold_inv_dx;
   const int n = m->cold_n;
   if (!(q > 0.)) return m->cold_u[0] + m->cold_ux[0] * (x - m->cold_x0);
@@ -316,6 +329,31 @@ static inline double til_u_cold_d(const struct Til_params *m, double rho) {
     const double t = q - i;
     return til_hermite5(m->cold_u[i], m->cold_ux[i], m->cold_uxx_r[i], m->cold_u[i + 1],
                         m->cold_ux[i + 1], m->cold_uxx_l[i + 1], m->cold_dx, t);
+  }
+}
+
+/* u_cold at x = ln rho and du_cold/dx (*dudx): the same interpolant and
+ * its derivative (the quintic Hermite basis differentiated; the end slope
+ * outside the table). */
+static inline double til_u_cold_x_dx(const struct Til_params *m, double x, double *dudx) {
+  const double q = (x - m->cold_x0) * m->cold_inv_dx;
+  const int n = m->cold_n;
+  if (!(q > 0.) || !(q < (double)(n - 1))) {
+    *dudx = m->cold_ux[q > 0. ? n - 1 : 0];
+    return til_u_cold_x(m, x);
+  }
+  {
+    const int i = (int)q;
+    const double t = q - i, t2 = t * t, t3 = t2 * t, t4 = t3 * t, h = m->cold_dx;
+    const double y0 = m->cold_u[i], d0 = m->cold_ux[i], s0 = m->cold_uxx_r[i];
+    const double y1 = m->cold_u[i + 1], d1 = m->cold_ux[i + 1], s1 = m->cold_uxx_l[i + 1];
+    const double g0 = -30. * t2 + 60. * t3 - 30. * t4;
+    const double g1 = 1. - 18. * t2 + 32. * t3 - 15. * t4;
+    const double g2 = 0.5 * (2. * t - 9. * t2 + 12. * t3 - 5. * t4);
+    const double g4 = -12. * t2 + 28. * t3 - 15. * t4;
+    const double g5 = 0.5 * (3. * t2 - 8. * t3 + 5. * t4);
+    *dudx = (g0 * (y0 - y1)) * m->cold_inv_dx + g1 * d0 + g2 * h * s0 + g4 * d1 + g5 * h * s1;
+    return til_hermite5(y0, d0, s0, y1, d1, s1, h, t);
   }
 }
 
@@ -537,11 +575,11 @@ static inline double til_internal_energy_from_pressure_d(const struct Til_params
 /* Samples of the isotherm in til_density_from_pressure_and_temperature_d. */
 #define TIL_ISOTHERM_SAMPLES 64
 
-/* rho(P, T) on [rho_min, rho_max]: the highest density at which the
+/* rho(P, T) on [rho_min, rho_max], the reference (sampling) method: the highest density at which the
  * isotherm P(rho, u_cold(rho) + C_V T) rises through P (the unique one where
  * the isotherm is monotonic).  P above the whole isotherm: rho_max; below:
  * rho_min. */
-static inline double til_density_from_pressure_and_temperature_d(const struct Til_params *m,
+static inline double til_density_from_pressure_and_temperature_scan_d(const struct Til_params *m,
                                                                  double P, double T) {
   struct til_root_ctx c;
   const double x_lo = log((double)m->rho_min), x_hi = log((double)m->rho_max);
@@ -572,10 +610,10 @@ static inline double til_density_from_pressure_and_temperature_d(const struct Ti
 #define TIL_RHO_FINE_STEPS 20
 #define TIL_RHO_EXPANSIONS 36
 
-/* rho(P, u), SWIFT's semantics: the density nearest to rho_ref (in ln rho)
+/* rho(P, u), the reference (sampling) method, SWIFT's semantics: the density nearest to rho_ref (in ln rho)
  * with P(rho, u) = P within [rho_min, rho_max]; rho_sph if P <= P_min (every
  * density on the floor would do) or if there is none. */
-static inline double til_density_from_pressure_and_internal_energy_d(
+static inline double til_density_from_pressure_and_internal_energy_scan_d(
     const struct Til_params *m, double P, double u, double rho_ref, double rho_sph) {
   struct til_root_ctx c;
   const double x_min = log((double)m->rho_min), x_max = log((double)m->rho_max);
@@ -619,6 +657,295 @@ static inline double til_density_from_pressure_and_internal_energy_d(
   }
   if (best_d == HUGE_VAL) return rho_sph;
   return exp(til_brent(&c, best_a, best_b, fa_best, fb_best, 1e-13));
+}
+
+
+/* ------------------------------------------------------------------------ */
+/* The fast inverses: the same brackets as the sampling methods above, found */
+/* with fewer evaluations; where P is known to rise with rho (one root in   */
+/* the bracket) the root is found by Newton's method on the analytic        */
+/* derivative, elsewhere by the same Brent call (the same root among many). */
+
+/* Iteration bound of til_newton. */
+#define TIL_NEWTON_MAX_ITER 100
+
+/* The residual of til_root_rho_from_PT or til_root_rho_from_Pu at x = ln rho
+ * and its derivative d/dx: rho dP/drho|_u (+ dP/du|_rho du_cold/dx at
+ * constant T). */
+static inline double til_residual_dx(const struct til_root_ctx *c, double x, double *dfdx) {
+  const struct Til_params *m = c->mat;
+  const double r = exp(x);
+  double P, P_r, P_u;
+  TIL_COUNT_EVAL();
+  if (c->kind == til_root_rho_from_PT) {
+    double dudx;
+    const double u = til_u_cold_x_dx(m, x, &dudx) + (double)m->C_V * c->T;
+    P = til_P_d(m, r, u, &P_r, &P_u);
+    *dfdx = r * P_r + P_u * dudx;
+  } else {
+    P = til_P_d(m, r, c->u, &P_r, NULL);
+    *dfdx = r * P_r;
+  }
+  return P - c->target;
+}
+
+static inline double til_residual_x(const struct til_root_ctx *c, double x) {
+  double d;
+  return til_residual_dx(c, x, &d);
+}
+
+/* A root in [a, b] (fa = f(a), fb = f(b) of opposite signs or one 0) by
+ * Newton's method safeguarded by bisection (rtsafe: a step leaving the
+ * bracket, or not halving the step before last, is a bisection), to
+ * |dx| <= 4 DBL_EPSILON |x| + xtol, or after a Newton step |dx| <= 1e-7 (the
+ * error after it is of order dx^2 f''/f'). */
+static inline double til_newton(const struct til_root_ctx *c, double a, double b, double fa,
+                                double fb, double xtol) {
+  double lo, hi, x, dx, dx_old;
+  int it;
+  if (fa == 0.) return a;
+  if (fb == 0.) return b;
+  lo = fa < 0. ? a : b;
+  hi = fa < 0. ? b : a;
+  x = a - fa * (b - a) / (fb - fa); /* secant start */
+  if (!(x > fmin(a, b) && x < fmax(a, b))) x = 0.5 * (a + b);
+  dx = dx_old = fabs(b - a);
+  for (it = 0; it < TIL_NEWTON_MAX_ITER; ++it) {
+    double df;
+    const double f = til_residual_dx(c, x, &df);
+    double xn;
+    if (f == 0.) return x;
+    if (f < 0.)
+      lo = x;
+    else
+      hi = x;
+    xn = df != 0. ? x - f / df : x;
+    dx_old = dx;
+    if (df != 0. && (xn - lo) * (xn - hi) <= 0. && fabs(2. * (xn - x)) <= fabs(dx_old)) {
+      dx = xn - x;
+      x = xn;
+      /* Quadratic convergence: after a step of 1e-7 the error is ~1e-14. */
+      if (fabs(dx) <= 1e-7) return x;
+    } else {
+      dx = 0.5 * (hi - lo);
+      x = lo + dx;
+    }
+    /* A Newton step this small (or lost in the rounding of x) is the root. */
+    if (fabs(dx) <= 4. * DBL_EPSILON * fabs(x) + xtol) return x;
+  }
+  return x;
+}
+
+/* P(rho, u) rises with rho at fixed u wherever eta > 1, for every u >= 0:
+ * there the cold branch is used, and with a, b, B >= 0 and A > 0 each term of
+ * P_c rises with rho at fixed u (dP/drho|_u = (a + b/w) u + 2 b u (w-1)/w^2 +
+ * (A + 2 B mu)/rho_0 > 0), P_c rises with u (dP/du = a rho + b rho / w^2),
+ * the cold curve rises (du_cold/drho = P / rho^2 > 0), so the isotherms rise
+ * too; the taper factor and the P_min floor keep that order. */
+static inline int til_rises_above_rho_0(const struct Til_params *m) {
+  return m->a >= 0.f && m->b >= 0.f && m->A > 0.f && m->B >= 0.f;
+}
+
+/* The lowest x > ln rho_0 (with eta = e^x / rho_0 > 1 in double): above it
+ * til_rises_above_rho_0 holds. */
+static inline double til_x_above_rho_0(const struct Til_params *m) {
+  return log((double)m->rho_0) + 4. * DBL_EPSILON * (1. + fabs(log((double)m->rho_0)));
+}
+
+/* rho(P, T) on [rho_min, rho_max]: the result of the sampling method
+ * (til_density_from_pressure_and_temperature_scan_d) with fewer
+ * evaluations.  Where the isotherm rises (til_rises_above_rho_0: every
+ * sample above rho_0) and the lowest sample above rho_0 lies below P, the
+ * highest crossing is the only one above that sample: Newton in [that
+ * sample, rho_max].  Otherwise the samples below it are scanned from the
+ * top and the crossing solved as before. */
+static inline double til_density_from_pressure_and_temperature_d(const struct Til_params *m,
+                                                                 double P, double T) {
+  struct til_root_ctx c;
+  const double x_lo = log((double)m->rho_min), x_hi = log((double)m->rho_max);
+  const double dx = (x_hi - x_lo) / (TIL_ISOTHERM_SAMPLES - 1);
+  double x1 = x_hi, f1;
+  int k = TIL_ISOTHERM_SAMPLES - 2;
+  c.mat = m;
+  c.kind = til_root_rho_from_PT;
+  c.rho = c.u = 0.;
+  c.T = T > 0. ? T : 0.;
+  c.target = P;
+  c.F0 = c.G0 = c.F1 = c.G1 = c.h = 0.;
+  f1 = til_residual_x(&c, x_hi);
+  if (f1 <= 0.) return m->rho_max;
+  if (til_rises_above_rho_0(m)) {
+    /* k0: the lowest sample index with x_k above rho_0. */
+    const double x_r0 = til_x_above_rho_0(m);
+    int k0 = (int)ceil((x_r0 - x_lo) / dx);
+    if (k0 < 1) k0 = 1;
+    while (k0 > 1 && x_lo + (k0 - 1) * dx > x_r0) --k0;
+    while (k0 < TIL_ISOTHERM_SAMPLES - 1 && !(x_lo + k0 * dx > x_r0)) ++k0;
+    if (k0 < TIL_ISOTHERM_SAMPLES - 1) {
+      const double x0 = x_lo + k0 * dx;
+      const double f0 = til_residual_x(&c, x0);
+      if (f0 <= 0.) return exp(til_newton(&c, x0, x_hi, f0, f1, 1e-13));
+      /* Every sample from k0 up lies above P: scan on below k0. */
+      x1 = x0;
+      f1 = f0;
+      k = k0 - 1;
+    }
+  }
+  for (; k >= 0; --k) {
+    const double x0 = k == 0 ? x_lo : x_lo + k * dx;
+    const double f0 = til_residual_x(&c, x0);
+    if (f0 <= 0.) return exp(til_brent(&c, x0, x1, f0, f1, 1e-13));
+    x1 = x0;
+    f1 = f0;
+  }
+  return m->rho_min;
+}
+
+/* Position of the k-th outward sample of the sampling method of rho(P, u) on
+ * one side (side = -1, +1) from x_r, clamped to [x_min, x_max], by the same
+ * float accumulation (steps of 0.005, doubling after TIL_RHO_FINE_STEPS). */
+struct til_rho_walk {
+  double x, step;
+  int k, side;
+};
+
+static inline void til_walk_start(struct til_rho_walk *w, double x_r, int side) {
+  w->x = x_r;
+  w->step = 0.005;
+  w->k = 0;
+  w->side = side;
+}
+
+/* The next sample position after w->x; 0 if there is none (the end of the
+ * range reached, or TIL_RHO_EXPANSIONS steps taken). */
+static inline int til_walk_next(struct til_rho_walk *w, double x_min, double x_max,
+                                double *xb) {
+  double x;
+  if (w->k >= TIL_RHO_EXPANSIONS) return 0;
+  x = w->x + w->side * w->step;
+  if (w->side < 0 && x < x_min) x = x_min;
+  if (w->side > 0 && x > x_max) x = x_max;
+  if (x == w->x) return 0;
+  *xb = x;
+  return 1;
+}
+
+static inline void til_walk_advance(struct til_rho_walk *w, double xb) {
+  w->x = xb;
+  ++w->k;
+  if (w->k > TIL_RHO_FINE_STEPS) w->step *= 2.;
+}
+
+/* rho(P, u), SWIFT's semantics: the result of the sampling method
+ * (til_density_from_pressure_and_internal_energy_scan_d: the sign change
+ * nearest to rho_ref among the first on each side, the lower side on a tie)
+ * with fewer evaluations.  Both sides are walked in step (so the walk stops
+ * at the nearest sign change); where P rises with rho (til_rises_above_rho_0,
+ * rho_ref above rho_0) the samples above rho_0 are not evaluated on the side
+ * where they cannot change sign, and the root there is found by Newton. */
+static inline double til_density_from_pressure_and_internal_energy_d(
+    const struct Til_params *m, double P, double u, double rho_ref, double rho_sph) {
+  struct til_root_ctx c;
+  const double x_min = log((double)m->rho_min), x_max = log((double)m->rho_max);
+  double x_r, f_r;
+  struct til_rho_walk dn, up;
+  double dn_f, up_f;
+  int dn_on = 1, up_on = 1;
+  if (!(P > (double)m->P_min)) return rho_sph;
+  c.mat = m;
+  c.kind = til_root_rho_from_Pu;
+  c.rho = c.T = 0.;
+  c.u = u;
+  c.target = P;
+  c.F0 = c.G0 = c.F1 = c.G1 = c.h = 0.;
+  x_r = rho_ref > 0. ? log(rho_ref) : x_min;
+  if (!(x_r > x_min)) x_r = x_min;
+  if (!(x_r < x_max)) x_r = x_max;
+  f_r = til_residual_x(&c, x_r);
+  if (f_r == 0.) return exp(x_r);
+  til_walk_start(&dn, x_r, -1);
+  til_walk_start(&up, x_r, 1);
+  dn_f = up_f = f_r;
+  if (til_rises_above_rho_0(m) && x_r >= til_x_above_rho_0(m)) {
+    const double x_r0 = til_x_above_rho_0(m);
+    if (f_r < 0.) {
+      /* Rising: no sign change below x_r down to rho_0; above, the only one
+       * is the root in [x_r, x_max] (if P is reached). */
+      const double f_max = til_residual_x(&c, x_max);
+      if (f_max >= 0.) {
+        const double x = til_newton(&c, x_r, x_max, f_r, f_max, 1e-13);
+        /* d: distance of the sample before the root on the upper walk;
+         * the lower walk wins with a sign change whose inner sample is no
+         * farther (it comes first in the sampling method). */
+        double xb, d = 0.;
+        struct til_rho_walk w = up;
+        while (til_walk_next(&w, x_min, x_max, &xb) && xb < x) {
+          d = xb - x_r;
+          til_walk_advance(&w, xb);
+        }
+        while (x_r - dn.x <= d && til_walk_next(&dn, x_min, x_max, &xb)) {
+          if (xb >= x_r0) {
+            til_walk_advance(&dn, xb); /* f < 0 there: no sign change */
+            continue;
+          }
+          {
+            const double fb = til_residual_x(&c, xb);
+            if (fb >= 0.) {
+              const double fa = dn.x == x_r ? f_r : til_residual_x(&c, dn.x);
+              return exp(til_brent(&c, xb, dn.x, fb, fa, 1e-13));
+            }
+            til_walk_advance(&dn, xb);
+          }
+        }
+        return exp(x);
+      }
+      up_on = 0; /* no sign change above: only the lower walk */
+    } else {
+      /* Rising: f > f_r > 0 above x_r (no sign change there); below, the
+       * first sign change is the root above rho_0 if the lowest sample
+       * above rho_0 is below P. */
+      double xb, x_last = x_r;
+      struct til_rho_walk w = dn;
+      while (til_walk_next(&w, x_min, x_max, &xb) && xb >= x_r0) {
+        x_last = xb;
+        til_walk_advance(&w, xb);
+      }
+      if (x_last < x_r) {
+        const double f_last = til_residual_x(&c, x_last);
+        if (f_last <= 0.) return exp(til_newton(&c, x_last, x_r, f_last, f_r, 1e-13));
+        dn = w; /* the samples down to x_last are all above P */
+        dn_f = f_last;
+      }
+      up_on = 0;
+    }
+  }
+  /* Both walks in step: the lower one first at each distance. */
+  while (dn_on || up_on) {
+    double xb;
+    if (dn_on) {
+      if (til_walk_next(&dn, x_min, x_max, &xb)) {
+        const double fb = til_residual_x(&c, xb);
+        if ((dn_f > 0.) != (fb > 0.) || fb == 0.)
+          return exp(til_brent(&c, dn.x, xb, dn_f, fb, 1e-13));
+        til_walk_advance(&dn, xb);
+        dn_f = fb;
+      } else {
+        dn_on = 0;
+      }
+    }
+    if (up_on) {
+      if (til_walk_next(&up, x_min, x_max, &xb)) {
+        const double fb = til_residual_x(&c, xb);
+        if ((up_f > 0.) != (fb > 0.) || fb == 0.)
+          return exp(til_brent(&c, up.x, xb, up_f, fb, 1e-13));
+        til_walk_advance(&up, xb);
+        up_f = fb;
+      } else {
+        up_on = 0;
+      }
+    }
+  }
+  return rho_sph;
 }
 
 /* ------------------------------------------------------------------------ */
