@@ -9,7 +9,9 @@
  *  - the batch API (batch.h) equals the scalar functions bit-for-bit, for
  *    one material and for mixed, unsorted MaterialIDs, including unloaded
  *    and out-of-range IDs (NaN, as the scalar functions), every chunk
- *    boundary and n = 0. */
+ *    boundary and n = 0;
+ *  - the fast Tillotson inverses give the roots of the sampling methods
+ *    they replaced (kept as *_scan_d) over a dense sample of every preset. */
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
