@@ -448,7 +448,9 @@ int main(int argc, char **argv) {
   for (int id : {300, 301, 302, 303, 305, 306, 307}) {
     const SESAME_params *m = &eos_planetary_material(id)->p.SESAME;
     const Inputs in = sesame_inputs(*m, n, id);
-    auto sP = [m](float r, float u) { return SESAME_pressure_from_internal_energy_direct(r, u, m); };
+    auto sP = [m](float r, float u) {
+      return SESAME_pressure_from_internal_energy_direct(r, u, m);
+    };
     auto eP = [m](float r, float u) { return SESAME_pressure_from_internal_energy(r, u, m); };
     swift_row("SESAME", id, "P(rho,u)", scalar_loop(in, sP), scalar_loop(in, eP), n, repeats,
               diff_str(count_diff(in, sP, eP), n));

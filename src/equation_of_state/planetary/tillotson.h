@@ -575,8 +575,9 @@ static inline double til_internal_energy_from_pressure_d(const struct Til_params
 /* Samples of the isotherm in til_density_from_pressure_and_temperature_d. */
 #define TIL_ISOTHERM_SAMPLES 64
 
-/* rho(P, T) on [rho_min, rho_max], the reference (sampling) method: the highest density at which the
- * isotherm P(rho, u_cold(rho) + C_V T) rises through P (the unique one where
+/* rho(P, T) on [rho_min, rho_max], the reference (sampling) method: the
+ * highest density at which the isotherm P(rho, u_cold(rho) + C_V T) rises
+ * through P, sampled at 64 points from the top (the unique one where
  * the isotherm is monotonic).  P above the whole isotherm: rho_max; below:
  * rho_min. */
 static inline double til_density_from_pressure_and_temperature_scan_d(const struct Til_params *m,
@@ -610,9 +611,10 @@ static inline double til_density_from_pressure_and_temperature_scan_d(const stru
 #define TIL_RHO_FINE_STEPS 20
 #define TIL_RHO_EXPANSIONS 36
 
-/* rho(P, u), the reference (sampling) method, SWIFT's semantics: the density nearest to rho_ref (in ln rho)
- * with P(rho, u) = P within [rho_min, rho_max]; rho_sph if P <= P_min (every
- * density on the floor would do) or if there is none. */
+/* rho(P, u), the reference (sampling) method, SWIFT's semantics: the
+ * density nearest to rho_ref (in ln rho) with P(rho, u) = P within
+ * [rho_min, rho_max]; rho_sph if P <= P_min (every density on the floor
+ * would do) or if there is none. */
 static inline double til_density_from_pressure_and_internal_energy_scan_d(
     const struct Til_params *m, double P, double u, double rho_ref, double rho_sph) {
   struct til_root_ctx c;
