@@ -54,7 +54,13 @@ EXTRA_DIST = EoSTables/get_eos_tables.sh EoSTables/README.md EoSTables/materials
   Planets/earth_like.yml \
   Planets/sesame_planet.yml \
   Planets/ice_giant.yml \
-  Planets/impact.yml
+  Planets/impact.yml \
+  GiantImpact/README.md \
+  GiantImpact/run.sh \
+  GiantImpact/impact.yml \
+  GiantImpact/giant_impact.yml \
+  GiantImpact/check.py \
+  GiantImpact/plot.py
 
 # The planetary build installs the table fetcher as eoskit-get-tables, with the
 # registry's table list (materials.list) in $(pkgdatadir): the installed copy

@@ -62,6 +62,26 @@ if [ -w /dev/full ]; then
     else fail "sph >/dev/full (rc=$rc)"; cat "$work/err"; fi
   fi
 fi
+# eoskit sph --demo NAME: sod runs (adiabatic builds); an unknown name is an
+# error listing the valid ones (every build); a file and --demo together too.
+if [ "$EOSKIT_EOS" != isothermal-gas ]; then
+  if (cd "$work" && "$eoskit" sph --demo sod --demo-resolution 8 -j 1 >demo.log 2>&1) &&
+     grep -q "built-in demo 'sod' (Sod shock tube)" "$work/demo.log" &&
+     grep -q "SPH run summary" "$work/demo.log" && [ -s "$work/sod_0004.hdf5" ]; then
+    pass "sph --demo sod: the Sod tube runs and writes sod_0000..0004.hdf5"
+  else fail "sph --demo sod"; tail -n 5 "$work/demo.log"; fi
+fi
+"$eoskit" sph --demo sedov >"$work/out" 2>"$work/err"; rc=$?
+if [ $rc -eq 1 ] && grep -q "eoskit sph: sph: unknown demo 'sedov' (--demo takes one of: sod;" "$work/err" &&
+   [ ! -s "$work/out" ]; then
+  pass "sph --demo sedov: exit 1 naming the demo and listing the valid ones"
+else fail "sph --demo with an unknown name (rc=$rc)"; cat "$work/err"; fi
+printf 'TimeIntegration:\n  time_end: 1\n' >"$work/demo.yml"
+"$eoskit" sph "$work/demo.yml" --demo sod >"$work/out" 2>"$work/err"; rc=$?
+if [ $rc -eq 1 ] && grep -q "give a parameter file or --demo sod, not both" "$work/err"; then
+  pass "sph FILE --demo: exit 1, one or the other"
+else fail "sph FILE --demo (rc=$rc)"; cat "$work/err"; fi
+
 echo "0 1 1" | "$eoskit" eval "${params[@]}" >&- 2>"$work/err"; rc=$?
 if [ $rc -ne 0 ] && grep -q "cannot write the answers to standard output (Bad file descriptor)" "$work/err"; then
   pass "eval with stdout closed: non-zero exit with a message"

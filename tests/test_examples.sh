@@ -38,7 +38,7 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/eoskit_examples.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 pass=0 fail=0 skip=0 napp=0 xfail=0
 result() { # result NAME STATUS LOGFILE
-  local figs; figs=$(grep -v '^eoskit' "$3" | grep -E "L1|convergence|plateau|SquareTest|LayeredShockTube|^Stability .*: to t|FAILED|: M = .* kg, R = |interior [0-9]+: median" | tr '\n' ' ')
+  local figs; figs=$(grep -v '^eoskit' "$3" | grep -E "L1|convergence|plateau|SquareTest|LayeredShockTube|^Stability .*: to t|FAILED|: M = .* kg, R = |interior [0-9]+: median|^GiantImpact:" | tr '\n' ' ')
   case $2 in
     0) echo "PASS: $1: $figs"; pass=$((pass + 1)) ;;
     77) echo "SKIP: $1: $(cat "$3")"; skip=$((skip + 1)) ;;
@@ -198,6 +198,17 @@ planets_ice_giant() {
   planet_case ice_giant 2000 no HM80_rock.txt HM80_ice.txt HM80_HHe.txt &&
   "$PY" "$ex/Planets/check.py" --profile ice_giant_profile.tsv --ic ice_giant.hdf5
 }
+# The README's main job (examples/GiantImpact/run.sh) at 1000 particles to t = 1000 s
+# (contact at 458 s): ICs, run, check (energy, angular momentum, the bodies touch), PNG.
+giant_impact() {
+  [ "$eos" = planetary ] && [ "$dim" = 3 ] || { echo "needs a planetary 3D build (this: $eos ${dim}D)"; return $NA; }
+  "$PY" -c 'import matplotlib' 2>/dev/null ||
+    { echo "$PY lacks matplotlib (apt-get install python3-matplotlib)"; return 77; }
+  PYTHON="$PY" "$ex/GiantImpact/run.sh" --output . --particles 1000 --time-end 1000 --frames 3 ||
+    return 1
+  [ -s giant_impact.png ] || { echo "no giant_impact.png"; return 1; }
+  [ -s snapshots/giant_impact_0002.hdf5 ] || { echo "no snapshot at t = 1000"; return 1; }
+}
 
 run_scene SodShock_1D sod1d
 run_scene SodShock_3D sod3d
@@ -213,6 +224,7 @@ run_scene Planets_earth_like planets_earth
 run_scene Planets_impact planets_impact
 run_scene Planets_sesame planets_sesame
 run_scene Planets_ice_giant planets_ice_giant
+run_scene GiantImpact giant_impact
 # Not the "N passed, N failed" form: only check.sh prints that line.
 echo "examples: scenes passed $pass, failed $fail, skipped $skip, known failures $xfail, not for this build $napp"
 [ $fail -gt 0 ] && exit 1

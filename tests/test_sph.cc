@@ -494,6 +494,47 @@ TEST(SphCli, DemoRunsWithoutSnapshots) {
 #endif
 }
 
+TEST(SphCli, UnknownDemoIsAnErrorListingTheValidOnes) {
+  std::ostringstream out, err;
+  cli::SphCliOptions o;
+  o.quiet = true;
+  o.demo = "sedov";
+  EXPECT_EQ(cli::run_sph("", o, out, err), 1);
+  EXPECT_NE(err.str().find("unknown demo 'sedov' (--demo takes one of: sod;"), std::string::npos)
+      << err.str();
+  EXPECT_EQ(out.str(), "");
+  o.demo = "sod";
+  EXPECT_EQ(cli::run_sph("params.yml", o, out, err), 1);
+  EXPECT_NE(err.str().find("give a parameter file or --demo sod, not both"), std::string::npos)
+      << err.str();
+  ensure_eos();
+}
+
+TEST(SphCli, DemoSodIsTheDefaultDemo) {
+#if defined(EOS_ISOTHERMAL_GAS)
+  GTEST_SKIP() << "the built-in demo needs an adiabatic gas";
+#else
+  /* --demo sod and no file at all run the same scene, bit for bit. */
+  std::vector<std::string> summaries;
+  for (const char *name : {"sod", ""}) {
+    std::ostringstream out, err;
+    cli::SphCliOptions o;
+    o.quiet = true;
+    o.no_snapshots = true;
+    o.demo = name;
+    o.demo_resolution = D == 1 ? 80 : 8;
+    ASSERT_EQ(cli::run_sph("", o, out, err), 0) << err.str();
+    EXPECT_NE(out.str().find("built-in demo 'sod' (Sod shock tube)"), std::string::npos)
+        << out.str();
+    const std::string s = out.str();
+    summaries.push_back(s.substr(s.find("energy conservation")));
+    summaries.back() = summaries.back().substr(0, summaries.back().find('\n'));
+  }
+  EXPECT_EQ(summaries[0], summaries[1]);
+  ensure_eos();
+#endif
+}
+
 TEST(SphCli, MissingParameterFileIsAnError) {
   std::ostringstream out, err;
   EXPECT_EQ(cli::run_sph("/nonexistent/params.yml", cli::SphCliOptions{}, out, err), 1);

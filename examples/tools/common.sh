@@ -1,10 +1,13 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
 # Sourced by the examples' run.sh: finds the eoskit program and Python.
-#   EOSKIT  the eoskit program (default: eoskit on PATH, else ../../build/default/src/eoskit)
+#   EOSKIT  the eoskit program (default: eoskit on PATH, else ../../build/planetary/src/eoskit
+#           (the top run.sh's build), else ../../build/default/src/eoskit)
 #   PYTHON  the interpreter with Debian's numpy, h5py, matplotlib (default /usr/bin/python3)
 examples_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 if [ -z "${EOSKIT:-}" ]; then
   if command -v eoskit >/dev/null 2>&1; then EOSKIT=$(command -v eoskit)
+  elif [ -x "$examples_dir/../build/planetary/src/eoskit" ]; then  # the top run.sh's build
+    EOSKIT="$examples_dir/../build/planetary/src/eoskit"
   elif [ -x "$examples_dir/../build/default/src/eoskit" ]; then
     EOSKIT="$examples_dir/../build/default/src/eoskit"
   else

@@ -85,8 +85,8 @@ int main(int argc, char **argv) {
   std::string sph_params;
   auto *sph_cmd = app.add_subcommand(
       "sph",
-      "Run the SPH driver (SWIFT's planetary SPH) on a SWIFT-style parameter file; "
-      "without one, run the built-in Sod shock tube demo");
+      "Run the SPH driver (SWIFT's planetary SPH) on a SWIFT-style parameter file, or a "
+      "built-in demo (--demo NAME; without a file or --demo: the Sod shock tube, --demo sod)");
   sph_cmd->add_option("params", sph_params, "SWIFT-style YAML parameter file")
       ->check(CLI::ExistingFile);
   sph_cmd->add_option("--threads,-j", sph.threads,
@@ -101,6 +101,9 @@ int main(int argc, char **argv) {
   sph_cmd->add_flag("--restart", sph.restart,
                     "Continue the run from its checkpoint (Restarts:subdir/basename.rst below "
                     "--output)");
+  sph_cmd->add_option("--demo", sph.demo,
+                      "Run a built-in demo instead of a parameter file: sod (SWIFT's Sod "
+                      "shock tube; the default without a file)");
   sph_cmd->add_option("--demo-resolution", sph.demo_resolution,
                       "Built-in demo: left-state particles per unit length (3D default 32, "
                       "1D 400)")

@@ -117,19 +117,25 @@ int run_sph(const std::string &params_file, const SphCliOptions &opt, std::ostre
     io::SimHeader header;
     std::string what;
 
+    if (!params_file.empty() && !opt.demo.empty())
+      throw Error(EOS_EINVAL, "give a parameter file or --demo " + opt.demo + ", not both");
     if (params_file.empty() && opt.restart)
       throw Error(EOS_EINVAL, "--restart needs the run's parameter file (eoskit sph PARAMS.yml "
                               "--restart)");
     if (params_file.empty()) {
-      /* The built-in Sod demo: SI internal units, the gas of MaterialID 0. */
+      /* A built-in demo (no file: sod): SI internal units, the gas of MaterialID 0. */
+      const std::string demo = opt.demo.empty() ? sph::default_demo_name() : opt.demo;
+      const auto &names = sph::demo_names();
+      if (std::find(names.begin(), names.end(), demo) == names.end())
+        sph::make_demo_scene(demo); /* the error listing the valid names */
 #if defined(EOS_ISOTHERMAL_GAS)
       throw Error(EOS_EINVAL,
-                  "the built-in demo (a Sod shock tube) needs an adiabatic gas, but this "
-                  "eoskit is configured with --with-equation-of-state=isothermal-gas: give "
-                  "a parameter file (eoskit sph PARAMS.yml)");
+                  "the built-in demo '" + demo + "' (a Sod shock tube) needs an adiabatic gas, "
+                  "but this eoskit is configured with --with-equation-of-state=isothermal-gas: "
+                  "give a parameter file (eoskit sph PARAMS.yml)");
 #endif
       init_eos(nullptr, opt.tables, {sph::scene_material_id}, opt.quiet);
-      sph::Scene scene = sph::make_default_scene(opt.demo_resolution);
+      sph::Scene scene = sph::make_demo_scene(demo, opt.demo_resolution);
       particles = std::move(scene.particles);
       header = scene.header;
       config.time_end = scene.time_end;
@@ -138,7 +144,7 @@ int run_sph(const std::string &params_file, const SphCliOptions &opt, std::ostre
       config.snapshot_first = 0.;
       config.snapshot_delta = scene.snapshot_delta;
       config.snapshot_basename = scene.snapshot_basename;
-      what = "built-in demo (" + scene.name + ")";
+      what = "built-in demo '" + demo + "' (" + scene.name + ")";
       const UnitSystem units;
       const Parameters params;
       banner(out, what, particles.size(), config);

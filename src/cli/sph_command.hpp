@@ -13,14 +13,19 @@ struct SphCliOptions {
   bool quiet = false;         /* no progress lines */
   std::string output_dir;     /* snapshot folder ("": the current directory) */
   std::string tables;         /* EoS table folder ("": EoS:table_directory or none) */
+  std::string demo;           /* --demo NAME: a built-in scene (sph::demo_names()); "" with no
+                                 parameter file: the default demo (sod) */
   int demo_resolution = 0;    /* built-in demo: left particles per unit length (0: default) */
   bool no_snapshots = false;  /* run without writing snapshots */
   bool restart = false;       /* continue from the checkpoint (Restarts:subdir/basename.rst) */
 };
 
 /* eoskit sph: runs the SWIFT-style parameter file `params_file`, or the
- * built-in Sod demo when it is "".  Progress and the summary go to `out`,
- * errors to `err`.  Returns the exit status (0 on success). */
+ * built-in demo opt.demo (sod when params_file and opt.demo are both "").
+ * A parameter file and a demo together, an unknown demo name (the message
+ * lists the valid ones) and --restart without a file are errors.  Progress
+ * and the summary go to `out`, errors to `err`.  Returns the exit status (0
+ * on success). */
 int run_sph(const std::string &params_file, const SphCliOptions &opt, std::ostream &out,
             std::ostream &err);
 

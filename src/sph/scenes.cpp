@@ -82,4 +82,17 @@ Scene make_default_scene(int resolution) {
   return make_sod_scene(resolution > 0 ? resolution : 32, 12, hydro_dimension);
 }
 
+const std::vector<std::string> &demo_names() {
+  static const std::vector<std::string> names = {"sod"};
+  return names;
+}
+
+Scene make_demo_scene(const std::string &name, int resolution) {
+  if (name == "sod") return make_default_scene(resolution);
+  std::string valid;
+  for (const std::string &n : demo_names()) valid += (valid.empty() ? "" : ", ") + n;
+  throw Error(EOS_EINVAL, "sph: unknown demo '" + name + "' (--demo takes one of: " + valid +
+                              "; a giant impact is examples/GiantImpact/run.sh)");
+}
+
 }  // namespace eoskit::sph

@@ -4,6 +4,7 @@
 #define EOSKIT_SPH_SCENES_HPP
 
 #include <string>
+#include <vector>
 
 #include "io/particles.hpp"
 #include "kernel.hpp"
@@ -38,6 +39,14 @@ Scene make_sod_scene(int resolution, int transverse, int dim = hydro_dimension);
 /* The default demo of `eoskit sph`: a Sod tube that runs in seconds
  * (3D: 32 x 12 x 12 on the left; 1D: 400 on the left). */
 Scene make_default_scene(int resolution = 0);
+
+/* The names `eoskit sph --demo NAME` accepts ("sod"), and the scene of one;
+ * an unknown name is EOS_EINVAL listing the valid ones. */
+const std::vector<std::string> &demo_names();
+Scene make_demo_scene(const std::string &name, int resolution = 0);
+
+/* The demo `eoskit sph` runs without a parameter file. */
+inline const char *default_demo_name() { return "sod"; }
 
 /* The MaterialID the built-in scenes use. */
 constexpr int scene_material_id = 0;
