@@ -13,7 +13,7 @@ unit_tests = test_gas_eos test_parameters test_cli test_table_reader test_table_
   test_sph_errors test_hdf5_ic_compat test_gravity test_sph_gravity test_sph_restart test_init_threads \
   test_nan_inputs test_out_of_table test_swift_compat test_derivatives
 planetary_unit_tests = test_tillotson test_tillotson_custom test_table_families test_speed_paths test_table_cache \
-  test_table_refusals test_planet
+  test_table_refusals test_planet test_planet_settle
 check_PROGRAMS =
 if EOSKIT_HAVE_GTEST
 check_PROGRAMS += $(unit_tests)
@@ -49,6 +49,7 @@ test_sph_restart_LDADD = $(LDADD) $(HDF5_LIBS)
 test_planet_SOURCES = test_planet.cc test_util.hpp
 test_planet_CPPFLAGS = $(AM_CPPFLAGS) $(GSL_CFLAGS)
 test_planet_LDADD = $(LDADD) $(GSL_LIBS)
+test_planet_settle_SOURCES = test_planet_settle.cc
 test_swift_compat_SOURCES = test_swift_compat.cc test_util.hpp
 test_hdf5_io_CPPFLAGS = $(AM_CPPFLAGS) $(HDF5_CFLAGS)
 test_hdf5_io_LDADD = $(LDADD) $(HDF5_LIBS)

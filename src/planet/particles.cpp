@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "eos/error.hpp"
+#include "eos/functions.hpp"
 #include "planet/roots.hpp"
 #include "sph/hydro.hpp"
 
@@ -287,6 +288,90 @@ std::vector<DensityError> density_error(const Profile &profile,
     d.interior_p95 = quantile(inner[k], 0.95);
     d.interior_bias = quantile(signed_inner[k], 0.5);
   }
+  return out;
+}
+
+double sound_crossing_time(const Profile &p) {
+  const size_t n = p.r.size();
+  std::vector<double> slowness(n);
+  for (size_t k = 0; k < n; ++k) {
+    const double c =
+        eos_call<gas_soundspeed_from_internal_energy>((float)p.rho[k], (float)p.u[k], p.mat_id[k]);
+    if (!(c > 0.) || !std::isfinite(c)) {
+      std::ostringstream msg;
+      msg << "planet: sound-crossing time: no sound speed at r = " << p.r[k]
+          << " m (MaterialID " << p.mat_id[k] << ", rho = " << p.rho[k] << ", u = " << p.u[k]
+          << ")";
+      throw Error(EOS_EDOM, msg.str());
+    }
+    slowness[k] = 1. / c;
+  }
+  double t = 0.;
+  for (size_t k = 1; k < n; ++k) t += 0.5 * (slowness[k] + slowness[k - 1]) * (p.r[k] - p.r[k - 1]);
+  return t;
+}
+
+RadialMatch radial_match(const Profile &profile, const std::vector<Vec> &x,
+                         const std::vector<Vec> &v, const std::vector<double> &m,
+                         const std::vector<double> &rho, const std::vector<double> &h,
+                         const std::vector<int> &mat_id) {
+  const size_t N = x.size();
+  const ProfileInterpolator I(profile);
+  double M = 0.;
+  Vec xc = {0., 0., 0.}, vc = {0., 0., 0.};
+  for (size_t i = 0; i < N; ++i) {
+    M += m[i];
+    for (int d = 0; d < 3; ++d) {
+      xc[d] += m[i] * x[i][d];
+      vc[d] += m[i] * v[i][d];
+    }
+  }
+  for (int d = 0; d < 3; ++d) {
+    xc[d] /= M;
+    vc[d] /= M;
+  }
+  RadialMatch out;
+  std::vector<double> err, signed_err;
+  double v2 = 0.;
+  for (size_t i = 0; i < N; ++i) {
+    double r2 = 0., w2 = 0.;
+    for (int d = 0; d < 3; ++d) {
+      r2 += (x[i][d] - xc[d]) * (x[i][d] - xc[d]);
+      w2 += (v[i][d] - vc[d]) * (v[i][d] - vc[d]);
+    }
+    v2 += m[i] * w2;
+    const double r = std::sqrt(r2);
+    if (r >= profile.radius - h[i]) continue;
+    /* The layer of the particle's material (nearest to r when several). */
+    size_t k = I.layer_at(r);
+    if (profile.mat_id[I.first(k)] != mat_id[i]) {
+      size_t best = k;
+      double gap = INFINITY;
+      for (size_t j = 0; j < I.num_layers(); ++j) {
+        if (profile.mat_id[I.first(j)] != mat_id[i]) continue;
+        const double lo = profile.r[I.first(j)], hi = profile.r[I.last(j)];
+        const double g = r < lo ? lo - r : (r > hi ? r - hi : 0.);
+        if (g < gap) {
+          gap = g;
+          best = j;
+        }
+      }
+      if (!std::isfinite(gap)) continue; /* a material the profile lacks */
+      k = best;
+    }
+    const double rk = std::clamp(r, profile.r[I.first(k)], profile.r[I.last(k)]);
+    const double e = rho[i] / I.value(k, profile.rho, rk) - 1.;
+    err.push_back(std::fabs(e));
+    signed_err.push_back(e);
+  }
+  out.count = err.size();
+  if (!err.empty()) {
+    out.median = quantile(err, 0.5);
+    out.p95 = quantile(err, 0.95);
+    out.bias = quantile(signed_err, 0.5);
+  }
+  out.rms_speed = std::sqrt(v2 / M);
+  out.v_esc = std::sqrt(2. * newton_G * profile.mass / profile.radius);
   return out;
 }
 

@@ -86,6 +86,29 @@ std::vector<DensityError> density_error(const Profile &profile,
                                         const std::vector<double> &m, std::vector<double> h,
                                         double eta, double *seconds = nullptr);
 
+/* The sound-crossing time t_sc = integral from 0 to R of dr / c_s(r), c_s from
+ * the EoS at each row's (rho, u, MaterialID) (trapezoids over the rows; the
+ * EoS must be initialised).  Settling runs are measured in it. */
+double sound_crossing_time(const Profile &profile);
+
+/* A particle set against the profile it was made from (SI): r_i = |x_i -
+ * x_cm|, and for the particles with r_i < R - h_i (the outer smoothing
+ * length excluded) |rho_i / rho_profile(r_i) - 1|, rho_profile taken in the
+ * layer of the particle's MaterialID (r clamped into that layer, so that a
+ * particle across a boundary is compared with its own material); and the
+ * rms speed about the centre-of-mass velocity against the escape speed
+ * v_esc = sqrt(2 G M / R). */
+struct RadialMatch {
+  size_t count = 0;               /* particles compared */
+  double median = 0., p95 = 0.;   /* of |rho_i / rho_profile - 1| */
+  double bias = 0.;               /* median of rho_i / rho_profile - 1 (signed) */
+  double rms_speed = 0., v_esc = 0.;
+};
+RadialMatch radial_match(const Profile &profile, const std::vector<std::array<double, 3>> &x,
+                         const std::vector<std::array<double, 3>> &v,
+                         const std::vector<double> &m, const std::vector<double> &rho,
+                         const std::vector<double> &h, const std::vector<int> &mat_id);
+
 }  // namespace eoskit::planet
 
 #endif /* EOSKIT_PLANET_PARTICLES_HPP */
