@@ -100,7 +100,7 @@ def main():
     fig.suptitle("Giant impact (eoskit sph, %d particles): |z| < %g $R_\\oplus$, "
                  "centre-of-mass frame" % (len(ids), a.slab), fontsize=10)
     fig.tight_layout()
-    fig.savefig(a.out, dpi=110)
+    fig.savefig(a.out, dpi=110, bbox_inches="tight")
     print("plot: %s" % a.out)
 
 
