@@ -718,7 +718,7 @@ double Solver::solve1(const Trial &base, Unknown u, size_t k) {
   /* A boundary radius, between the given radii below and above it. */
   double lo, hi;
   given_neighbours(base, k, lo, hi);
-  double flo, fhi;
+  double flo = 0., fhi = 0.; /* set by safe_ends */
   safe_ends([&](double x) { return f(with(base, u, k, x)); }, lo, hi, flo, fhi);
   if ((flo > 0.) == (fhi > 0.) && flo != 0. && fhi != 0.)
     unreachable(base, u, k, lo, hi, flo, fhi);
