@@ -12,9 +12,11 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli/commands.hpp"
 #include "eos.h"
+#include "eos/error.hpp"
 #include "eos/table_flags.hpp"
 #include "equation_of_state.h"
 #include "test_util.hpp"
@@ -135,6 +137,29 @@ TEST_F(OutOfTable, CountsMergeAndReport) {
   eoskit::OutOfTableCounts none;
   none.add(5, 0);
   EXPECT_EQ(none.report("x"), "");
+  EXPECT_EQ(a.states(), 4);
+}
+
+/* What a checkpoint keeps of them: serialise() and restore() round trip. */
+TEST_F(OutOfTable, CountsRoundTripThroughACheckpoint) {
+  eoskit::OutOfTableCounts a, back;
+  a.add(0, 0);
+  a.add(300, low_rho | high_u);
+  a.add(300, low_u);
+  back.add(7, 0); /* replaced, not added to */
+  back.restore(a.serialise());
+  EXPECT_TRUE(back == a);
+  EXPECT_EQ(back.report(""), a.report(""));
+  EXPECT_EQ(back.states(), 3);
+  std::vector<long long> bad = a.serialise();
+  bad.pop_back();
+  try {
+    back.restore(bad);
+    ADD_FAILURE() << "a list of the wrong length was accepted";
+  } catch (const eoskit::Error &e) {
+    EXPECT_NE(std::string(e.what()).find("expected 8 per material"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -143,7 +143,8 @@ TEST(SphRestart, KilledRunContinuesBitForBit) {
   const std::string params = make_run(dir);
   const std::string whole = dir.file("whole"), killed = dir.file("killed");
 
-  ASSERT_EQ(run_in_process(params, whole, false), 0);
+  std::string whole_summary;
+  ASSERT_EQ(run_in_process(params, whole, false, &whole_summary), 0) << whole_summary;
 
   /* The same run as a program, killed once its first checkpoint is there. */
   const std::string rst = killed + "/restart/ball.rst";
@@ -181,6 +182,13 @@ TEST(SphRestart, KilledRunContinuesBitForBit) {
     ASSERT_TRUE(b.count(kv.first)) << kv.first;
     EXPECT_TRUE(kv.second == b.at(kv.first)) << kv.first << " differs";
   }
+  /* The summary's out-of-table line counts the whole run in both. */
+  auto outside_line = [](const std::string &text) {
+    const size_t at = text.find("outside the tables");
+    return at == std::string::npos ? std::string() : text.substr(at, text.find('\n', at) - at);
+  };
+  EXPECT_NE(outside_line(whole_summary), "") << whole_summary;
+  EXPECT_EQ(outside_line(summary), outside_line(whole_summary));
   /* The statistics file too, line for line. */
   const std::string sa = slurp(whole + "/statistics.txt");
   EXPECT_GT(std::count(sa.begin(), sa.end(), '\n'), 70);

@@ -7,6 +7,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 namespace eoskit {
 
@@ -17,6 +18,14 @@ class OutOfTableCounts {
   void merge(const OutOfTableCounts &other);
   /* States with any flag, over every material. */
   long outside() const;
+  /* Every state counted, over every material. */
+  long states() const;
+  /* The counts as numbers (8 per material: ID, states, outside, the five
+   * flag bits), for a checkpoint; restore() takes them back and throws
+   * EOS_EINVAL when they are not such a list. */
+  std::vector<long long> serialise() const;
+  void restore(const std::vector<long long> &v);
+  bool operator==(const OutOfTableCounts &o) const;
   /* One line per material with states outside its table, e.g.
    *   <prefix>material 300 (SESAME iron 2140): 3 of 10 states outside its
    *   table (density below 1, above 0; u below 2, above 0)

@@ -594,6 +594,18 @@ class Run {
                f_.div_v, f_.curl_v, f_.P, f_.c, f_.balsara, f_.a, f_.du_dt, f_.h_dt, f_.v_sig,
                f_.num_ngb);
     if (c_.gravity.enabled) io_vectors(io, a_grav_, phi_);
+    io_counts(io);
+  }
+  /* The out-of-table counts so far (a continued run reports the whole run's). */
+  void io_counts(RestartBuffer &b) const { b.put(sum_.out_of_table.serialise()); }
+  void io_counts(RestartReader &r) {
+    std::vector<long long> v;
+    r.get(v);
+    try {
+      sum_.out_of_table.restore(v);
+    } catch (const Error &e) {
+      throw Error(EOS_EINVAL, "sph: restart file '" + r.path() + "': " + e.what());
+    }
   }
   template <class... T>
   static void io_scalars(RestartBuffer &b, T &...v) { (b.put(v), ...); }
@@ -918,8 +930,11 @@ void print_summary(std::ostream &out, const RunSummary &s) {
         << (s.stopped ? "; stopped by the stop file" : "") << "\n";
   const std::string outside = s.out_of_table.report("    ");
   out << "  outside the tables  : "
-      << (outside.empty() ? "none (at every snapshot and at the end)\n"
-                          : "particle states at every snapshot and at the end:\n" + outside);
+      << (outside.empty() ? "none of " + std::to_string(s.out_of_table.states()) +
+                                " particle states (at every snapshot and at the end)\n"
+                          : "particle states at every snapshot and at the end (" +
+                                std::to_string(s.out_of_table.states()) + " counted):\n" +
+                                outside);
 }
 
 }  // namespace eoskit::sph

@@ -19,7 +19,7 @@ namespace eoskit::sph {
 namespace {
 
 constexpr char kMagic[16] = "EOSKIT-RESTART\n";
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2; /* 2: the out-of-table counts at the end */
 /* magic, version, fingerprint, payload size; then the payload and its checksum. */
 constexpr size_t kHeader = sizeof kMagic + sizeof(std::uint32_t) + 2 * sizeof(std::uint64_t);
 
