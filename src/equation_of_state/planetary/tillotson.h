@@ -191,6 +191,22 @@ struct til_root_ctx {
   double F0, G0, F1, G1, h; /* the cubic of til_root_isen_cell */
 };
 
+/* The context of one inverse (u from P, rho from (P, T) or (P, u)); the
+ * cubic of til_root_isen_cell unused. */
+static inline struct til_root_ctx til_root_ctx_make(const struct Til_params *m, int kind,
+                                                   double rho, double u, double T,
+                                                   double target) {
+  struct til_root_ctx c;
+  c.mat = m;
+  c.kind = kind;
+  c.rho = rho;
+  c.u = u;
+  c.T = T;
+  c.target = target;
+  c.F0 = c.G0 = c.F1 = c.G1 = c.h = 0.;
+  return c;
+}
+
 /* Counts the residual evaluations of the root finders where a benchmark
  * defines it (bench/accuracy/eval_counts.cpp); nothing by default. */
 #ifndef TIL_COUNT_EVAL
@@ -549,12 +565,7 @@ static inline double til_internal_energy_from_pressure_d(const struct Til_params
   struct til_root_ctx c;
   double u_lo = 0., f_lo, u_hi, f_hi;
   int k;
-  c.mat = m;
-  c.kind = til_root_u_from_P;
-  c.rho = rho;
-  c.u = c.T = 0.;
-  c.target = P;
-  c.F0 = c.G0 = c.F1 = c.G1 = c.h = 0.;
+  c = til_root_ctx_make(m, til_root_u_from_P, rho, 0., 0., P);
   f_lo = til_residual(&c, 0.);
   if (!(f_lo < 0.)) return 0.;
   /* Candidate bracket ends: u_iv, the hybrid samples, u_cv, then x16. */
@@ -587,12 +598,7 @@ static inline double til_density_from_pressure_and_temperature_scan_d(const stru
   const double dx = (x_hi - x_lo) / (TIL_ISOTHERM_SAMPLES - 1);
   double x1 = x_hi, f1;
   int k;
-  c.mat = m;
-  c.kind = til_root_rho_from_PT;
-  c.rho = c.u = 0.;
-  c.T = T > 0. ? T : 0.;
-  c.target = P;
-  c.F0 = c.G0 = c.F1 = c.G1 = c.h = 0.;
+  c = til_root_ctx_make(m, til_root_rho_from_PT, 0., 0., T > 0. ? T : 0., P);
   f1 = til_residual(&c, x_hi);
   if (f1 <= 0.) return m->rho_max;
   for (k = TIL_ISOTHERM_SAMPLES - 2; k >= 0; --k) {
@@ -622,12 +628,7 @@ static inline double til_density_from_pressure_and_internal_energy_scan_d(
   double x_r, f_r, best_a = 0., best_b = 0., fa_best = 0., fb_best = 0., best_d = HUGE_VAL;
   int side;
   if (!(P > (double)m->P_min)) return rho_sph;
-  c.mat = m;
-  c.kind = til_root_rho_from_Pu;
-  c.rho = c.T = 0.;
-  c.u = u;
-  c.target = P;
-  c.F0 = c.G0 = c.F1 = c.G1 = c.h = 0.;
+  c = til_root_ctx_make(m, til_root_rho_from_Pu, 0., u, 0., P);
   x_r = rho_ref > 0. ? log(rho_ref) : x_min;
   if (!(x_r > x_min)) x_r = x_min;
   if (!(x_r < x_max)) x_r = x_max;
@@ -768,12 +769,7 @@ static inline double til_density_from_pressure_and_temperature_d(const struct Ti
   const double dx = (x_hi - x_lo) / (TIL_ISOTHERM_SAMPLES - 1);
   double x1 = x_hi, f1;
   int k = TIL_ISOTHERM_SAMPLES - 2;
-  c.mat = m;
-  c.kind = til_root_rho_from_PT;
-  c.rho = c.u = 0.;
-  c.T = T > 0. ? T : 0.;
-  c.target = P;
-  c.F0 = c.G0 = c.F1 = c.G1 = c.h = 0.;
+  c = til_root_ctx_make(m, til_root_rho_from_PT, 0., 0., T > 0. ? T : 0., P);
   f1 = til_residual_x(&c, x_hi);
   if (f1 <= 0.) return m->rho_max;
   if (til_rises_above_rho_0(m)) {
@@ -854,12 +850,7 @@ static inline double til_density_from_pressure_and_internal_energy_d(
   double dn_f, up_f;
   int dn_on = 1, up_on = 1;
   if (!(P > (double)m->P_min)) return rho_sph;
-  c.mat = m;
-  c.kind = til_root_rho_from_Pu;
-  c.rho = c.T = 0.;
-  c.u = u;
-  c.target = P;
-  c.F0 = c.G0 = c.F1 = c.G1 = c.h = 0.;
+  c = til_root_ctx_make(m, til_root_rho_from_Pu, 0., u, 0., P);
   x_r = rho_ref > 0. ? log(rho_ref) : x_min;
   if (!(x_r > x_min)) x_r = x_min;
   if (!(x_r < x_max)) x_r = x_max;
