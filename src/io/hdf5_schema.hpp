@@ -35,7 +35,10 @@ inline constexpr const char *named_columns = "NamedColumns";     /* empty */
 inline constexpr const char *recording_triggers = "RecordingTriggers"; /* empty */
 inline constexpr const char *unused_parameters = "UnusedParameters"; /* keys the run did not read */
 inline constexpr const char *gas_particles = "GasParticles";     /* soft link to /PartType0 */
-/* /HydroScheme, /GravityScheme, /Policy come from the driver (io::MetaGroup). */
+/* Filled by the driver (io::MetaGroup, SWIFT's attribute names there). */
+inline constexpr const char *hydro_scheme = "HydroScheme";
+inline constexpr const char *gravity_scheme = "GravityScheme";
+inline constexpr const char *policy = "Policy";
 }  // namespace group
 
 /* ---- /Code attributes (written; SWIFT's names) ------------------------ */

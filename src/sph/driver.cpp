@@ -16,6 +16,7 @@
 #include "eos/error.hpp"
 #include "eos/functions.hpp"
 #include "gravity/gravity.hpp"
+#include "io/hdf5_schema.hpp"
 
 namespace eoskit::sph {
 
@@ -762,7 +763,7 @@ class Run {
     const double unit_ball = dim == 1 ? 2. : dim == 2 ? pi : 4. * pi / 3.;
     const double ngb = unit_ball * std::pow(k.gamma() * s.eta, dim);
     std::vector<io::MetaGroup> g;
-    g.push_back({"HydroScheme",
+    g.push_back({io::schema::group::hydro_scheme,
                  {{"Scheme", std::string("eoskit density-energy SPH (SWIFT's planetary "
                                          "Minimal scheme, one global time step)")},
                   {"Kernel function", std::string(k.name())},
@@ -781,7 +782,7 @@ class Run {
                   {"Equation of state", std::string(EOSKIT_EOS_NAME)},
                   {"Adiabatic index", double(hydro_gamma_d)}}});
     if (c_.gravity.enabled)
-      g.push_back({"GravityScheme",
+      g.push_back({io::schema::group::gravity_scheme,
                    {{"Scheme", std::string("Barnes-Hut octree, monopole + quadrupole")},
                     {"Opening angle", c_.gravity.theta},
                     {"Time integration eta", c_.gravity.eta},
@@ -792,7 +793,7 @@ class Run {
                     {"Maximal physical baryon softening length  [internal units]",
                      3. * c_.gravity.epsilon}}});
     /* SWIFT's engine policies: eoskit runs hydro and, with Gravity:, self gravity. */
-    io::MetaGroup policy{"Policy", {}};
+    io::MetaGroup policy{io::schema::group::policy, {}};
     for (const char *name :
          {"black holes", "block", "cooling", "cosmological integration", "cpu tight", "csds",
           "drift everything", "external gravity", "feedback", "fof search", "hydro", "keep",
