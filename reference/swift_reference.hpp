@@ -592,6 +592,18 @@ inline float swift_hm80_cs(float bulk_mod, float P_min_for_c_min, float gamma, f
   return c;
 }
 
+/* SESAME-style T(rho, u) on the cell SWIFT's binary searches find (the
+ * direct method; eoskit's formula there: SWIFT has no _direct T kernel). */
+inline float sesame_T_direct(float rho, float u, const SESAME_params *m) {
+  if (!(u > 0.f) || !(rho > 0.f)) return 0.f;
+  const float lu = sesame_log_input(u);
+  sesame_cell c;
+  sesame_locate_direct(m, sesame_log_input(rho), lu, &c);
+  const float T1 = sesame_row_log_T(m, c.i_rho, c.j1, c.o1, c.f1, lu);
+  const float T2 = sesame_row_log_T(m, c.i_rho + 1, c.j2, c.o2, c.f2, lu);
+  return sesame_exp(T1 + c.w * (T2 - T1));
+}
+
 }  // namespace swiftref
 
 #endif /* EOSKIT_REFERENCE_SWIFT_REFERENCE_HPP */

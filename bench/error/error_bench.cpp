@@ -464,18 +464,6 @@ float cubic_T(const SesameCubic &t, float rho, float u) {
   return sesame_exp(a + c.w * (b - a));
 }
 
-/* T by the library's formula with the direct cell search (no _direct
- * kernel exists for T). */
-float sesame_T_direct(float rho, float u, const SESAME_params *m) {
-  if (!(u > 0.f) || !(rho > 0.f)) return 0.f;
-  const float lu = sesame_log_input(u);
-  sesame_cell c;
-  sesame_locate_direct(m, sesame_log_input(rho), lu, &c);
-  const float T1 = sesame_row_log_T(m, c.i_rho, c.j1, c.o1, c.f1, lu);
-  const float T2 = sesame_row_log_T(m, c.i_rho + 1, c.j2, c.o2, c.f2, lu);
-  return sesame_exp(T1 + c.w * (T2 - T1));
-}
-
 /* Per-node defect flags of a raw SESAME table (inspect_sesame_table's
  * criteria, per node). */
 struct NodeFlags {
@@ -680,7 +668,7 @@ void bench_sesame(int id, const std::string &dir, size_t n, int repeats) {
       if (bt) {
         ++exT;
       } else {
-        eT[0].push_back(rel(sesame_T_direct(rho, u, &half.p), T0));
+        eT[0].push_back(rel(swiftref::sesame_T_direct(rho, u, &half.p), T0));
         eT[1].push_back(rel(cubic_T<false>(cub_half, rho, u), T0));
       }
     }
@@ -708,7 +696,7 @@ void bench_sesame(int id, const std::string &dir, size_t n, int repeats) {
     emit("c_s", time_all({loop(d), loop(o), loop(c)}, tin, repeats), ec, exc);
   }
   {
-    auto d = [lib](float r, float u) { return sesame_T_direct(r, u, lib); };
+    auto d = [lib](float r, float u) { return swiftref::sesame_T_direct(r, u, lib); };
     auto o = [lib](float r, float u) { return SESAME_temperature_from_internal_energy(r, u, lib); };
     auto c = [cub_full](float r, float u) { return cubic_T<true>(cub_full, r, u); };
     emit("T", time_all({loop(d), loop(o), loop(c)}, tin, repeats), eT, exT);

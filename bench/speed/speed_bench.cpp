@@ -117,6 +117,26 @@ Inputs hm80_inputs(const HM80_params &m, size_t n, unsigned seed) {
   return in;
 }
 
+/* The inverses' inputs from states (rho, u) of material m: T(rho, u), P(rho, T)
+ * and P(rho, u) there, and a reference density within 5 % of rho (seeded by
+ * the material's ID, the same in every section). */
+struct InverseInputs {
+  std::vector<float> P_T, T, P_u, rref;
+};
+InverseInputs til_inverse_inputs(const Til_params *m, const Inputs &in, size_t n, int id) {
+  InverseInputs v{std::vector<float>(n), std::vector<float>(n), std::vector<float>(n),
+                  std::vector<float>(n)};
+  std::mt19937 g(id + 1000);
+  std::uniform_real_distribution<float> U(-0.05f, 0.05f);
+  for (size_t k = 0; k < n; ++k) {
+    v.T[k] = Til_temperature_from_internal_energy(in.rho[k], in.u[k], m);
+    v.P_T[k] = Til_pressure_from_density_and_temperature(in.rho[k], v.T[k], m);
+    v.P_u[k] = Til_pressure_from_internal_energy(in.rho[k], in.u[k], m);
+    v.rref[k] = in.rho[k] * std::exp(U(g));
+  }
+  return v;
+}
+
 /* Tillotson: 0.5 - 5 rho_0 (log), u from 0.01 u_iv to 3 u_cv (log): cold,
  * hybrid and hot states mixed. */
 Inputs til_inputs(const Til_params &m, size_t n, unsigned seed) {
@@ -199,18 +219,6 @@ std::function<float(size_t)> index_loop(F f) {
     for (size_t k = 0; k < n; ++k) s += f(k);
     return s;
   };
-}
-
-/* T(rho, u) of a SESAME-style table on the cell of SWIFT's binary searches
- * (the direct method), else the kernel's formula. */
-float sesame_T_direct(float rho, float u, const SESAME_params *m) {
-  if (!(u > 0.f) || !(rho > 0.f)) return 0.f;
-  const float lu = sesame_log_input(u);
-  sesame_cell c;
-  sesame_locate_direct(m, sesame_log_input(rho), lu, &c);
-  const float T1 = sesame_row_log_T(m, c.i_rho, c.j1, c.o1, c.f1, lu);
-  const float T2 = sesame_row_log_T(m, c.i_rho + 1, c.j2, c.o2, c.f2, lu);
-  return sesame_exp(T1 + c.w * (T2 - T1));
 }
 
 /* s(rho, u) likewise. */
@@ -393,15 +401,8 @@ int main(int argc, char **argv) {
     swift_row("Til", id, "T(rho,u)", scalar_loop(in, sT), scalar_loop(in, eT), n, repeats,
               "cold curve: ODE + quintic (eoskit) vs Euler + linear");
     /* Inverses: (P, T) and (P, u) of the same states. */
-    std::vector<float> P_T(n_inv), T(n_inv), P_u(n_inv), rref(n_inv);
-    std::mt19937 g(id + 1000);
-    std::uniform_real_distribution<float> U(-0.05f, 0.05f);
-    for (size_t k = 0; k < n_inv; ++k) {
-      T[k] = Til_temperature_from_internal_energy(in.rho[k], in.u[k], m);
-      P_T[k] = Til_pressure_from_density_and_temperature(in.rho[k], T[k], m);
-      P_u[k] = Til_pressure_from_internal_energy(in.rho[k], in.u[k], m);
-      rref[k] = in.rho[k] * std::exp(U(g));
-    }
+    const InverseInputs inv = til_inverse_inputs(m, in, n_inv, id);
+    const std::vector<float> &P_T = inv.P_T, &T = inv.T, &P_u = inv.P_u, &rref = inv.rref;
     int it = 0;
     bool err = false;
     swift_row("Til", id, "rho(P,T)",
@@ -460,7 +461,7 @@ int main(int argc, char **argv) {
     auto ec = [m](float r, float u) { return SESAME_soundspeed_from_internal_energy(r, u, m); };
     swift_row("SESAME", id, "c_s(rho,u)", scalar_loop(in, sc), scalar_loop(in, ec), n, repeats,
               diff_str(count_diff(in, sc, ec), n));
-    auto sT = [m](float r, float u) { return sesame_T_direct(r, u, m); };
+    auto sT = [m](float r, float u) { return swiftref::sesame_T_direct(r, u, m); };
     auto eT = [m](float r, float u) { return SESAME_temperature_from_internal_energy(r, u, m); };
     swift_row("SESAME", id, "T(rho,u)", scalar_loop(in, sT), scalar_loop(in, eT), n, repeats,
               diff_str(count_diff(in, sT, eT), n));
@@ -480,15 +481,8 @@ int main(int argc, char **argv) {
   for (int id : til_ids) {
     const Til_params *m = &eos_planetary_material(id)->p.Til;
     const Inputs in = til_inputs(*m, n_inv, id);
-    std::vector<float> P_T(n_inv), T(n_inv), P_u(n_inv), rref(n_inv);
-    std::mt19937 g(id + 1000);
-    std::uniform_real_distribution<float> U(-0.05f, 0.05f);
-    for (size_t k = 0; k < n_inv; ++k) {
-      T[k] = Til_temperature_from_internal_energy(in.rho[k], in.u[k], m);
-      P_T[k] = Til_pressure_from_density_and_temperature(in.rho[k], T[k], m);
-      P_u[k] = Til_pressure_from_internal_energy(in.rho[k], in.u[k], m);
-      rref[k] = in.rho[k] * std::exp(U(g));
-    }
+    const InverseInputs inv = til_inverse_inputs(m, in, n_inv, id);
+    const std::vector<float> &P_T = inv.P_T, &T = inv.T, &P_u = inv.P_u, &rref = inv.rref;
     std::vector<float> a(n_inv), b(n_inv), c(n_inv), d(n_inv);
     for (size_t k = 0; k < n_inv; ++k) {
       a[k] = (float)til_density_from_pressure_and_temperature_scan_d(m, P_T[k], T[k]);
