@@ -73,7 +73,8 @@ bench-gravity: eoskit_gravity_bench$(EXEEXT)
 .PHONY: bench-gravity
 
 # The giant impact in eoskit sph and in SWIFT, side by side (doc/sph.md):
-# `make -C bench bench-impact SWIFT=PATH [PARTICLES=N] [TIME_END=T]`, PATH a
+# `make -C bench bench-impact SWIFT=PATH [PARTICLES=N] [TIME_END=T] [THREADS=K]
+# [TOGETHER=1]`, PATH a
 # SWIFT binary built with planetary hydro and EoS.  Never part of check.
 EXTRA_DIST += impact/compare_swift.sh impact/remnant.py
 bench-impact:
@@ -81,7 +82,8 @@ bench-impact:
 	  echo "make bench-impact SWIFT=PATH (a SWIFT binary built --with-hydro=planetary --with-equation-of-state=planetary)"; \
 	  exit 2; fi
 	$(SHELL) $(srcdir)/impact/compare_swift.sh --swift '$(SWIFT)' --eoskit $(abs_top_builddir)/src/eoskit \
-	  $${PARTICLES:+--particles $$PARTICLES} $${TIME_END:+--time-end $$TIME_END}
+	  $${PARTICLES:+--particles $$PARTICLES} $${TIME_END:+--time-end $$TIME_END} \
+	  $${THREADS:+--threads $$THREADS} $${TOGETHER:+--together}
 .PHONY: bench-impact
 
 # eoskit.pressure against a pure-NumPy Tillotson and WoMa's numba functions,

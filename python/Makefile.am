@@ -14,7 +14,11 @@ eoskitpy_DATA = $(pysources)
 _eoskit_la_SOURCES = eoskit_module.cpp tables.cpp planet.cpp py_shared.hpp
 _eoskit_la_CPPFLAGS = -I$(top_builddir)/src -I$(top_srcdir)/src $(PYTHON_CPPFLAGS)
 # pybind11 asks for hidden symbols (only PyInit__eoskit is exported).
-_eoskit_la_CXXFLAGS = -Wall -Wextra -fvisibility=hidden $(OPENMP_CXXFLAGS) $(EOSKIT_WERROR)
+# -ffp-contract=off: the batch entry points are also built for CPUs with
+# FMA (eoskit_module.cpp), where GCC would otherwise fuse a * b + c and
+# round differently from the scalar functions of a baseline build.
+_eoskit_la_CXXFLAGS = -Wall -Wextra -fvisibility=hidden -ffp-contract=off $(OPENMP_CXXFLAGS) \
+  $(EOSKIT_WERROR)
 _eoskit_la_LDFLAGS = -module -avoid-version -shared $(OPENMP_CXXFLAGS)
 _eoskit_la_LIBADD = $(top_builddir)/src/libeoskit.la
 # Planets (eoskit.planet) live in the driver layer, a convenience library

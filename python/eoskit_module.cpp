@@ -207,14 +207,29 @@ struct Batch {
   void (*mixed)(size_t, const float *, const float *, const int *, float *);
   void (*block)(size_t, const float *, const float *, int, float *);
 };
-#define EOSKIT_PY_BATCH_(function, unused)                                                  \
-  {"gas_" #function,                                                                       \
-   [](size_t n, const float *a, const float *b, const int *m, float *o) {                  \
-     eos_batch_##function(n, a, b, m, o);                                                  \
-   },                                                                                      \
-   [](size_t n, const float *a, const float *b, int m, float *o) {                         \
-     eos_batch_##function##_block(n, a, b, (enum eos_planetary_material_id)m, o);          \
-   }},
+/* The batch kernels are header-inline, so they take this file's flags:
+ * on x86-64 each entry point is also built for x86-64-v4 (AVX-512) and
+ * x86-64-v3 (AVX2, FMA), the CPU choosing at load time, so that they
+ * vectorise 16 or 8 floats wide whatever -march the module is built with. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
+#define EOSKIT_PY_CLONES \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define EOSKIT_PY_CLONES
+#endif
+#define EOSKIT_PY_BATCH_FN_(function, unused)                                               \
+  EOSKIT_PY_CLONES void py_batch_##function(size_t n, const float *a, const float *b,      \
+                                            const int *m, float *o) {                      \
+    eos_batch_##function(n, a, b, m, o);                                                    \
+  }                                                                                         \
+  EOSKIT_PY_CLONES void py_batch_##function##_block(size_t n, const float *a, const float *b, \
+                                                   int m, float *o) {                      \
+    eos_batch_##function##_block(n, a, b, (enum eos_planetary_material_id)m, o);            \
+  }
+EOS_BATCH_FUNCTIONS(EOSKIT_PY_BATCH_FN_, ~)
+#undef EOSKIT_PY_BATCH_FN_
+#define EOSKIT_PY_BATCH_(function, unused) \
+  {"gas_" #function, py_batch_##function, py_batch_##function##_block},
 const Batch batches[] = {EOS_BATCH_FUNCTIONS(EOSKIT_PY_BATCH_, ~)};
 #undef EOSKIT_PY_BATCH_
 

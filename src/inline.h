@@ -5,6 +5,7 @@
 #define EOSKIT_INLINE_H
 
 #include <math.h>
+#include <string.h>
 
 #if defined(__GNUC__) || defined(__clang__)
 #define EOS_INLINE __attribute__((always_inline)) static inline
@@ -58,8 +59,85 @@ EOS_INLINE float eos_finite_float(double d) {
 /* floor of a float known to lie well inside the int range, as an int:
  * (int)floor(x) without a libm call where SSE4.1 is not enabled. */
 EOS_INLINE int eos_ifloorf(float x) {
+#if defined(__SSE4_1__)
+  return (int)floorf(x); /* roundss: two instructions on the chain */
+#else
   const int i = (int)x;
   return i - (x < (float)i);
+#endif
+}
+
+/* A loop the compiler should vectorise (its body branch-free and inlined):
+ * `omp simd` where OpenMP is on (GCC then vectorises at -O2 too), GCC's
+ * ivdep otherwise. */
+#if defined(_OPENMP)
+#define EOS_SIMD_LOOP _Pragma("omp simd")
+#elif defined(__GNUC__) && !defined(__clang__)
+#define EOS_SIMD_LOOP _Pragma("GCC ivdep")
+#elif defined(__clang__)
+#define EOS_SIMD_LOOP _Pragma("clang loop vectorize(enable)")
+#else
+#define EOS_SIMD_LOOP
+#endif
+
+/* c ? a : b as a bit mask (c is 0 or 1): both values are computed, so the
+ * compiler cannot move their work into a branch (where GCC does not
+ * vectorise a division or a conversion that might trap). */
+EOS_INLINE float eos_selectf(int c, float a, float b) {
+  unsigned int ia, ib, m = 0u - (unsigned int)c;
+  float r;
+  memcpy(&ia, &a, sizeof ia);
+  memcpy(&ib, &b, sizeof ib);
+  ia = (ia & m) | (ib & ~m);
+  memcpy(&r, &ia, sizeof r);
+  return r;
+}
+
+/* The same for double. */
+EOS_INLINE double eos_select(int c, double a, double b) {
+  unsigned long long ia, ib, m = 0ull - (unsigned long long)c;
+  double r;
+  memcpy(&ia, &a, sizeof ia);
+  memcpy(&ib, &b, sizeof ib);
+  ia = (ia & m) | (ib & ~m);
+  memcpy(&r, &ia, sizeof r);
+  return r;
+}
+
+/* exp(x) rounded to float, evaluated in double without a branch or a libm
+ * call, so that a loop of it vectorises and every compiler gives the same
+ * bits: x = k ln2 + r with k = round(x / ln2) (by adding 1.5 * 2^52) and
+ * ln2 split in two (Cody-Waite: k ln2_hi is exact for |k| < 2^20), exp(r)
+ * by its Taylor series to r^10 (|r| <= 0.347: truncation < 2.3e-13
+ * relative), times 2^k written into the exponent bits.  The error is
+ * 0.5 ulp of float plus 2.3e-13 relative; x is clamped to [-104, 89], the
+ * range where exp rounds to a float other than 0 and +inf; NaN stays NaN. */
+EOS_INLINE float eos_expf(float x) {
+  const double shifter = 6755399441055744.0; /* 1.5 * 2^52 */
+  double xd = (double)x, t, k, r, q, scale;
+  long long bits;
+  /* Selected by masks: as branches, GCC folds exp of each bound and
+   * branches to it, which stops the loops of this from vectorising. */
+  xd = eos_select(xd > 89., 89., xd);
+  xd = eos_select(xd < -104., -104., xd);
+  t = xd * 1.4426950408889634 + shifter;
+  k = t - shifter;
+  r = (xd - k * 6.93147180369123816490e-01) - k * 1.90821492927058770002e-10;
+  q = 2.755731922398589e-07;         /* 1/10! */
+  q = q * r + 2.7557319223985893e-06; /* 1/9! */
+  q = q * r + 2.48015873015873e-05;   /* 1/8! */
+  q = q * r + 1.984126984126984e-04;  /* 1/7! */
+  q = q * r + 1.388888888888889e-03;  /* 1/6! */
+  q = q * r + 8.333333333333333e-03;  /* 1/5! */
+  q = q * r + 4.1666666666666664e-02; /* 1/4! */
+  q = q * r + 0.16666666666666666;    /* 1/3! */
+  q = q * r + 0.5;
+  q = q * r + 1.;
+  q = q * r + 1.;
+  memcpy(&bits, &t, sizeof bits);
+  bits = (bits - 0x4338000000000000LL + 1023) << 52; /* 2^k, k in [-150, 128] */
+  memcpy(&scale, &bits, sizeof scale);
+  return (float)(q * scale);
 }
 
 #endif /* EOSKIT_INLINE_H */

@@ -298,6 +298,116 @@ void check_batch_equals_scalar(const std::vector<int> &ids, const std::string &t
 
 TEST_F(SpeedPaths, BatchEqualsScalar) { check_batch_equals_scalar({0, 100, 101, 102, 103, 104}, ""); }
 
+/* eos_expf, the exponential of Tillotson's P in the scalar kernel and the
+ * batch alike: within half a float ulp (plus its 2.3e-13 relative) of exp
+ * in double on a sample of every 61st float of [-104, 89], subnormal
+ * results included; the clamped ends and NaN as libm's expf. */
+TEST(VectorMath, ExpfIsWithinHalfAnUlp) {
+  long n = 0, vs_libm = 0;
+  double worst = 0;
+  for (int sign = 0; sign < 2; ++sign) {
+    const float end = sign ? -104.f : 89.f;
+    uint32_t last;
+    std::memcpy(&last, &end, sizeof last);
+    for (uint32_t b = sign ? 0x80000000u : 0u; b <= last; b += 61) {
+      float x;
+      std::memcpy(&x, &b, sizeof x);
+      const float y = eos_expf(x);
+      const double ref = std::exp((double)x);
+      const float r = (float)ref;
+      ++n;
+      vs_libm += !same_bits(y, std::exp(x));
+      if (std::isinf(r)) {
+        ASSERT_TRUE(std::isinf(y) || y == FLT_MAX) << x;
+        continue;
+      }
+      /* One ulp at r: the spacing of floats there (2^-149 for subnormals). */
+      const double ulp = (double)std::nextafter(std::fabs(r), INFINITY) - std::fabs(r);
+      const double err = std::fabs((double)y - ref) / ulp;
+      worst = std::max(worst, err);
+      ASSERT_LE(err, 0.5 + 1e-5) << "x = " << x << ": " << y << " against " << ref;
+    }
+  }
+  std::printf("[ expf   ] %ld floats: worst %.6f ulp; %ld differ from this libm's expf\n", n,
+              worst, vs_libm);
+  EXPECT_GT(n, 30000000L);
+  EXPECT_TRUE(std::isnan(eos_expf(NAN)));
+  EXPECT_EQ(eos_expf(INFINITY), INFINITY);
+  EXPECT_EQ(eos_expf(-INFINITY), 0.f);
+  EXPECT_EQ(eos_expf(89.f), INFINITY);
+  EXPECT_EQ(eos_expf(-104.f), 0.f);
+  EXPECT_EQ(eos_expf(0.f), 1.f);
+  EXPECT_EQ(eos_expf(-0.f), 1.f);
+  EXPECT_TRUE(std::isfinite(eos_expf(88.72283f)));
+  EXPECT_GT(eos_expf(-103.9f), 0.f); /* subnormal */
+}
+
+/* Tillotson's P through the batch (its own vectorised lane plus the scalar
+ * kernel for NaN and overflow) against the scalar kernel, to the bit, in
+ * every branch of every preset: condensed, cold, expanded hot, the hybrid
+ * blend, the water/ice taper (eta_zero < eta < eta_min) and below eta_zero,
+ * the P_min floor, the seams themselves and a float either side, u <= 0,
+ * rho <= 0, NaN, inf, and lengths that leave every remainder of a vector. */
+TEST_F(SpeedPaths, TillotsonBatchPressureIsTheScalarKernelInEveryBranch) {
+  const std::vector<int> ids = {100, 101, 102, 103, 104};
+  ASSERT_EQ(init_with(ids, "", ""), EOS_SUCCESS) << eos_last_error_message();
+  long branch[5] = {0, 0, 0, 0, 0}; /* cold, hot, hybrid, taper, below eta_zero */
+  for (int id : ids) {
+    const Til_params &m = eos_planetary_material(id)->p.Til;
+    std::vector<float> etas = {1e-30f, 1e-6f, 1e-3f, 0.05f, 0.3f, 0.5f, 0.8f, 0.95f, 1.f,
+                               1.05f, 1.5f, 3.f, 10.f, 1e3f, m.eta_zero, m.eta_min};
+    for (float e : {1.f, m.eta_zero, m.eta_min}) {
+      etas.push_back(std::nextafter(e, 0.f));
+      etas.push_back(std::nextafter(e, 2.f));
+    }
+    for (int k = 0; k < 40; ++k) etas.push_back(m.eta_zero + (1.2f - m.eta_zero) * k / 40.f);
+    std::vector<float> us = {0.f, -1.f, 1e-20f, 1e-3f * m.u_iv, 0.5f * m.u_iv, m.u_iv,
+                             0.5f * (m.u_iv + m.u_cv), m.u_cv, 2.f * m.u_cv, 100.f * m.u_cv,
+                             1e30f, FLT_MAX};
+    for (float u : {m.u_iv, m.u_cv}) {
+      us.push_back(std::nextafter(u, 0.f));
+      us.push_back(std::nextafter(u, INFINITY));
+    }
+    for (int k = 1; k < 20; ++k) us.push_back(m.u_iv + (m.u_cv - m.u_iv) * k / 20.f);
+    std::vector<float> rho, u;
+    for (float e : etas)
+      for (float x : us) {
+        rho.push_back(e * m.rho_0);
+        u.push_back(x);
+        const float eta = rho.back() / m.rho_0, uu = x > 0.f ? x : 0.f;
+        const bool cold = 1.f < eta || uu < m.u_iv, hot = !cold && eta < 1.f && m.u_cv < uu;
+        ++branch[cold ? 0 : hot ? 1 : 2];
+        if (!hot && eta >= m.eta_zero && eta < m.eta_min) ++branch[3];
+        if (!hot && eta < m.eta_zero) ++branch[4];
+      }
+    for (float bad : {0.f, -1.f, NAN, INFINITY, -INFINITY, FLT_MIN, FLT_MAX}) {
+      rho.push_back(bad);
+      u.push_back(m.u_cv);
+      rho.push_back(m.rho_0);
+      u.push_back(bad);
+    }
+    /* Every start and length modulo 16 and a run longer than a block. */
+    std::vector<float> out(rho.size());
+    for (size_t start = 0; start < 16; ++start)
+      for (size_t len : {(size_t)1, (size_t)7, (size_t)15, (size_t)17, rho.size() - start}) {
+        if (start + len > rho.size()) continue;
+        std::fill(out.begin(), out.end(), -7.f);
+        eos_batch_pressure_from_internal_energy_block(
+            len, rho.data() + start, u.data() + start, (enum eos_planetary_material_id)id,
+            out.data() + start);
+        for (size_t k = start; k < start + len; ++k) {
+          const float want = Til_pressure_from_internal_energy(rho[k], u[k], &m);
+          ASSERT_TRUE(same_bits(out[k], want) || (std::isnan(out[k]) && std::isnan(want)))
+              << "material " << id << " rho " << rho[k] << " u " << u[k] << ": batch "
+              << out[k] << ", scalar " << want;
+        }
+        ASSERT_EQ(start ? out[start - 1] : -7.f, -7.f) << "wrote before its range";
+      }
+    ASSERT_GT(rho.size(), (size_t)1024);
+  }
+  for (int b = 0; b < 5; ++b) EXPECT_GT(branch[b], 0) << "branch " << b << " not reached";
+}
+
 TEST_F(SpeedPaths, BatchEqualsScalarWithTables) {
   EOSKIT_NEED_TABLES("HM80_ice.txt", "SESAME_iron_2140.txt", "SS08_water.txt", "CD21_HHe.txt");
   check_batch_equals_scalar({0, 100, 101, 102, 103, 104, 201, 300, 303, 307}, table_dir());
@@ -434,6 +544,90 @@ TEST_F(SpeedPaths, ResampledModeBoundsItsWorstCase) { expect_resampled_tails_bou
 TEST_F(SpeedPaths, ResampledModeBoundsItsWorstCaseOnRealTables) {
   EOSKIT_NEED_TABLES("SESAME_iron_2140.txt", "SS08_water.txt", "CD21_HHe.txt");
   for (int id : {300, 303, 307}) expect_resampled_tails_bounded(id, table_dir());
+}
+
+/* The SESAME batch in the resampled mode (its own vectorised lane with
+ * gathers, registered in families.def) against the scalar kernels, to the
+ * bit: states inside the grid, in its exact cells, on its edges, outside
+ * it, and u, rho <= 0, subnormal, inf and NaN, with lengths that leave every
+ * vector remainder and cross a block. */
+void expect_resampled_batch_is_scalar(int id) {
+  const SESAME_params &m = eos_planetary_material(id)->p.SESAME;
+  ASSERT_NE(m.rs_P, nullptr);
+  std::mt19937 g(5);
+  std::uniform_real_distribution<float> U(0, 1);
+  auto from_bits = [](uint32_t b) {
+    float x;
+    std::memcpy(&x, &b, sizeof x);
+    return x;
+  };
+  std::vector<float> rho, u;
+  long inside = 0, exact = 0;
+  for (int k = 0; k < 5000; ++k) {
+    /* Float bits uniform over the grid's box and a margin either side. */
+    const double fr = -0.05 + 1.1 * U(g), fu = -0.05 + 1.1 * U(g);
+    rho.push_back(from_bits((uint32_t)((double)m.rs_rho_b0 + fr * m.rs_rho_nb)));
+    u.push_back(from_bits((uint32_t)((double)m.rs_u_b0 + fu * m.rs_u_nb)));
+    int cell;
+    float tr, tu;
+    if (sesame_rs_cell(&m, rho.back(), u.back(), &cell, &tr, &tu)) {
+      ++inside;
+      exact += m.rs_exact[cell] != 0;
+    }
+  }
+  for (uint32_t b : {m.rs_rho_b0, m.rs_rho_b0 - 1, m.rs_rho_b0 + m.rs_rho_nb - 1,
+                     m.rs_rho_b0 + m.rs_rho_nb})
+    for (uint32_t c : {m.rs_u_b0, m.rs_u_b0 - 1, m.rs_u_b0 + m.rs_u_nb - 1, m.rs_u_b0 + m.rs_u_nb}) {
+      rho.push_back(from_bits(b));
+      u.push_back(from_bits(c));
+    }
+  for (float bad : {0.f, -1.f, 1e-40f, NAN, INFINITY, -INFINITY}) {
+    rho.push_back(bad);
+    u.push_back(u[0]);
+    rho.push_back(rho[0]);
+    u.push_back(bad);
+  }
+  EXPECT_GT(inside, 4000) << id;
+  EXPECT_LT(inside, (long)rho.size()) << id;
+  std::printf("[ resamp ] material %d batch: %zu states, %ld in the grid (%ld in exact cells)\n",
+              id, rho.size(), inside, exact);
+  struct Fn {
+    const char *name;
+    float (*scalar)(float, float, enum eos_planetary_material_id);
+    void (*block)(size_t, const float *, const float *, enum eos_planetary_material_id, float *);
+  };
+  const Fn fns[] = {
+      {"P", gas_pressure_from_internal_energy, eos_batch_pressure_from_internal_energy_block},
+      {"c_s", gas_soundspeed_from_internal_energy, eos_batch_soundspeed_from_internal_energy_block},
+      {"T", gas_temperature_from_internal_energy, eos_batch_temperature_from_internal_energy_block},
+      {"s", gas_entropy_from_internal_energy, eos_batch_entropy_from_internal_energy_block}};
+  std::vector<float> out(rho.size());
+  for (const Fn &f : fns)
+    for (size_t start : {(size_t)0, (size_t)3, (size_t)13})
+      for (size_t len : {(size_t)1, (size_t)9, (size_t)1025, rho.size() - start}) {
+        f.block(len, rho.data() + start, u.data() + start, (enum eos_planetary_material_id)id,
+                out.data() + start);
+        for (size_t k = start; k < start + len; ++k) {
+          const float want = f.scalar(rho[k], u[k], (enum eos_planetary_material_id)id);
+          ASSERT_TRUE(same_bits(out[k], want) || (std::isnan(out[k]) && std::isnan(want)))
+              << f.name << " material " << id << " rho " << rho[k] << " u " << u[k]
+              << ": batch " << out[k] << ", scalar " << want;
+        }
+      }
+}
+
+TEST_F(SpeedPaths, ResampledBatchIsTheScalarKernel) {
+  TempDir d;
+  ASSERT_EQ(init_hard_table(d, "  table_resample_cells_per_octave: 8\n"), EOS_SUCCESS)
+      << eos_last_error_message();
+  expect_resampled_batch_is_scalar(900);
+}
+
+TEST_F(SpeedPaths, ResampledBatchIsTheScalarKernelOnRealTables) {
+  EOSKIT_NEED_TABLES("SESAME_iron_2140.txt", "SS08_water.txt", "CD21_HHe.txt");
+  ASSERT_EQ(init_with({300, 303, 307}, table_dir(), resample_yaml(16)), EOS_SUCCESS)
+      << eos_last_error_message();
+  for (int id : {300, 303, 307}) expect_resampled_batch_is_scalar(id);
 }
 
 TEST_F(SpeedPaths, ResampledModeIsOffByDefault) {

@@ -4,7 +4,7 @@
 # side by side on the same IC and parameter file (doc/sph.md, "Against SWIFT").
 #
 #   compare_swift.sh --swift PATH [--eoskit PATH] [--particles N] [--time-end T]
-#                    [--threads K] [--work DIR]
+#                    [--threads K] [--together] [--work DIR]
 #
 # PATH: a SWIFT binary built --with-hydro=planetary
 # --with-equation-of-state=planetary (stock SWIFT, or SWIFT with eoskit's
@@ -14,7 +14,8 @@
 # with the geometric MAC at theta_cr 0.5 and a softening of 1e5 m) that both
 # codes read (eoskit's copy adds SPH:kernel: cubic_spline, SWIFT's default
 # kernel), runs the two one after the other on K threads (default 2) to T
-# seconds (default 8000; the bodies touch at 2725 s), and prints per code:
+# seconds (default 8000; the bodies touch at 2725 s) -- with --together at
+# the same time, so both see the same machine load -- and prints per code:
 # wall time, steps, particle updates per second (SWIFT: the sum of its
 # timesteps file's updates column), and remnant.py's bound mass of the
 # largest remnant with its material fractions at the last snapshot.
@@ -22,7 +23,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
-swift="" eoskit="" n=2e4 t_end=8000 threads=2 work=""
+swift="" eoskit="" n=2e4 t_end=8000 threads=2 work="" together=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --swift) swift=$2; shift ;;
@@ -30,6 +31,7 @@ while [ $# -gt 0 ]; do
     --particles) n=$2; shift ;;
     --time-end) t_end=$2; shift ;;
     --threads) threads=$2; shift ;;
+    --together) together=1 ;;
     --work) work=$2; shift ;;
     -h | --help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
     *) echo "compare_swift.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
@@ -101,16 +103,32 @@ sed 's/^\(  viscosity_alpha: .*\)$/\1\n  kernel:           cubic_spline/' params
 wall() { # seconds since $1 (date +%s.%N)
   awk -v a="$1" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }'
 }
+run_swift() {
+  (cd swift && "$swift" --hydro --self-gravity --threads="$threads" params.yml >swift.log 2>&1) ||
+    { tail -n 20 swift/swift.log; echo "SWIFT failed (log: $work/swift/swift.log)" >&2; return 1; }
+}
+run_eoskit() {
+  (cd eoskit && "$eoskit" sph params.yml --threads "$threads" --output . >eoskit.log 2>&1) ||
+    { tail -n 20 eoskit/eoskit.log; echo "eoskit sph failed (log: $work/eoskit/eoskit.log)" >&2; return 1; }
+}
 echo "=== SWIFT: $swift --hydro --self-gravity --threads=$threads (N = $n, t = 0 -> $t_end s)"
-t0=$(date +%s.%N)
-(cd swift && "$swift" --hydro --self-gravity --threads="$threads" params.yml >swift.log 2>&1) ||
-  { tail -n 20 swift/swift.log; die "SWIFT failed (log: $work/swift/swift.log)"; }
-swift_wall=$(wall "$t0")
 echo "=== eoskit: $eoskit sph --threads $threads"
-t0=$(date +%s.%N)
-(cd eoskit && "$eoskit" sph params.yml --threads "$threads" --output . >eoskit.log 2>&1) ||
-  { tail -n 20 eoskit/eoskit.log; die "eoskit sph failed (log: $work/eoskit/eoskit.log)"; }
-eoskit_wall=$(wall "$t0")
+if [ "$together" = 1 ]; then
+  echo "    (the two at the same time)"
+  t0=$(date +%s.%N)
+  { if run_swift; then echo 0; else echo 1; fi >swift/rc; wall "$t0" >swift/wall; } &
+  { if run_eoskit; then echo 0; else echo 1; fi >eoskit/rc; wall "$t0" >eoskit/wall; } &
+  wait
+  [ "$(cat swift/rc)" = 0 ] && [ "$(cat eoskit/rc)" = 0 ] || die "a run failed (above)"
+  swift_wall=$(cat swift/wall) eoskit_wall=$(cat eoskit/wall)
+else
+  t0=$(date +%s.%N)
+  run_swift || die "SWIFT failed"
+  swift_wall=$(wall "$t0")
+  t0=$(date +%s.%N)
+  run_eoskit || die "eoskit sph failed"
+  eoskit_wall=$(wall "$t0")
+fi
 
 # SWIFT's timesteps file: column 8 (Time-bins fills two) is the particles updated
 # in the step; eoskit prints its rate in the summary.

@@ -189,15 +189,17 @@ double prepared_bytes(const eos_material &m) {
 /* One row of the SWIFT column: SWIFT's algorithm (swift_reference.hpp or
  * the direct method) and eoskit's kernel on the same inputs, interleaved;
  * the ratio SWIFT-time / eoskit-time, flagged when below 1.  `check` is
- * printed as it is (what the two sides agree on). */
+ * printed as it is (what the two sides agree on).  `model`: SWIFT has no
+ * such function (its kernel calls error()), the SWIFT side is a cost model;
+ * flagged MODEL instead of SLOWER, and not counted. */
 int g_slower = 0;
 void swift_row(const char *family, int id, const char *op,
                const std::function<float(size_t)> &swift,
                const std::function<float(size_t)> &eoskit, size_t n, int repeats,
-               const std::string &check) {
+               const std::string &check, bool model = false) {
   const auto t = time_pair(swift, eoskit, n, repeats);
   const double r = t.first / t.second;
-  const bool slow = r < 1.;
+  const bool slow = r < 1. && !model;
   g_slower += slow;
   auto fmt = [](double ns) {
     char b[32];
@@ -208,7 +210,8 @@ void swift_row(const char *family, int id, const char *op,
     return std::string(b);
   };
   std::printf("  %-6s %-4d %-16s | %s %s %6.2fx %-8s | %s\n", family, id, op,
-              fmt(t.first).c_str(), fmt(t.second).c_str(), r, slow ? "SLOWER" : "", check.c_str());
+              fmt(t.first).c_str(), fmt(t.second).c_str(), r,
+              model ? "MODEL" : slow ? "SLOWER" : "", check.c_str());
 }
 
 /* A loop over precomputed argument tuples, summed. */
@@ -443,8 +446,10 @@ int main(int argc, char **argv) {
                                            : "thermodynamic vs SWIFT's sqrt(gamma P/rho)");
     auto sT = [m](float r, float u) { return swiftref::swift_hm80_lookup(*m, m->log_T, r, u); };
     auto eT = [m](float r, float u) { return HM80_temperature_from_internal_energy(r, u, m); };
+    /* SWIFT's HM80_temperature_from_internal_energy calls error() ("not yet
+     * implemented"): the SWIFT side is its P method on the log T table. */
     swift_row("HM80", id, "T(rho,u)", scalar_loop(in, sT), scalar_loop(in, eT), n, repeats,
-              diff_str(count_diff(in, sT, eT), n));
+              diff_str(count_diff(in, sT, eT), n) + "; SWIFT has no HM80 T (error())", true);
   }
   for (int id : {300, 301, 302, 303, 305, 306, 307}) {
     const SESAME_params *m = &eos_planetary_material(id)->p.SESAME;
@@ -542,8 +547,9 @@ int main(int argc, char **argv) {
   /* ---- the optional resampled mode against the direct method ---- */
   std::printf("\n== SESAME-style, optional resampled mode (EoS:table_resample_cells_per_octave) "
               "vs direct; |dP|/P against the exact kernel ==\n");
-  std::printf("  %-5s %-5s | %9s %9s %6s | %9s %9s %6s | %9s %9s\n", "ID", "cells", "P direct",
-              "P resamp", "ratio", "c direct", "c resamp", "ratio", "median", "p95");
+  std::printf("  %-5s %-5s | %9s %9s %6s | %9s %9s %6s | %9s %9s | %9s %6s %s\n", "ID", "cells",
+              "P direct", "P resamp", "ratio", "c direct", "c resamp", "ratio", "median", "p95",
+              "P batch", "ratio", "(to P resamp; differing)");
   for (int id : sesame_ids) {
     const SESAME_params *m = &eos_planetary_material(id)->p.SESAME;
     const Inputs in = sesame_inputs(*m, n, id);
@@ -564,10 +570,23 @@ int main(int argc, char **argv) {
         if (y > 0) e.push_back(std::fabs(x - y) / y);
       }
       std::sort(e.begin(), e.end());
-      std::printf("  %-5d %-5d | %6.1f ns %6.1f ns %5.1fx | %6.1f ns %6.1f ns %5.1fx | %9.1e %9.1e\n",
+      /* The batch form of the resampled P (vectorised lane with gathers). */
+      std::vector<float> o(n);
+      auto Pb = [&](size_t nn) {
+        SESAME_batch_pressure_from_internal_energy(nn, in.rho.data(), in.u.data(), rp, o.data());
+        return o[nn / 2];
+      };
+      const auto B = time_pair(scalar_loop(in, Pr), Pb, n, repeats);
+      long bd = 0;
+      for (size_t k = 0; k < n; ++k) {
+        const float x = Pr(in.rho[k], in.u[k]);
+        bd += std::memcmp(&x, &o[k], sizeof x) != 0;
+      }
+      std::printf("  %-5d %-5d | %6.1f ns %6.1f ns %5.1fx | %6.1f ns %6.1f ns %5.1fx | %9.1e %9.1e"
+                  " | %6.1f ns %5.1fx %ld\n",
                   id, cpo, P.first, P.second, P.first / P.second, c.first, c.second,
                   c.first / c.second, e.empty() ? 0. : e[e.size() / 2],
-                  e.empty() ? 0. : e[e.size() * 95 / 100]);
+                  e.empty() ? 0. : e[e.size() * 95 / 100], B.second, B.first / B.second, bd);
     }
   }
 
@@ -644,6 +663,39 @@ int main(int argc, char **argv) {
                eos_batch_pressure_from_internal_energy);
     batch_case("Til granite c_s, one material", til, gas_soundspeed_from_internal_energy,
                eos_batch_soundspeed_from_internal_energy);
+    {
+      /* Issue 15's measure: 1e6 states, beyond the caches. */
+      const size_t big = 1000000;
+      Inputs many = til_inputs(eos_planetary_material(101)->p.Til, big, 6);
+      many.mat.assign(big, 101);
+      std::vector<float> o(big);
+      auto fs = [&](size_t nn) {
+        float s = 0;
+        for (size_t k = 0; k < nn; ++k)
+          s += gas_pressure_from_internal_energy(many.rho[k], many.u[k], eos_planetary_id_Til_granite);
+        return s;
+      };
+      auto fb = [&](size_t nn) {
+        eos_batch_pressure_from_internal_energy_block(nn, many.rho.data(), many.u.data(),
+                                                      eos_planetary_id_Til_granite, o.data());
+        return o[nn / 2];
+      };
+      const auto t = time_pair(fs, fb, big, repeats);
+      /* With FMA (-march=native) two inlined copies of a kernel may contract
+       * a * b + c differently: the largest difference is printed. */
+      long d = 0;
+      double worst = 0;
+      for (size_t k = 0; k < big; ++k) {
+        const float x =
+            gas_pressure_from_internal_energy(many.rho[k], many.u[k], eos_planetary_id_Til_granite);
+        if (std::memcmp(&x, &o[k], sizeof x) != 0) {
+          ++d;
+          worst = std::max(worst, std::fabs((double)x - o[k]) / std::fabs((double)x));
+        }
+      }
+      std::printf("  %-34s | %6.1f ns %6.1f ns %5.1fx | %ld of %zu (largest rel. diff. %.1e)\n",
+                  "Til granite P, 1e6 states", t.first, t.second, t.first / t.second, d, big, worst);
+    }
     Inputs idg;
     std::mt19937 g(9);
     std::uniform_real_distribution<float> U(0.5f, 2.f);

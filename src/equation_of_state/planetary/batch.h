@@ -17,7 +17,9 @@
  * family loop per material (no per-particle dispatch) and scattered back.
  * The family loops are plain counted loops over contiguous arrays with the
  * parameter struct hoisted, which the compiler vectorises where the kernel
- * allows it.
+ * allows it; a family whose scalar kernel branches writes a branch-free
+ * batch kernel of its own with the same bits (EOS_PLANETARY_BATCH_KERNELS in
+ * families.def: Tillotson's P).
  *
  * The generic parts are ordinary inline functions taking the function as
  * an enum constant (folded away when inlined); the only stamped-out code is
@@ -68,11 +70,20 @@ enum eos_batch_function {
     EOS_BATCH_IVDEP                                                      \
     for (i = 0; i < n; ++i) out[i] = token##_##function(a[i], b[i], p);  \
     return;
+/* A family's own batch kernel (EOS_PLANETARY_BATCH_KERNELS): the test is
+ * of constants, so each family keeps only its own. */
+#define EOS_BATCH_OWN_(own, function, token)                                         \
+  if ((int)eos_family_##own == (int)eos_family_##token &&                            \
+      f == eos_batch_fn_##function) {                                                \
+    own##_batch_##function(n, a, b, (const struct own##_params *)(const void *)p, out); \
+    return;                                                                          \
+  }
 #define EOS_BATCH_FAMILY_(token, unused)                                               \
   EOS_INLINE void eos_batch_family_##token(enum eos_batch_function f, size_t n,        \
                                            const float *a, const float *b,             \
                                            const struct token##_params *p, float *out) { \
     size_t i;                                                                          \
+    EOS_PLANETARY_BATCH_KERNELS(EOS_BATCH_OWN_, token)                                 \
     switch (f) {                                                                       \
       EOS_BATCH_FUNCTIONS(EOS_BATCH_LOOP_, token)                                      \
       default:                                                                         \
@@ -81,6 +92,7 @@ enum eos_batch_function {
   }
 EOS_PLANETARY_FAMILIES(EOS_BATCH_FAMILY_, ~)
 #undef EOS_BATCH_FAMILY_
+#undef EOS_BATCH_OWN_
 #undef EOS_BATCH_LOOP_
 
 /* out[i] = f(a[i], b[i]) for one loaded material m (NaN if m is the

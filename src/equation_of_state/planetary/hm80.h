@@ -52,9 +52,12 @@ struct HM80_params {
 #define HM80_LOG_MAX 88.7f
 #define HM80_LOG_MIN -87.3f
 
+/* exp(x) for a log P or log T: 0 below HM80_LOG_MIN (and for NaN), capped
+ * at exp(HM80_LOG_MAX); the tests are branches, off the dependent chain. */
 EOS_INLINE float hm80_exp(float x) {
   if (!(x > HM80_LOG_MIN)) return 0.f;
-  return expf(eos_minf(x, HM80_LOG_MAX));
+  if (x > HM80_LOG_MAX) x = HM80_LOG_MAX;
+  return expf(x);
 }
 
 /* exp of a solver result, in double so that u or rho keeps float precision. */
@@ -110,18 +113,32 @@ EOS_INLINE float hm80_log_T(const struct HM80_params *m, float log_rho, float lo
   return hm80_bilinear(m->log_T, m->num_u, &c);
 }
 
+/* exp of the bilinear value of table t (log P or log T) at (rho, u) > 0:
+ * SWIFT's method.  +inf is read as FLT_MAX by branches off the dependent
+ * chain (logf of a positive finite float lies in [-103.3, 88.8], so the
+ * cell needs no clamp of the logs: hm80_log_P's clamps would add four
+ * min/max to the chain of every call). */
+EOS_INLINE float hm80_forward(const struct HM80_params *m, const float *t, float density,
+                              float u) {
+  struct hm80_cell c;
+  if (density > FLT_MAX) density = FLT_MAX;
+  if (u > FLT_MAX) u = FLT_MAX;
+  hm80_locate(m, logf(density), logf(u), &c);
+  return hm80_exp(hm80_bilinear(t, m->num_u, &c));
+}
+
 /* P(rho, u): SWIFT's method; 0 for u <= 0 (as SWIFT) or rho <= 0. */
 EOS_INLINE float HM80_pressure_from_internal_energy(float density, float u,
                                                     const struct HM80_params *m) {
   if (!(u > 0.f) || !(density > 0.f)) return eos_nan_or(density, u, 0.f);
-  return hm80_exp(hm80_log_P(m, hm80_log_input(density), hm80_log_input(u)));
+  return hm80_forward(m, m->log_P, density, u);
 }
 
 /* T(rho, u) from the T block; 0 for u <= 0 or rho <= 0. */
 EOS_INLINE float HM80_temperature_from_internal_energy(float density, float u,
                                                        const struct HM80_params *m) {
   if (!(u > 0.f) || !(density > 0.f)) return eos_nan_or(density, u, 0.f);
-  return hm80_exp(hm80_log_T(m, hm80_log_input(density), hm80_log_input(u)));
+  return hm80_forward(m, m->log_T, density, u);
 }
 
 /* SWIFT's c_s (EoS:planetary_soundspeed: swift): sqrt(K/rho) where the

@@ -527,6 +527,66 @@ EOS_INLINE float SESAME_entropy_from_internal_energy(float density, float u,
   }
 }
 
+/* The batch form of the four (rho, u) functions that have a resampled
+ * array v (bit: its SESAME_RS_EXACT_* flag), the same bits as the scalar
+ * kernel f: per block of 1024 states, the grid's cell and bilinear value
+ * for every state (sesame_rs_cell and sesame_rs_value without branches: a
+ * state outside the grid reads cell 0 and is marked), vectorised with
+ * gathers, then f for the marked states and those of exact cells.  Without
+ * a grid, the loop of f. */
+EOS_INLINE void sesame_rs_batch(size_t n, const float *rho, const float *u,
+                                const struct SESAME_params *m, const float *v, int bit,
+                                float (*f)(float, float, const struct SESAME_params *),
+                                float *out) {
+  size_t c0, i;
+  int kb[1024];
+  if (!m->rs_P) {
+    for (i = 0; i < n; ++i) out[i] = f(rho[i], u[i], m);
+    return;
+  }
+  for (c0 = 0; c0 < n; c0 += 1024) {
+    const size_t len = n - c0 < 1024 ? n - c0 : 1024;
+    const float *r = rho + c0, *e = u + c0;
+    float *o = out + c0;
+    /* The parameters in locals: the stores to o could alias *m. */
+    const int shift = m->rs_shift, nu = m->rs_nu;
+    const uint32_t mask = ((uint32_t)1 << shift) - 1, b0r = m->rs_rho_b0, b0u = m->rs_u_b0;
+    const uint32_t nbr = m->rs_rho_nb, nbu = m->rs_u_nb;
+    const float inv = m->rs_inv;
+    EOS_SIMD_LOOP
+    for (i = 0; i < len; ++i) {
+      uint32_t br, bu, in, k;
+      memcpy(&br, &r[i], sizeof br);
+      memcpy(&bu, &e[i], sizeof bu);
+      br -= b0r;
+      bu -= b0u;
+      in = (uint32_t)((br < nbr) & (bu < nbu));
+      k = ((br >> shift) * (uint32_t)nu + (bu >> shift)) & (0u - in);
+      {
+        /* sesame_rs_value, the same expression. */
+        const float t_rho = (float)(br & mask) * inv, t_u = (float)(bu & mask) * inv;
+        const int ka = (int)k, kb1 = (int)k + nu;
+        o[i] = (1.f - t_rho) * ((1.f - t_u) * v[ka] + t_u * v[ka + 1]) +
+               t_rho * ((1.f - t_u) * v[kb1] + t_u * v[kb1 + 1]);
+      }
+      kb[i] = (int)(k | ~(0u - in)); /* -1 outside the grid */
+    }
+    for (i = 0; i < len; ++i)
+      if (kb[i] < 0 || (m->rs_exact[kb[i]] & bit)) o[i] = f(r[i], e[i], m);
+  }
+}
+
+#define SESAME_RS_BATCH_(function, array, bit)                                            \
+  EOS_INLINE void SESAME_batch_##function(size_t n, const float *rho, const float *u,     \
+                                          const struct SESAME_params *m, float *out) {    \
+    sesame_rs_batch(n, rho, u, m, m->array, bit, SESAME_##function, out);                 \
+  }
+SESAME_RS_BATCH_(pressure_from_internal_energy, rs_P, SESAME_RS_EXACT_P)
+SESAME_RS_BATCH_(soundspeed_from_internal_energy, rs_c, SESAME_RS_EXACT_C)
+SESAME_RS_BATCH_(temperature_from_internal_energy, rs_T, SESAME_RS_EXACT_T)
+SESAME_RS_BATCH_(entropy_from_internal_energy, rs_s, SESAME_RS_EXACT_S)
+#undef SESAME_RS_BATCH_
+
 /* One step of the scan of sesame_u_from_P: F at x; on a sign change
  * against the previous point, *root is set and 1 returned. */
 static inline int sesame_scan_step(const struct eos_root_problem *p, double x, double *x0,

@@ -944,54 +944,129 @@ static inline double til_density_from_pressure_and_internal_energy_d(
 /* ------------------------------------------------------------------------ */
 /* The kernels (float, internal units).                                     */
 
-/* P(rho, u): SWIFT's formula in float, operation for operation.  u < 0 is
- * read as 0 and rho <= 0 as FLT_MIN; a non-finite float result (overflow
- * at extreme input) is recomputed in double and clamped to FLT_MAX. */
+/* SWIFT's P(rho, u) in float, piece by piece: the kernel and its
+ * branch-free lane below build P from these, so that they give the same
+ * bits.  eta = rho/rho_0, mu = eta - 1, nu = 1/eta - 1, w = u/(u_0 eta^2)
+ * + 1. */
+struct til_P_terms {
+  float eta, mu, nu, w_inv;
+};
+EOS_INLINE struct til_P_terms til_P_terms_of(float density, float u,
+                                             const struct Til_params *mat) {
+  struct til_P_terms t;
+  t.eta = density / mat->rho_0;
+  t.mu = t.eta - 1.f;
+  t.nu = 1.f / t.eta - 1.f;
+  t.w_inv = 1.f / (u / (mat->u_0 * (t.eta * t.eta)) + 1.f);
+  return t;
+}
+/* P_c = (a + b/w) rho u + A mu + B mu^2 (condensed or cold). */
+EOS_INLINE float til_P_c0(const struct til_P_terms *t, float density, float u,
+                          const struct Til_params *mat) {
+  return (mat->a + mat->b * t->w_inv) * density * u + mat->A * t->mu + mat->B * t->mu * t->mu;
+}
+/* P_c times the taper (eta - eta_zero) / (eta_min - eta_zero). */
+EOS_INLINE float til_P_c_taper(const struct til_P_terms *t, float P_c,
+                               const struct Til_params *mat) {
+  return P_c * ((t->eta - mat->eta_zero) / (mat->eta_min - mat->eta_zero));
+}
+/* P_e = a rho u + (b rho u / w + A mu exp(-beta nu)) exp(-alpha nu^2)
+ * (expanded and hot). */
+EOS_INLINE float til_P_e(const struct til_P_terms *t, float density, float u,
+                         const struct Til_params *mat) {
+  return mat->a * density * u +
+         (mat->b * density * u * t->w_inv + mat->A * t->mu * eos_expf(-mat->beta * t->nu)) *
+             eos_expf(-mat->alpha * t->nu * t->nu);
+}
+/* The hybrid region: linear in u between P_c (at u_iv) and P_e (at u_cv). */
+EOS_INLINE float til_P_hybrid(float P_c, float P_e, float u, const struct Til_params *mat) {
+  return ((u - mat->u_iv) * P_e + (mat->u_cv - u) * P_c) / (mat->u_cv - mat->u_iv);
+}
+
+/* P(rho, u): SWIFT's formula in float, operation for operation, with
+ * eos_expf (within one float ulp of libm's expf, and the same in the batch
+ * form below).  u < 0 is read as 0 and rho <= 0 as FLT_MIN; a non-finite
+ * float result (overflow at extreme input) is recomputed in double and
+ * clamped to FLT_MAX. */
 EOS_INLINE float Til_pressure_from_internal_energy(float density, float u,
                                                    const struct Til_params *mat) {
   if (isunordered(density, u)) return density + u;
   if (!(u > 0.f)) u = 0.f;
   if (!(density > 0.f)) density = FLT_MIN;
   {
-    const float eta = density / mat->rho_0;
-    const float eta_sq = eta * eta;
-    const float mu = eta - 1.f;
-    const float nu = 1.f / eta - 1.f;
-    const float w = u / (mat->u_0 * eta_sq) + 1.f;
-    const float w_inv = 1.f / w;
+    const struct til_P_terms t = til_P_terms_of(density, u, mat);
     float P_c, P_e, P;
 
-    /* Only the branch that is used is evaluated (the two expf of P_e are
-     * most of the cost); every value is computed exactly as before. */
-    const int cold = (1.f < eta) || (u < mat->u_iv);
-    const int hot = !cold && (eta < 1.f) && (mat->u_cv < u);
+    /* Only the branch that is used is evaluated (the two exponentials of
+     * P_e are most of the cost). */
+    const int cold = (1.f < t.eta) || (u < mat->u_iv);
+    const int hot = !cold && (t.eta < 1.f) && (mat->u_cv < u);
     P_c = 0.f;
     P_e = 0.f;
     if (!hot) {
-      P_c = (mat->a + mat->b * w_inv) * density * u + mat->A * mu + mat->B * mu * mu;
-      if (eta < mat->eta_zero) {
+      P_c = til_P_c0(&t, density, u, mat);
+      if (t.eta < mat->eta_zero) {
         P_c = 0.f;
-      } else if (eta < mat->eta_min) {
-        P_c *= (eta - mat->eta_zero) / (mat->eta_min - mat->eta_zero);
+      } else if (t.eta < mat->eta_min) {
+        P_c = til_P_c_taper(&t, P_c, mat);
       }
     }
-    if (!cold) {
-      P_e = mat->a * density * u +
-            (mat->b * density * u * w_inv + mat->A * mu * expf(-mat->beta * nu)) *
-                expf(-mat->alpha * nu * nu);
-    }
+    if (!cold) P_e = til_P_e(&t, density, u, mat);
 
     if (cold) {
       P = P_c;
     } else if (hot) {
       P = P_e;
     } else {
-      P = ((u - mat->u_iv) * P_e + (mat->u_cv - u) * P_c) / (mat->u_cv - mat->u_iv);
+      P = til_P_hybrid(P_c, P_e, u, mat);
     }
     if (P < mat->P_min) P = mat->P_min;
     if (isfinite(P)) return P;
   }
   return til_to_float(til_P_d(mat, density, u, NULL, NULL));
+}
+
+/* The kernel above without branches, for the batch form: every branch is
+ * computed (each with the same expressions) and the one that applies is
+ * selected by masks, so that a loop of it vectorises.  Inputs are not
+ * checked here and a result may be non-finite:
+ * Til_batch_pressure_from_internal_energy passes those states to the
+ * kernel above. */
+EOS_INLINE float til_pressure_lane(float density, float u, const struct Til_params *mat) {
+  u = eos_selectf(u > 0.f, u, 0.f);
+  density = eos_selectf(density > 0.f, density, FLT_MIN);
+  {
+    const struct til_P_terms t = til_P_terms_of(density, u, mat);
+    const int cold = (1.f < t.eta) | (u < mat->u_iv);
+    const int hot = !cold & (t.eta < 1.f) & (mat->u_cv < u);
+    const float P_c0 = til_P_c0(&t, density, u, mat);
+    const float P_e = til_P_e(&t, density, u, mat);
+    float P_c = P_c0, P;
+    P_c = eos_selectf(t.eta < mat->eta_min, til_P_c_taper(&t, P_c0, mat), P_c);
+    P_c = eos_selectf(t.eta < mat->eta_zero, 0.f, P_c);
+    P = eos_selectf(hot, P_e, til_P_hybrid(P_c, P_e, u, mat));
+    P = eos_selectf(cold, P_c, P);
+    return eos_selectf(P < mat->P_min, mat->P_min, P);
+  }
+}
+
+/* out[i] = Til_pressure_from_internal_energy(rho[i], u[i], mat), the same
+ * bits: per block of 1024 states (in L1 cache for the second pass), the
+ * vectorised lane, then the kernel itself for the states the lane does not
+ * cover (NaN input, a non-finite result). */
+EOS_INLINE void Til_batch_pressure_from_internal_energy(size_t n, const float *rho,
+                                                        const float *u,
+                                                        const struct Til_params *mat,
+                                                        float *out) {
+  size_t c0, i;
+  for (c0 = 0; c0 < n; c0 += 1024) {
+    const size_t c1 = n - c0 < 1024 ? n : c0 + 1024;
+    EOS_SIMD_LOOP
+    for (i = c0; i < c1; ++i) out[i] = til_pressure_lane(rho[i], u[i], mat);
+    for (i = c0; i < c1; ++i)
+      if (isunordered(rho[i], u[i]) || !isfinite(out[i]))
+        out[i] = Til_pressure_from_internal_energy(rho[i], u[i], mat);
+  }
 }
 
 /* c_s(rho, u): the thermodynamic sound speed, in double, >= c_s_min. */
