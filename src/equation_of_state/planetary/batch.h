@@ -19,7 +19,7 @@
  * parameter struct hoisted, which the compiler vectorises where the kernel
  * allows it; a family whose scalar kernel branches writes a branch-free
  * batch kernel of its own with the same bits (EOS_PLANETARY_BATCH_KERNELS in
- * families.def: Tillotson's P).
+ * families.def: Tillotson's P, the resampled SESAME functions).
  *
  * The generic parts are ordinary inline functions taking the function as
  * an enum constant (folded away when inlined); the only stamped-out code is
