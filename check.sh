@@ -64,8 +64,9 @@ elapsed() { # the wall time of the part that just ended, e.g. "(3m12s)"
   local t=$((SECONDS - part_start)); part_start=$SECONDS
   printf '(%dm%02ds)' $((t / 60)) $((t % 60))
 }
-count() { # sums one Automake count (PASS, FAIL, ...) from a test-suite.log
-  awk -v k="$2" '$1 == "#" && $2 == k":" { s += $3 } END { print s + 0 }' "$1"
+count() { # sums one Automake count (PASS, FAIL, ...) over test-suite.logs: count KEY FILE...
+  local k=$1; shift
+  awk -v k="$k" '$1 == "#" && $2 == k":" { s += $3 } END { print s + 0 }' "$@"
 }
 for entry in "${configs[@]}"; do
   name=${entry%%|*}
@@ -87,11 +88,15 @@ for entry in "${configs[@]}"; do
   if [ ! -f "$suite" ]; then
     tail -n 30 "$log"; failed=$((failed + 1)); summary+=("$name: make check did not run"); continue
   fi
-  p=$(count "$suite" PASS); f=$(($(count "$suite" FAIL) + $(count "$suite" ERROR) + $(count "$suite" XPASS)))
-  s=$(count "$suite" SKIP)
-  x=$(count "$suite" XFAIL)
+  # The C/C++ suite and, where the Python module is built, its pytest suite.
+  suites=("$suite")
+  [ -f "$dir/python/test-suite.log" ] && suites+=("$dir/python/test-suite.log")
+  p=$(count PASS "${suites[@]}")
+  f=$(($(count FAIL "${suites[@]}") + $(count ERROR "${suites[@]}") + $(count XPASS "${suites[@]}")))
+  s=$(count SKIP "${suites[@]}")
+  x=$(count XFAIL "${suites[@]}")
   grep -E '^(PASS|FAIL|SKIP|ERROR|XFAIL|XPASS):' "$log" | sed "s/^/  /"
-  [ "$f" -gt 0 ] && { echo "--- failures in $name:"; cat "$suite"; }
+  [ "$f" -gt 0 ] && { echo "--- failures in $name:"; cat "${suites[@]}"; }
   passed=$((passed + p)); failed=$((failed + f)); skipped=$((skipped + s)); xfailed=$((xfailed + x))
   extra=""
   [ "$x" -gt 0 ] && extra=", $x expected failures"

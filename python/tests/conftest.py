@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
 """Shared set-up of the eoskit Python tests (run by python/test_python.sh)."""
+import atexit
 import math
 import os
+import tempfile
 
 import numpy as np
 import pytest
@@ -46,8 +48,26 @@ PLANETARY_IDS = [0, 100, 101, 102, 103, 104, 202]
 IDS = PLANETARY_IDS if eoskit.PLANETARY else [0]
 
 
+# The isothermal-gas build needs EoS:isothermal_internal_energy (there is no
+# default for it): a parameter file with it, made once per session.
+ISOTHERMAL = eoskit.info()["equation_of_state"] == "isothermal-gas"
+_gas_params = []
+
+
+def gas_params():
+    """The parameter file a gas build's init needs (the isothermal gas's
+    u_iso = 1e5 J/kg), or None (the ideal gas needs none)."""
+    if ISOTHERMAL and not _gas_params:
+        fd, path = tempfile.mkstemp(prefix="eoskit_isothermal_", suffix=".yml")
+        with os.fdopen(fd, "w") as f:
+            f.write("EoS:\n  isothermal_internal_energy: 1.0e5\n")
+        atexit.register(os.remove, path)
+        _gas_params.append(path)
+    return _gas_params[0] if _gas_params else None
+
+
 def init_all(params):
-    eoskit.init(params=params if eoskit.PLANETARY else None,
+    eoskit.init(params=params if eoskit.PLANETARY else gas_params(),
                 materials=IDS if eoskit.PLANETARY else None)
 
 

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import eoskit
-from conftest import IDS, init_all, program, states
+from conftest import IDS, gas_params, init_all, program, states
 
 pytestmark = pytest.mark.usefixtures("clean")
 
@@ -89,7 +89,8 @@ def test_forward_functions_equal_eoskit_eval(planetary_params):
     init_all(planetary_params)
     mat, rho, u = states(50, seed=7)
     text = "".join("%d %.9g %.9g\n" % (m, r, e) for m, r, e in zip(mat, rho, u))
-    cmd = [exe, "eval"] + (["--params", planetary_params] if eoskit.PLANETARY else [])
+    params = planetary_params if eoskit.PLANETARY else gas_params()
+    cmd = [exe, "eval"] + (["--params", params] if params else [])
     res = subprocess.run(cmd, input=text, capture_output=True, text=True, check=True)
     out = np.array([[float(x) for x in line.split()] for line in res.stdout.splitlines()])
     assert out.shape == (mat.size, 7)
@@ -100,7 +101,8 @@ def test_forward_functions_equal_eoskit_eval(planetary_params):
 
 
 def test_broadcasting():
-    eoskit.init(materials=[0, 101] if eoskit.PLANETARY else None)
+    eoskit.init(materials=[0, 101] if eoskit.PLANETARY else None,
+                params=None if eoskit.PLANETARY else gas_params())
     m = 101 if eoskit.PLANETARY else 0
     rho = np.array([[1000.], [2000.], [3000.]])
     u = np.array([1e5, 1e6, 2e6, 5e6])
@@ -126,7 +128,8 @@ def test_broadcasting():
 
 
 def test_dtypes():
-    eoskit.init(materials=[101] if eoskit.PLANETARY else None)
+    eoskit.init(materials=[101] if eoskit.PLANETARY else None,
+                params=None if eoskit.PLANETARY else gas_params())
     m = 101 if eoskit.PLANETARY else 0
     r64 = np.array([1500.3, 2700.7, 4000.1])
     u64 = np.array([1e5, 1.3e6, 7.7e6])
