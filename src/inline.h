@@ -93,17 +93,6 @@ EOS_INLINE float eos_selectf(int c, float a, float b) {
   return r;
 }
 
-/* The same for double. */
-EOS_INLINE double eos_select(int c, double a, double b) {
-  unsigned long long ia, ib, m = 0ull - (unsigned long long)c;
-  double r;
-  memcpy(&ia, &a, sizeof ia);
-  memcpy(&ib, &b, sizeof ib);
-  ia = (ia & m) | (ib & ~m);
-  memcpy(&r, &ia, sizeof r);
-  return r;
-}
-
 /* exp(x) rounded to float, evaluated in double without a branch or a libm
  * call, so that a loop of it vectorises and every compiler gives the same
  * bits: x = k ln2 + r with k = round(x / ln2) (by adding 1.5 * 2^52) and
@@ -114,12 +103,13 @@ EOS_INLINE double eos_select(int c, double a, double b) {
  * range where exp rounds to a float other than 0 and +inf; NaN stays NaN. */
 EOS_INLINE float eos_expf(float x) {
   const double shifter = 6755399441055744.0; /* 1.5 * 2^52 */
-  double xd = (double)x, t, k, r, q, scale;
+  double xd, t, k, r, q, scale;
   long long bits;
   /* Selected by masks: as branches, GCC folds exp of each bound and
    * branches to it, which stops the loops of this from vectorising. */
-  xd = eos_select(xd > 89., 89., xd);
-  xd = eos_select(xd < -104., -104., xd);
+  x = eos_selectf(x > 89.f, 89.f, x);
+  x = eos_selectf(x < -104.f, -104.f, x);
+  xd = (double)x;
   t = xd * 1.4426950408889634 + shifter;
   k = t - shifter;
   r = (xd - k * 6.93147180369123816490e-01) - k * 1.90821492927058770002e-10;

@@ -634,8 +634,13 @@ int main(int argc, char **argv) {
   std::printf("\n== batch API vs a loop of scalar gas_* calls, ns per particle ==\n");
   std::printf("  %-34s | %9s %9s %6s | %s\n", "case", "scalar", "batch", "ratio",
               "differing results");
-  std::vector<float> out(n);
+  /* One row: the batch against the scalar loop on the states `in` (their
+   * own count), and how many results differ (with FMA, -march=native, two
+   * inlined copies of a kernel may contract a * b + c differently: the
+   * largest relative difference is printed then). */
   auto batch_case = [&](const char *name, const Inputs &in, auto scalar, auto batch) {
+    const size_t m = in.rho.size();
+    std::vector<float> out(m);
     auto fs = [&](size_t nn) {
       float s = 0;
       for (size_t k = 0; k < nn; ++k)
@@ -646,15 +651,21 @@ int main(int argc, char **argv) {
       batch(nn, in.rho.data(), in.u.data(), in.mat.data(), out.data());
       return out[nn / 2];
     };
-    const auto t = time_pair(fs, fb, n, repeats);
-    batch(n, in.rho.data(), in.u.data(), in.mat.data(), out.data());
+    const auto t = time_pair(fs, fb, m, repeats);
+    batch(m, in.rho.data(), in.u.data(), in.mat.data(), out.data());
     long d = 0;
-    for (size_t k = 0; k < n; ++k) {
+    double worst = 0;
+    for (size_t k = 0; k < m; ++k) {
       const float x = scalar(in.rho[k], in.u[k], (enum eos_planetary_material_id)in.mat[k]);
-      if (std::memcmp(&x, &out[k], sizeof x) != 0) ++d;
+      if (std::memcmp(&x, &out[k], sizeof x) != 0) {
+        ++d;
+        worst = std::max(worst, std::fabs((double)x - out[k]) / std::fabs((double)x));
+      }
     }
-    std::printf("  %-34s | %6.1f ns %6.1f ns %5.1fx | %ld of %zu\n", name, t.first, t.second,
-                t.first / t.second, d, n);
+    std::printf("  %-34s | %6.1f ns %6.1f ns %5.1fx | %ld of %zu", name, t.first, t.second,
+                t.first / t.second, d, m);
+    if (d > 0) std::printf(" (largest rel. diff. %.1e)", worst);
+    std::printf("\n");
   };
   {
     Inputs til = til_inputs(eos_planetary_material(101)->p.Til, n, 5);
@@ -663,39 +674,11 @@ int main(int argc, char **argv) {
                eos_batch_pressure_from_internal_energy);
     batch_case("Til granite c_s, one material", til, gas_soundspeed_from_internal_energy,
                eos_batch_soundspeed_from_internal_energy);
-    {
-      /* Issue 15's measure: 1e6 states, beyond the caches. */
-      const size_t big = 1000000;
-      Inputs many = til_inputs(eos_planetary_material(101)->p.Til, big, 6);
-      many.mat.assign(big, 101);
-      std::vector<float> o(big);
-      auto fs = [&](size_t nn) {
-        float s = 0;
-        for (size_t k = 0; k < nn; ++k)
-          s += gas_pressure_from_internal_energy(many.rho[k], many.u[k], eos_planetary_id_Til_granite);
-        return s;
-      };
-      auto fb = [&](size_t nn) {
-        eos_batch_pressure_from_internal_energy_block(nn, many.rho.data(), many.u.data(),
-                                                      eos_planetary_id_Til_granite, o.data());
-        return o[nn / 2];
-      };
-      const auto t = time_pair(fs, fb, big, repeats);
-      /* With FMA (-march=native) two inlined copies of a kernel may contract
-       * a * b + c differently: the largest difference is printed. */
-      long d = 0;
-      double worst = 0;
-      for (size_t k = 0; k < big; ++k) {
-        const float x =
-            gas_pressure_from_internal_energy(many.rho[k], many.u[k], eos_planetary_id_Til_granite);
-        if (std::memcmp(&x, &o[k], sizeof x) != 0) {
-          ++d;
-          worst = std::max(worst, std::fabs((double)x - o[k]) / std::fabs((double)x));
-        }
-      }
-      std::printf("  %-34s | %6.1f ns %6.1f ns %5.1fx | %ld of %zu (largest rel. diff. %.1e)\n",
-                  "Til granite P, 1e6 states", t.first, t.second, t.first / t.second, d, big, worst);
-    }
+    /* Issue 15's measure: 1e6 states, beyond the caches. */
+    Inputs many = til_inputs(eos_planetary_material(101)->p.Til, 1000000, 6);
+    many.mat.assign(many.rho.size(), 101);
+    batch_case("Til granite P, 1e6 states", many, gas_pressure_from_internal_energy,
+               eos_batch_pressure_from_internal_energy);
     Inputs idg;
     std::mt19937 g(9);
     std::uniform_real_distribution<float> U(0.5f, 2.f);

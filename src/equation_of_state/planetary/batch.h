@@ -36,14 +36,6 @@
  * about 15 * EOS_BATCH_CHUNK bytes). */
 #define EOS_BATCH_CHUNK 512
 
-#if defined(__GNUC__) && !defined(__clang__)
-#define EOS_BATCH_IVDEP _Pragma("GCC ivdep")
-#elif defined(__clang__)
-#define EOS_BATCH_IVDEP _Pragma("clang loop vectorize(enable)")
-#else
-#define EOS_BATCH_IVDEP
-#endif
-
 /* The functions with a batch form, X(function, arg) each. */
 #define EOS_BATCH_FUNCTIONS(X, arg)         \
   X(pressure_from_internal_energy, arg)     \
@@ -67,7 +59,7 @@ enum eos_batch_function {
  * b[i], p), one plain loop per function. */
 #define EOS_BATCH_LOOP_(function, token)                                 \
   case eos_batch_fn_##function:                                          \
-    EOS_BATCH_IVDEP                                                      \
+    EOS_SIMD_LOOP                                                        \
     for (i = 0; i < n; ++i) out[i] = token##_##function(a[i], b[i], p);  \
     return;
 /* A family's own batch kernel (EOS_PLANETARY_BATCH_KERNELS): the test is
