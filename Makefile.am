@@ -11,7 +11,7 @@ pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = eoskit.pc
 
 EXTRA_DIST = README.md LICENSE COPYING check.sh run.sh tools/ensure-deps.sh tools/sanitize.sh tools/fuzz.sh \
-  tools/swift-check.sh tools/swift_check.py tools/swift_snapshot_check.c \
+  tools/swift-check.sh tools/swift_check.py tools/swift_snapshot_check.c tools/h5_layout.py \
   .ci/run eoskit.pc.in m4/eoskit.m4 reference/swift_reference.hpp \
   fuzz/README.md \
   fuzz/corpus/hm80_table/crlf_2x2.txt \

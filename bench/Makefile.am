@@ -61,6 +61,16 @@ bench-driver:
 	  $${EOSKIT_1D:+--eoskit "$$EOSKIT_1D"} $${EOSKIT_3D:+--eoskit "$$EOSKIT_3D"}
 .PHONY: bench-driver
 
+# The driver's rate and memory per particle against N (doc/sph.md, "Cost as N
+# grows"): `make -C bench bench-scaling`, Sod 3D and the granite planar impact at
+# N ~ 1e4, 1e5, 1e6 on 1 and 2 threads.  Never part of check.
+EXTRA_DIST += driver/scaling.py
+CLEANFILES += driver-scaling.tsv driver-scaling.png
+bench-scaling:
+	/usr/bin/python3 $(srcdir)/driver/scaling.py --eoskit '$(abs_top_builddir)/src/eoskit' \
+	  --tsv driver-scaling.tsv --plot driver-scaling.png
+.PHONY: bench-scaling
+
 # Self-gravity cost and accuracy against N (doc/gravity.md): `make -C bench
 # bench-gravity`, on 1 thread and on all threads, never part of check.
 EXTRA_DIST += gravity/plot_gravity.py
@@ -76,7 +86,7 @@ bench-gravity: eoskit_gravity_bench$(EXEEXT)
 # `make -C bench bench-impact SWIFT=PATH [PARTICLES=N] [TIME_END=T] [THREADS=K]
 # [TOGETHER=1]`, PATH a
 # SWIFT binary built with planetary hydro and EoS.  Never part of check.
-EXTRA_DIST += impact/compare_swift.sh impact/remnant.py
+EXTRA_DIST += impact/compare_swift.sh impact/remnant.py examples/compare_swift.sh
 bench-impact:
 	@if test -z '$(SWIFT)'; then \
 	  echo "make bench-impact SWIFT=PATH (a SWIFT binary built --with-hydro=planetary --with-equation-of-state=planetary)"; \
@@ -85,6 +95,17 @@ bench-impact:
 	  $${PARTICLES:+--particles $$PARTICLES} $${TIME_END:+--time-end $$TIME_END} \
 	  $${THREADS:+--threads $$THREADS} $${TOGETHER:+--together}
 .PHONY: bench-impact
+
+# The examples as shipped in SWIFT and in eoskit sph, side by side (each example's
+# README): `make -C bench bench-examples SWIFT=PATH [THREADS=K]`, PATH a SWIFT
+# binary built with planetary hydro and EoS and --with-kernel=wendland-C2.
+bench-examples:
+	@if test -z '$(SWIFT)'; then \
+	  echo "make bench-examples SWIFT=PATH (SWIFT built --with-hydro=planetary --with-equation-of-state=planetary --with-kernel=wendland-C2)"; \
+	  exit 2; fi
+	$(SHELL) $(srcdir)/examples/compare_swift.sh --swift '$(SWIFT)' \
+	  --eoskit $(abs_top_builddir)/src/eoskit $${THREADS:+--threads $$THREADS}
+.PHONY: bench-examples
 
 # eoskit.pressure against a pure-NumPy Tillotson and WoMa's numba functions,
 # side by side (doc/python.md): `make -C bench bench-python [WOMA=DIR]`, DIR

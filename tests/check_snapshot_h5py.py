@@ -162,6 +162,38 @@ with h5py.File(path, "r") as f:
         rel = np.max(np.abs(gas["Entropies"][:] / a - 1))
         check(rel < 1e-5, "Entropies are not P / rho^gamma (max relative difference %g)" % rel)
 
+    # /Cells as swiftsimio's SWIFTMask reads it: Counts, OffsetsInFile, Centres,
+    # Min/MaxPositions and Meta-data size; a region selects cells, and the rows of
+    # those cells must hold every particle inside the region.
+    cells = f["Cells"]
+    meta = cells["Meta-data"].attrs
+    nr = int(meta["nr_cells"][0])
+    check(meta["dimension"].dtype == np.int32 and meta["dimension"].shape == (3,)
+          and int(np.prod(meta["dimension"])) == nr, "Cells/Meta-data dimension, nr_cells")
+    check(meta["size"].shape == (3,) and np.all(meta["size"] > 0), "Cells/Meta-data size")
+    counts = cells["Counts/PartType0"][:]
+    offsets = cells["OffsetsInFile/PartType0"][:]
+    check(counts.dtype == np.int64 and offsets.dtype == np.int64 and counts.shape == (nr,),
+          "Cells Counts/OffsetsInFile types")
+    check(cells["Files/PartType0"].shape == (nr,) and cells["Centres"].shape == (nr, 3),
+          "Cells Files/Centres shapes")
+    check(counts.sum() == n and np.array_equal(offsets, np.concatenate([[0], np.cumsum(counts)[:-1]])),
+          "Cells counts do not sum to the particles or offsets are not their prefix sums")
+    x = gas["Coordinates"][:]
+    lo_c, hi_c = cells["MinPositions/PartType0"][:], cells["MaxPositions/PartType0"][:]
+    centres, size = cells["Centres"][:], meta["size"]
+    lo_c = np.where(centres - 0.5 * size < lo_c, centres - 0.5 * size, lo_c)
+    hi_c = np.where(centres + 0.5 * size > hi_c, centres + 0.5 * size, hi_c)
+    span = x.max(axis=0) - x.min(axis=0)
+    r_lo, r_hi = x.min(axis=0) + 0.3 * span, x.min(axis=0) + 0.6 * span
+    picked = np.all((hi_c >= r_lo) & (lo_c <= r_hi), axis=1) & (counts > 0)
+    rows = np.zeros(n, dtype=bool)
+    for k in np.where(picked)[0]:
+        rows[offsets[k]:offsets[k] + counts[k]] = True
+    inside = np.all((x >= r_lo) & (x <= r_hi), axis=1)
+    check(np.all(rows[inside]), "a region's particles are not in the rows of its cells")
+    check(rows.sum() < n or nr == 1, "the region selected every particle")
+
     params = f["Parameters"].attrs
     # The built-in demo of `eoskit sph` runs without a parameter file.
     check((run or len(params) > 0) and all(":" in k for k in params.keys()),

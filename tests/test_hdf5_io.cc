@@ -4,6 +4,8 @@
  * shapes.  Every file is made here with the HDF5 C API (hdf5_test_util.hpp);
  * every reader error and truncated or corrupted files are in
  * test_hdf5_ic_errors.cc. */
+#include <random>
+
 #include "hdf5_test_util.hpp"
 
 namespace sc = eoskit::io::schema;
@@ -217,6 +219,149 @@ TEST(Hdf5Snapshot, LayoutIsSwiftStyle) {
   EXPECT_EQ(read_string_attr(pg, "EoS:list"), "[1, 2, 3]");
   H5Gclose(pg);
   H5Fclose(f);
+}
+
+/* ---- SWIFT's /Cells ---------------------------------------------------- */
+
+template <class T>
+std::vector<T> read_all(hid_t loc, const std::string &name, hid_t mem_type, size_t per_row) {
+  const hid_t ds = H5Dopen2(loc, name.c_str(), H5P_DEFAULT);
+  EXPECT_GE(ds, 0) << name;
+  if (ds < 0) return {};
+  const hid_t space = H5Dget_space(ds);
+  hsize_t dims[2] = {0, 0};
+  H5Sget_simple_extent_dims(space, dims, nullptr);
+  std::vector<T> v(dims[0] * per_row);
+  if (!v.empty()) {
+    EXPECT_GE(H5Dread(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
+  }
+  H5Sclose(space);
+  H5Dclose(ds);
+  return v;
+}
+
+/* Particles in a box, written by cell as SWIFT does: each cell's rows lie in
+ * the cell, counts and offsets index them (swiftsimio's spatial masks read
+ * exactly these), empty cells have SWIFT's +-DBL_MAX bounds, and reading the
+ * snapshot back gives every particle (by ID) unchanged. */
+TEST(Hdf5Snapshot, ParticlesAreWrittenBySwiftsTopLevelCells) {
+  TempDir dir;
+  const UnitSystem units;
+  ParticleSet p = sample_particles(600);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> U(0., 1.);
+  const double box[3] = {12.5, 13.5, 14.5};
+  for (auto &x : p.x)
+    for (int d = 0; d < 3; ++d) x[d] = box[d] * U(rng) * (d == 2 ? 0.5 : 1.);
+  for (bool periodic : {true, false}) {
+    SCOPED_TRACE(periodic ? "periodic" : "open, particles outside the header's box");
+    SimHeader h{{box[0], box[1], box[2]}, 3, 0.5};
+    h.periodic = periodic;
+    if (!periodic) p.x[7][0] = -4.; /* outside: the cells cover the bounding box */
+    const Parameters params = Parameters::from_string(
+        "Scheduler:\n  max_top_level_cells: 4\n", "cells.yml");
+    const std::string path = dir.file("cells.hdf5");
+    eoskit::io::write_snapshot(path, p, h, units, params);
+
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const hid_t meta = H5Gopen2(f, "Cells/Meta-data", H5P_DEFAULT);
+    ASSERT_GE(meta, 0);
+    int cdim[3] = {0, 0, 0}, nr = 0;
+    double width[3] = {0., 0., 0.};
+    const hid_t a1 = H5Aopen(meta, sc::cells::dimension, H5P_DEFAULT);
+    H5Aread(a1, H5T_NATIVE_INT, cdim);
+    H5Aclose(a1);
+    const hid_t a2 = H5Aopen(meta, sc::cells::nr_cells, H5P_DEFAULT);
+    H5Aread(a2, H5T_NATIVE_INT, &nr);
+    H5Aclose(a2);
+    const hid_t a3 = H5Aopen(meta, sc::cells::size, H5P_DEFAULT);
+    H5Aread(a3, H5T_NATIVE_DOUBLE, width);
+    H5Aclose(a3);
+    H5Gclose(meta);
+    if (periodic) {
+      /* SWIFT's rule: floor(L_k / (0.99 L_max / 4)) = 3, 3, 4. */
+      EXPECT_EQ(cdim[0], 3);
+      EXPECT_EQ(cdim[1], 3);
+      EXPECT_EQ(cdim[2], 4);
+      EXPECT_DOUBLE_EQ(width[2], box[2] / 4.);
+    }
+    ASSERT_EQ(nr, cdim[0] * cdim[1] * cdim[2]);
+    const auto centre = read_all<double>(f, "Cells/Centres", H5T_NATIVE_DOUBLE, 3);
+    const auto count = read_all<long long>(f, "Cells/Counts/PartType0", H5T_NATIVE_LLONG, 1);
+    const auto offset =
+        read_all<long long>(f, "Cells/OffsetsInFile/PartType0", H5T_NATIVE_LLONG, 1);
+    const auto files = read_all<int>(f, "Cells/Files/PartType0", H5T_NATIVE_INT, 1);
+    const auto lo = read_all<double>(f, "Cells/MinPositions/PartType0", H5T_NATIVE_DOUBLE, 3);
+    const auto hi = read_all<double>(f, "Cells/MaxPositions/PartType0", H5T_NATIVE_DOUBLE, 3);
+    const auto x = read_all<double>(f, "PartType0/Coordinates", H5T_NATIVE_DOUBLE, 3);
+    H5Fclose(f);
+    ASSERT_EQ(count.size(), (size_t)nr);
+    ASSERT_EQ(offset.size(), (size_t)nr);
+    ASSERT_EQ(files.size(), (size_t)nr);
+    ASSERT_EQ(centre.size(), 3u * nr);
+    long long next = 0;
+    int empty = 0;
+    for (int k = 0; k < nr; ++k) {
+      EXPECT_EQ(offset[k], next) << "cell " << k;
+      EXPECT_EQ(files[k], 0);
+      next += count[k];
+      if (count[k] == 0) {
+        ++empty;
+        for (int d = 0; d < 3; ++d) {
+          EXPECT_EQ(lo[3 * k + d], std::numeric_limits<double>::max());
+          EXPECT_EQ(hi[3 * k + d], -std::numeric_limits<double>::max());
+        }
+      }
+      for (long long r = offset[k]; r < offset[k] + count[k]; ++r)
+        for (int d = 0; d < 3; ++d) {
+          const double q = x[3 * r + d];
+          EXPECT_GE(q, lo[3 * k + d]);
+          EXPECT_LE(q, hi[3 * k + d]);
+          EXPECT_GE(q, centre[3 * k + d] - 0.5 * width[d] - 1e-12 * box[d])
+              << "row " << r << " cell " << k;
+          EXPECT_LE(q, centre[3 * k + d] + 0.5 * width[d] + 1e-12 * box[d])
+              << "row " << r << " cell " << k;
+        }
+    }
+    EXPECT_EQ(next, (long long)p.size());
+    if (periodic)
+      EXPECT_GT(empty, 0); /* z only fills half the box */
+    else
+      EXPECT_DOUBLE_EQ(centre[0] - 0.5 * width[0], -4.); /* the bounding box */
+
+    SimHeader back;
+    const ParticleSet q = eoskit::io::read_initial_conditions(path, units, back, true);
+    ASSERT_EQ(q.size(), p.size());
+    std::map<long long, size_t> row_of;
+    for (size_t r = 0; r < q.size(); ++r) row_of[q.id[r]] = r;
+    size_t moved = 0;
+    for (size_t i = 0; i < p.size(); ++i) {
+      ASSERT_EQ(row_of.count(p.id[i]), 1u);
+      const size_t r = row_of[p.id[i]];
+      moved += r != i;
+      EXPECT_EQ(q.x[r], p.x[i]);
+      EXPECT_EQ(q.v[r], p.v[i]);
+      EXPECT_EQ(q.m[r], p.m[i]);
+      EXPECT_EQ(q.u[r], p.u[i]);
+      EXPECT_EQ(q.rho[r], p.rho[i]);
+      EXPECT_EQ(q.mat_id[r], p.mat_id[i]);
+    }
+    EXPECT_GT(moved, p.size() / 2);
+  }
+
+  /* The key is SWIFT's; a value the snapshot cannot hold is an error naming it. */
+  for (const char *bad : {"0", "1000", "x"}) {
+    const Parameters params = Parameters::from_string(
+        std::string("Scheduler:\n  max_top_level_cells: ") + bad + "\n", "bad.yml");
+    try {
+      eoskit::io::write_snapshot(dir.file("bad.hdf5"), p, SimHeader{}, units, params);
+      ADD_FAILURE() << bad;
+    } catch (const Error &e) {
+      EXPECT_CONTAINS(e.what(), "Scheduler:max_top_level_cells");
+      EXPECT_CONTAINS(e.what(), "bad.yml");
+    }
+  }
 }
 
 TEST(Hdf5Snapshot, WriterErrors) {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <set>
 #include <sstream>
@@ -360,6 +361,85 @@ TEST(SphForces, MomentumConservedToRoundOff) {
   for (int d = 0; d < 3; ++d) EXPECT_LT(std::fabs(p1[d] - p0[d]) / ps, 1e-12) << "axis " << d;
 }
 
+/* A dense clump (a lattice of n_c^D in [0, 0.3)^D) in a sparse lattice of
+ * n_s^D filling the rest of the unit box, equal masses, random velocities:
+ * the sparse particles' h is several times the clump's. */
+io::ParticleSet clump_in_sparse_box(bool periodic, io::SimHeader &hd) {
+  const int n_c = D == 3 ? 10 : D == 2 ? 30 : 100, n_s = D == 3 ? 7 : D == 2 ? 12 : 20;
+  io::SimHeader hc, hs;
+  io::ParticleSet c = lattice(n_c, 0.3, 1., 1., 0.3, 5, hc);
+  const io::ParticleSet s = lattice(n_s, 1., 1., 1., 0.3, 6, hs);
+  for (size_t i = 0; i < s.size(); ++i) {
+    bool inside = true;
+    for (int d = 0; d < D; ++d) inside = inside && s.x[i][d] < 0.3;
+    if (inside) continue;
+    c.x.push_back(s.x[i]);
+    c.h.push_back(s.h[i]);
+  }
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-1., 1.);
+  const size_t N = c.x.size();
+  c.v.assign(N, {0., 0., 0.});
+  c.m.assign(N, 1. / (double)N);
+  c.u.assign(N, 1.);
+  c.mat_id.assign(N, 0);
+  c.id.resize(N);
+  for (size_t i = 0; i < N; ++i) {
+    for (int d = 0; d < D; ++d) c.v[i][d] = 0.3 * U(rng);
+    c.u[i] = 1. + 0.5 * U(rng);
+    c.id[i] = (long long)i + 1;
+  }
+  hd = hs;
+  hd.periodic = periodic;
+  return c;
+}
+
+/* Long particles (h > long_h_ratio x the median) are searched in their own
+ * grid instead of widening their neighbours' force search: the same pairs,
+ * so the same forces as the wide search (to round-off: the sums run in
+ * another order), and momentum is still conserved. */
+TEST(SphForces, LongParticlesGiveTheForcesOfTheWideSearch) {
+  ensure_eos();
+  const double saved = long_h_ratio;
+  for (bool periodic : {true, false}) {
+    io::SimHeader hd;
+    const io::ParticleSet p0 = clump_in_sparse_box(periodic, hd);
+    HydroFields f[2];
+    size_t n_long[2];
+    for (int pass = 0; pass < 2; ++pass) {
+      long_h_ratio = pass == 0 ? saved : std::numeric_limits<double>::infinity();
+      io::ParticleSet p = p0;
+      Hydro hydro(SphSettings{}, domain_of(hd));
+      hydro.density(p.x, p.v, p.m, p.h, p.id, f[pass]);
+      hydro.equation_of_state(p.u, p.mat_id, p.h, f[pass]);
+      hydro.forces(p.x, p.v, p.m, p.h, f[pass]);
+      n_long[pass] = hydro.num_long();
+    }
+    long_h_ratio = saved;
+    EXPECT_GT(n_long[0], 10u) << "periodic " << periodic;
+    EXPECT_EQ(n_long[1], 0u);
+    const size_t N = p0.size();
+    double sa = 0., su = 0., sh = 0., mom[3] = {0., 0., 0.}, ms = 0.;
+    for (size_t i = 0; i < N; ++i) {
+      for (int d = 0; d < 3; ++d) {
+        sa = std::max(sa, std::fabs(f[1].a[i][d]));
+        mom[d] += p0.m[i] * f[0].a[i][d];
+        ms += p0.m[i] * std::fabs(f[0].a[i][d]);
+      }
+      su = std::max(su, std::fabs(f[1].du_dt[i]));
+      sh = std::max(sh, std::fabs(f[1].h_dt[i]));
+    }
+    for (size_t i = 0; i < N; ++i) {
+      for (int d = 0; d < 3; ++d)
+        ASSERT_NEAR(f[0].a[i][d], f[1].a[i][d], 1e-12 * sa) << "particle " << i << " axis " << d;
+      ASSERT_NEAR(f[0].du_dt[i], f[1].du_dt[i], 1e-12 * su) << "particle " << i;
+      ASSERT_NEAR(f[0].h_dt[i], f[1].h_dt[i], 1e-12 * sh) << "particle " << i;
+      ASSERT_EQ(f[0].v_sig[i], f[1].v_sig[i]) << "particle " << i;
+    }
+    for (int d = 0; d < 3; ++d) EXPECT_LT(std::fabs(mom[d]) / ms, 1e-13) << "axis " << d;
+  }
+}
+
 TEST(SphForces, EnergyConservedInShortRun) {
   ensure_eos();
 #if defined(EOS_ISOTHERMAL_GAS)
@@ -451,6 +531,29 @@ TEST(SphDriver, ParametersAreReadAndChecked) {
   EXPECT_THROW(run_config_from_parameters(bad_cfl, RunConfig{}), Error);
   const Parameters no_end = Parameters::from_string("SPH:\n  CFL_condition: 0.1\n", "x.yml");
   EXPECT_THROW(run_config_from_parameters(no_end, RunConfig{}), Error);
+
+  /* SWIFT's planetary viscosity by default; eoskit's keys change it. */
+  EXPECT_DOUBLE_EQ(c.sph.beta, 4.);
+  EXPECT_TRUE(c.sph.visc_grad_h);
+  const RunConfig old = run_config_from_parameters(
+      Parameters::from_string("SPH:\n  viscosity_beta: 3\n  viscosity_grad_h: 0\n"
+                              "TimeIntegration:\n  time_end: 1\n",
+                              "old.yml"),
+      RunConfig{});
+  EXPECT_DOUBLE_EQ(old.sph.beta, 3.);
+  EXPECT_FALSE(old.sph.visc_grad_h);
+  for (const char *text : {"SPH:\n  viscosity_beta: -1\n", "SPH:\n  viscosity_beta: nan\n",
+                           "SPH:\n  viscosity_grad_h: 2\n"}) {
+    const Parameters bad =
+        Parameters::from_string(std::string(text) + "TimeIntegration:\n  time_end: 1\n", "v.yml");
+    try {
+      run_config_from_parameters(bad, RunConfig{});
+      FAIL() << text;
+    } catch (const Error &e) {
+      EXPECT_NE(std::string(e.what()).find("SPH:viscosity_"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("v.yml"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(SphDriver, ResultsDoNotDependOnTheThreadCount) {

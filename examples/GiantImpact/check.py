@@ -12,12 +12,35 @@ fall below R_t + R_i (the bodies collide).  Prints one line of figures;
 exits 1 when a check fails."""
 import argparse
 import os
+import re
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot import read, target_count  # noqa: E402
+
+
+def statistics_columns(path):
+    """Columns of a statistics file by their header names, eoskit's or SWIFT's
+    (which numbers them differently): '# (k) Name'."""
+    want = {"kinetic": "total kinetic energy", "internal": "total internal (thermal) energy",
+            "potential": "total potential energy", "centre": "centre of mass",
+            "momentum": "momentum", "angular": "angular momentum"}
+    col = {}
+    for line in open(path):
+        m = re.match(r"#\s*\((\d+)\)\s*(.*)", line)
+        if not m:
+            continue
+        k, name = int(m.group(1)), m.group(2).lower().replace("comoving ", "")
+        for key, text in want.items():
+            first = "x coordinate" in name or key in ("kinetic", "internal", "potential")
+            if key not in col and name.startswith(text) and first:
+                col[key] = k
+    missing = [k for k in want if k not in col]
+    if missing:
+        sys.exit("check.py: %s: no column for %s in its header" % (path, ", ".join(missing)))
+    return col
 
 
 def main():
@@ -30,10 +53,13 @@ def main():
     a = ap.parse_args()
     bad = []
     s = np.loadtxt(a.statistics, comments="#", ndmin=2)
-    e = np.abs(s[:, 6] - s[0, 6]) / abs(s[0, 6])
+    col = statistics_columns(a.statistics)
+    E = s[:, col["kinetic"]] + s[:, col["internal"]] + s[:, col["potential"]]
+    e = np.abs(E - E[0]) / abs(E[0])
     # About the centre of mass (the file's L is about the origin, a box corner
     # ~100 radii away, where any drift of the momentum dominates L).
-    L = s[:, 13:16] - np.cross(s[:, 7:10], s[:, 10:13])
+    L = s[:, col["angular"]:col["angular"] + 3] - np.cross(
+        s[:, col["centre"]:col["centre"] + 3], s[:, col["momentum"]:col["momentum"] + 3])
     dl = np.linalg.norm(L - L[0], axis=1) / np.linalg.norm(L[0])
     if e.max() > a.max_energy:
         bad.append("|dE/E| = %.3g > %g" % (e.max(), a.max_energy))

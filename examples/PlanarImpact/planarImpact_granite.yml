@@ -19,6 +19,9 @@ Snapshots:
   time_first: 0.
   delta_time: 8.8e-5
 
+Statistics:                # SWIFT requires it; eoskit writes statistics.txt too
+  delta_time: 8.8e-6
+
 SPH:
   resolution_eta:   1.2348
   CFL_condition:    0.1
@@ -28,3 +31,9 @@ SPH:
 InitialConditions:
   file_name: planarImpact_granite.hdf5
   periodic:  1
+
+Scheduler:                 # SWIFT: 3 cells across the 8-particle-wide periodic box
+  max_top_level_cells: 200
+
+EoS:                       # SWIFT loads only the materials it is told to
+  planetary_use_Til_granite: 1

@@ -20,6 +20,9 @@ Snapshots:
   time_first: 0.
   delta_time: 0.2
 
+Statistics:                # SWIFT requires it; eoskit writes statistics.txt too
+  delta_time: 0.05
+
 SPH:
   resolution_eta:   1.487
   CFL_condition:    0.1
@@ -27,6 +30,12 @@ SPH:
   viscosity_alpha:  1.5
   kernel:           wendland_C2
 
+Scheduler:                 # SWIFT: 3 cells across the thin box of run.sh --large
+  max_top_level_cells: 48
+
 InitialConditions:
   file_name: sodShock.hdf5
   periodic:  1
+
+EoS:                       # SWIFT's planetary build: material 0 is its ideal gas
+  planetary_use_idg_def: 1

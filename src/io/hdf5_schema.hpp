@@ -117,6 +117,25 @@ inline constexpr const char *number_of_particles = "NumberOfParticles";
 inline constexpr const char *total_number_of_particles = "TotalNumberOfParticles";
 }  // namespace part_type
 
+/* ---- /Cells: SWIFT's top-level cells (written by snapshots) ----------- */
+namespace cells {
+inline constexpr const char *group = "Cells";
+inline constexpr const char *centres = "Centres";             /* (cells, 3) float64 */
+inline constexpr const char *counts = "Counts";               /* group: PartType0 int64 */
+inline constexpr const char *offsets = "OffsetsInFile";       /* group: PartType0 int64 */
+inline constexpr const char *files = "Files";                 /* group: PartType0 int32 */
+inline constexpr const char *min_positions = "MinPositions";  /* group: PartType0 (cells, 3) */
+inline constexpr const char *max_positions = "MaxPositions";
+inline constexpr const char *meta_data = "Meta-data";         /* group of the attributes: */
+inline constexpr const char *dimension = "dimension";         /* int32[3] cells per side */
+inline constexpr const char *nr_cells = "nr_cells";           /* int32[1] */
+inline constexpr const char *size = "size";                   /* float64[3] cell widths */
+/* SWIFT's key and default for the number of top-level cells per side. */
+inline constexpr const char *max_top_level_cells_parameter = "Scheduler:max_top_level_cells";
+inline constexpr long max_top_level_cells_default = 12;
+inline constexpr long max_top_level_cells_written = 256; /* 1.7e7 cells at most */
+}  // namespace cells
+
 /* ---- /Cosmology attributes (written) --------------------------------- */
 namespace cosmology {
 inline constexpr const char *cosmological_run = "Cosmological run";

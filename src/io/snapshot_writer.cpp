@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <algorithm>
+#include <limits>
 #include <new>
 #include <utility>
 #include <vector>
@@ -169,21 +171,29 @@ class Writer {
           std::string("cannot write dataset ") + name);
   }
 
+  /* A dataset of rows x cols numbers, without attributes (those of /Cells;
+   * field() adds a particle dataset's). */
+  Handle plain(hid_t loc, const char *name, hid_t file_type, hid_t mem_type, const void *data,
+               size_t rows, size_t cols) const {
+    const hsize_t dims[2] = {hsize_t(rows), hsize_t(cols)};
+    Handle space(H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), H5Sclose);
+    if (!space.ok()) fail(std::string("cannot create the dataspace of ") + name);
+    Handle ds(H5Dcreate2(loc, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                         H5P_DEFAULT),
+              H5Dclose);
+    if (!ds.ok()) fail(std::string("cannot create dataset ") + name);
+    if (rows > 0)
+      check(H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
+            std::string("cannot write dataset ") + name);
+    return ds;
+  }
+
   /* A particle dataset and its SWIFT unit attributes, under the snapshot
    * name or (ic_names_) SWIFT's initial-conditions spelling. */
   void field(hid_t gas, const sc::Field &f, hid_t file_type, hid_t mem_type, const void *data,
              size_t n, const UnitSystem &internal) const {
     const char *name = ic_names_ && f.alt_name ? f.alt_name : f.name;
-    const hsize_t dims[2] = {hsize_t(n), hsize_t(f.columns)};
-    Handle space(H5Screate_simple(f.columns == 1 ? 1 : 2, dims, nullptr), H5Sclose);
-    if (!space.ok()) fail(std::string("cannot create the dataspace of ") + name);
-    Handle ds(H5Dcreate2(gas, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
-                         H5P_DEFAULT),
-              H5Dclose);
-    if (!ds.ok()) fail(std::string("cannot create dataset ") + name);
-    if (n > 0)
-      check(H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
-            std::string("cannot write dataset ") + name);
+    const Handle ds = plain(gas, name, file_type, mem_type, data, n, (size_t)f.columns);
     const eos_unit_system &b = internal.base();
     const double cgs[5] = {b.UnitMass_in_cgs, b.UnitLength_in_cgs,
                            b.UnitLength_in_cgs / b.UnitVelocity_in_cgs, b.UnitCurrent_in_cgs,
@@ -224,9 +234,137 @@ void check_size(const std::string &path, const char *name, size_t got, size_t n,
                               (may_be_empty ? " (or none)" : "") + " (one per particle)");
 }
 
+/* SWIFT's top-level cells of a snapshot: cdim_k = floor(L_k / cell_min) with
+ * cell_min = tol L_max / Scheduler:max_top_level_cells, tol = max(1 - 1/n^2,
+ * 0.99) (SWIFT's space_init, without its h_max floor), over [0, BoxSize) when
+ * every particle is inside it, else over the particles' bounding box (an open
+ * run whose particles left the box).  Particles are written cell by cell (cell
+ * index (i cdim_y + j) cdim_z + k, as SWIFT), in their order within a cell. */
+struct CellLayout {
+  int cdim[3] = {1, 1, 1};
+  double origin[3] = {0., 0., 0.}, width[3] = {1., 1., 1.};
+  std::vector<size_t> order;             /* file row -> particle */
+  std::vector<long long> count, offset;  /* per cell */
+  std::vector<double> centre, lo, hi;    /* 3 per cell */
+  size_t cells() const { return count.size(); }
+};
+
+CellLayout cell_layout(const ParticleSet &p, const SimHeader &h, const Parameters &params) {
+  namespace cs = sc::cells;
+  const long max_cells = params.get_int(cs::max_top_level_cells_parameter,
+                                        cs::max_top_level_cells_default, "an integer >= 1");
+  if (max_cells < 1 || max_cells > cs::max_top_level_cells_written)
+    params.invalid(cs::max_top_level_cells_parameter, "out of range",
+                   "an integer in [1, 256] (the snapshot's /Cells holds that many per side)");
+  const size_t n = p.size();
+  CellLayout c;
+  bool inside = true;
+  double mn[3], mx[3];
+  for (int d = 0; d < 3; ++d) {
+    mn[d] = std::numeric_limits<double>::infinity();
+    mx[d] = -mn[d];
+    inside = inside && h.box[d] > 0.;
+  }
+  for (size_t i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) {
+      const double q = p.x[i][d];
+      mn[d] = std::min(mn[d], q);
+      mx[d] = std::max(mx[d], q);
+      inside = inside && q >= 0. && q < h.box[d];
+    }
+  double ext[3];
+  for (int d = 0; d < 3; ++d) {
+    if (inside) {
+      c.origin[d] = 0.;
+      ext[d] = h.box[d];
+    } else if (n > 0 && std::isfinite(mn[d]) && std::isfinite(mx[d]) && mx[d] > mn[d]) {
+      c.origin[d] = mn[d];
+      ext[d] = mx[d] - mn[d];
+    } else {
+      c.origin[d] = n > 0 && std::isfinite(mn[d]) ? mn[d] : 0.;
+      ext[d] = h.box[d] > 0. ? h.box[d] : 1.;
+    }
+  }
+  const double ext_max = std::max({ext[0], ext[1], ext[2]});
+  const double m = (double)max_cells;
+  const double cell_min = std::max(1. - 1. / (m * m), 0.99) * ext_max / m;
+  for (int d = 0; d < 3; ++d) {
+    c.cdim[d] = (int)std::clamp(std::floor(ext[d] / cell_min), 1., m + 1.);
+    c.width[d] = ext[d] / c.cdim[d];
+  }
+  const size_t ncell = (size_t)c.cdim[0] * (size_t)c.cdim[1] * (size_t)c.cdim[2];
+  std::vector<size_t> cell(n);
+  c.count.assign(ncell, 0);
+  for (size_t i = 0; i < n; ++i) {
+    size_t idx = 0;
+    for (int d = 0; d < 3; ++d) {
+      const double q = std::floor((p.x[i][d] - c.origin[d]) / c.width[d]);
+      const long k = std::isfinite(q) ? (long)std::clamp(q, 0., (double)(c.cdim[d] - 1)) : 0;
+      idx = idx * (size_t)c.cdim[d] + (size_t)k;
+    }
+    cell[i] = idx;
+    ++c.count[idx];
+  }
+  c.offset.assign(ncell, 0);
+  for (size_t k = 1; k < ncell; ++k) c.offset[k] = c.offset[k - 1] + c.count[k - 1];
+  c.order.resize(n);
+  std::vector<long long> fill(c.offset);
+  for (size_t i = 0; i < n; ++i) c.order[(size_t)fill[cell[i]]++] = i;
+  c.centre.resize(3 * ncell);
+  c.lo.assign(3 * ncell, std::numeric_limits<double>::max());
+  c.hi.assign(3 * ncell, -std::numeric_limits<double>::max());
+  for (size_t k = 0; k < ncell; ++k) {
+    const size_t ijk[3] = {k / ((size_t)c.cdim[1] * c.cdim[2]), (k / c.cdim[2]) % c.cdim[1],
+                           k % c.cdim[2]};
+    for (int d = 0; d < 3; ++d)
+      c.centre[3 * k + d] = c.origin[d] + ((double)ijk[d] + 0.5) * c.width[d];
+  }
+  for (size_t i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) {
+      c.lo[3 * cell[i] + d] = std::min(c.lo[3 * cell[i] + d], p.x[i][d]);
+      c.hi[3 * cell[i] + d] = std::max(c.hi[3 * cell[i] + d], p.x[i][d]);
+    }
+  return c;
+}
+
+/* v in the file's row order (v itself without cells). */
+template <class T>
+const T *in_rows(const std::vector<T> &v, const CellLayout *cells, std::vector<T> &scratch) {
+  if (!cells || v.empty()) return v.data();
+  scratch.resize(v.size());
+  for (size_t r = 0; r < v.size(); ++r) scratch[r] = v[cells->order[r]];
+  return scratch.data();
+}
+
+void write_cells(const Writer &w, hid_t file, const CellLayout &c) {
+  namespace cs = sc::cells;
+  const Handle g = w.group(file, cs::group);
+  const size_t k = c.cells();
+  w.plain(g.get(), cs::centres, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, c.centre.data(), k, 3);
+  const std::vector<int> files(k, 0);
+  const struct {
+    const char *name;
+    hid_t file_type, mem_type;
+    const void *data;
+    size_t cols;
+  } sets[] = {{cs::counts, H5T_STD_I64LE, H5T_NATIVE_LLONG, c.count.data(), 1},
+              {cs::offsets, H5T_STD_I64LE, H5T_NATIVE_LLONG, c.offset.data(), 1},
+              {cs::files, H5T_STD_I32LE, H5T_NATIVE_INT, files.data(), 1},
+              {cs::min_positions, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, c.lo.data(), 3},
+              {cs::max_positions, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, c.hi.data(), 3}};
+  for (const auto &s : sets) {
+    const Handle sub = w.group(g.get(), s.name);
+    w.plain(sub.get(), sc::group::gas, s.file_type, s.mem_type, s.data, k, s.cols);
+  }
+  const Handle meta = w.group(g.get(), cs::meta_data);
+  w.attr_i(meta.get(), cs::dimension, c.cdim, 3);
+  w.attr_i(meta.get(), cs::nr_cells, (int)k);
+  w.attr_d(meta.get(), cs::size, c.width, 3);
+}
+
 void write_file(const Writer &w, const std::string &tmp, const ParticleSet &p,
                 const SimHeader &h, const UnitSystem &internal, const Parameters &params,
-                const std::vector<int> &mat) {
+                const std::vector<int> &mat, const CellLayout *cells) {
   const size_t n = p.size();
   /* The HDF5 1.8 format: attributes in dense storage (a B-tree by name), so
    * that /Parameters with n keys costs O(n log n), not O(n^2) as in the
@@ -354,25 +492,34 @@ void write_file(const Writer &w, const std::string &tmp, const ParticleSet &p,
   }
   {
     const Handle g = w.group(file.get(), sc::group::gas);
-    w.real_field(g.get(), sc::field::coordinates, p.x.empty() ? nullptr : p.x[0].data(), n,
-                 internal);
-    w.real_field(g.get(), sc::field::velocities, p.v.empty() ? nullptr : p.v[0].data(), n,
-                 internal);
-    w.real_field(g.get(), sc::field::masses, p.m.data(), n, internal);
-    w.real_field(g.get(), sc::field::smoothing_lengths, p.h.data(), n, internal);
-    w.real_field(g.get(), sc::field::internal_energies, p.u.data(), n, internal);
-    w.field(g.get(), sc::field::particle_ids, H5T_STD_I64LE, H5T_NATIVE_LLONG, p.id.data(), n,
-            internal);
-    w.field(g.get(), sc::field::material_ids, H5T_STD_I32LE, H5T_NATIVE_INT, mat.data(), n,
-            internal);
-    if (!p.rho.empty()) w.real_field(g.get(), sc::field::densities, p.rho.data(), n, internal);
-    if (!p.P.empty()) w.real_field(g.get(), sc::field::pressures, p.P.data(), n, internal);
-    if (!p.s.empty()) w.real_field(g.get(), sc::field::entropies, p.s.data(), n, internal);
-    if (!p.T.empty()) w.real_field(g.get(), sc::field::temperatures, p.T.data(), n, internal);
-    if (!p.phi.empty()) w.real_field(g.get(), sc::field::potentials, p.phi.data(), n, internal);
+    std::vector<std::array<double, 3>> sv;
+    std::vector<double> sd;
+    std::vector<long long> sl;
+    std::vector<int> si;
+    const auto vec3 = [&](const sc::Field &f, const std::vector<std::array<double, 3>> &v) {
+      const std::array<double, 3> *r = in_rows(v, cells, sv);
+      w.real_field(g.get(), f, v.empty() ? nullptr : r->data(), n, internal);
+    };
+    const auto real = [&](const sc::Field &f, const std::vector<double> &v) {
+      if (!v.empty()) w.real_field(g.get(), f, in_rows(v, cells, sd), n, internal);
+    };
+    vec3(sc::field::coordinates, p.x);
+    vec3(sc::field::velocities, p.v);
+    real(sc::field::masses, p.m);
+    real(sc::field::smoothing_lengths, p.h);
+    real(sc::field::internal_energies, p.u);
+    w.field(g.get(), sc::field::particle_ids, H5T_STD_I64LE, H5T_NATIVE_LLONG,
+            in_rows(p.id, cells, sl), n, internal);
+    w.field(g.get(), sc::field::material_ids, H5T_STD_I32LE, H5T_NATIVE_INT,
+            in_rows(mat, cells, si), n, internal);
+    real(sc::field::densities, p.rho);
+    real(sc::field::pressures, p.P);
+    real(sc::field::entropies, p.s);
+    real(sc::field::temperatures, p.T);
+    real(sc::field::potentials, p.phi);
     if (!p.table_flags.empty())
       w.field(g.get(), sc::field::out_of_table_flags, H5T_STD_I32LE, H5T_NATIVE_INT,
-              p.table_flags.data(), n, internal);
+              in_rows(p.table_flags, cells, si), n, internal);
     H5G_info_t info{};
     w.check(H5Gget_info(g.get(), &info), "cannot count the datasets of /PartType0");
     const long long count = static_cast<long long>(n);
@@ -381,6 +528,7 @@ void write_file(const Writer &w, const std::string &tmp, const ParticleSet &p,
     w.attr(g.get(), sc::part_type::total_number_of_particles, H5T_STD_I64LE, H5T_NATIVE_LLONG,
            &count, 1);
   }
+  if (cells) write_cells(w, file.get(), *cells);
   w.check(H5Lcreate_soft((std::string("/") + sc::group::gas).c_str(), file.get(),
                          sc::group::gas_particles, H5P_DEFAULT, H5P_DEFAULT),
           std::string("cannot link /") + sc::group::gas_particles);
@@ -485,12 +633,17 @@ void write(const std::string &path, const ParticleSet &p, const SimHeader &h,
   const std::vector<int> mat = p.mat_id.empty() ? std::vector<int>(n, 0) : p.mat_id;
 #endif
 
+  /* Snapshots are written by SWIFT's top-level cells (/Cells); initial
+   * conditions keep their order. */
+  CellLayout layout;
+  if (!ic_names) layout = cell_layout(p, h, params);
+
   QuietHdf5 quiet;
   const std::string tmp = path + ".tmp." + std::to_string(long(getpid()));
   const Writer w(path, tmp, ic_names);
   UnfinishedFile unfinished(tmp);
   try {
-    write_file(w, tmp, p, h, internal, params, mat);
+    write_file(w, tmp, p, h, internal, params, mat, ic_names ? nullptr : &layout);
   } catch (const std::bad_alloc &) {
     std::remove(tmp.c_str());
     throw Error(EOS_ENOMEM, path + ": not enough memory to write the snapshot");

@@ -35,7 +35,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>> &run_config_
   static const std::vector<std::pair<std::string, std::vector<std::string>>> keys = {
       {"SPH",
        {"kernel", "resolution_eta", "CFL_condition", "h_tolerance", "h_max", "h_min_ratio",
-        "viscosity_alpha", "max_ghost_iterations"}},
+        "viscosity_alpha", "viscosity_beta", "viscosity_grad_h", "max_ghost_iterations"}},
       {"TimeIntegration", {"time_begin", "time_end", "dt_min", "dt_max"}},
       {"Snapshots", {"basename", "time_first", "delta_time", "subdir"}},
       {"Statistics", {"delta_time", "time_first", "energy_file_name"}},
@@ -91,6 +91,11 @@ RunConfig run_config_from_parameters(const Parameters &params, RunConfig c) {
   s.alpha = params.get_double("SPH:viscosity_alpha", s.alpha, "a number >= 0");
   if (!(s.alpha >= 0.) || !std::isfinite(s.alpha))
     params.invalid("SPH:viscosity_alpha", "out of range", "a number >= 0");
+  /* eoskit's keys (SWIFT compiles these in): SWIFT's values by default. */
+  s.beta = params.get_double("SPH:viscosity_beta", s.beta, "a number >= 0");
+  if (!(s.beta >= 0.) || !std::isfinite(s.beta))
+    params.invalid("SPH:viscosity_beta", "out of range", "a number >= 0");
+  s.visc_grad_h = params.get_flag("SPH:viscosity_grad_h", s.visc_grad_h);
   const long it = params.get_int("SPH:max_ghost_iterations", s.max_h_iterations,
                                  "an integer >= 1");
   if (it < 1 || it > 100000)

@@ -110,6 +110,7 @@ void Hydro::density_impl(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
   sorted_v_.resize(N);
   if (reach_size_ != N) {
     reach_.reset(new std::atomic<double>[N]);
+    reach_long_.reset(new std::atomic<double>[N]);
     reach_size_ = N;
   }
 #pragma omp parallel for schedule(static) if (threads)
@@ -117,7 +118,13 @@ void Hydro::density_impl(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
     sorted_m_[e] = m[order[e]];
     sorted_v_[e] = v[order[e]];
     reach_[e].store(0., std::memory_order_relaxed);
+    reach_long_[e].store(0., std::memory_order_relaxed);
   }
+  /* The long threshold, from the first guesses (deterministic). */
+  std::vector<double> hs(h);
+  std::nth_element(hs.begin(), hs.begin() + (long)(N / 2), hs.end());
+  const double h_long = long_h_ratio * hs[N / 2];
+  long_.clear();
 
   /* A periodic kernel may not reach beyond half the box (minimum image). */
   const double h_cap = std::min(s_.h_max, 0.999 * half_box_min_ / gam);
@@ -129,7 +136,8 @@ void Hydro::density_impl(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
   {
     NeighbourList list;
     std::vector<double> cr, cm; /* r and m of the candidates */
-#pragma omp for schedule(dynamic, 64)
+    std::vector<size_t> my_long;
+#pragma omp for schedule(dynamic, 64) nowait
     for (size_t k = 0; k < N; ++k) {
       const size_t i = order[k];
       const double mi = m[i];
@@ -229,13 +237,16 @@ void Hydro::density_impl(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
       const Vec3 &vi = sorted_v_[k];
       double div = 0., rot[3] = {0., 0., 0.};
       int ngb = 0;
-      atomic_max(reach_[k], H);
+      const bool is_long = hi > h_long;
+      if (is_long) my_long.push_back(k);
+      std::atomic<double> *reach = is_long ? reach_long_.get() : reach_.get();
+      atomic_max(reach[k], H);
       for (size_t n = 0; n < list.n; ++n) {
         const double r = cr[n], u = r * inv_h;
         if (u >= gam) continue;
         ++ngb;
         const size_t e = list.e[n];
-        atomic_max(reach_[e], H);
+        atomic_max(reach[e], H);
         double w, dw;
         K::deval_x(u * K::inv_gamma, w, dw);
         const Vec3 &vj = sorted_v_[e];
@@ -253,11 +264,60 @@ void Hydro::density_impl(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
       out.num_ngb[i] = ngb;
       total_ngb += ngb;
     }
+#pragma omp critical(eoskit_sph_long)
+    long_.insert(long_.end(), my_long.begin(), my_long.end());
   }
   failure.raise(EOS_ENOCONV);
+  build_long_grid(x, h);
   mean_iter_ = (double)total_iter / (double)N;
   mean_ngb_ = (double)total_ngb / (double)N;
   max_iter_ = max_iter;
+}
+
+void Hydro::build_long_grid(const std::vector<Vec3> &x, const std::vector<double> &h) {
+  const std::vector<size_t> &order = grid_.order();
+  std::sort(long_.begin(), long_.end());
+  if (long_.empty()) {
+    is_long_.clear();
+    return;
+  }
+  is_long_.assign(order.size(), 0);
+  std::vector<Vec3> xl(long_.size());
+  double h_lo = std::numeric_limits<double>::infinity();
+  for (size_t b = 0; b < long_.size(); ++b) {
+    is_long_[long_[b]] = 1;
+    xl[b] = x[order[long_[b]]];
+    h_lo = std::min(h_lo, h[order[long_[b]]]);
+  }
+  long_grid_.build(xl, domain_, std::min(0.7 * kernel_.gamma() * h_lo, half_box_min_));
+  const std::vector<size_t> &lorder = long_grid_.order();
+  long_entry_.resize(lorder.size());
+  for (size_t e = 0; e < lorder.size(); ++e) long_entry_[e] = long_[lorder[e]];
+}
+
+void Hydro::collect_force_candidates(size_t k, const Vec3 &xk, double radius,
+                                     NeighbourList &list) const {
+  list.clear();
+  grid_.collect_within(xk, radius, k, list);
+  if (long_.empty()) return;
+  size_t n = 0;
+  for (size_t c = 0; c < list.n; ++c) {
+    const bool keep = !is_long_[list.e[c]];
+    list.move(n, c);
+    n += keep;
+  }
+  list.n = n;
+  const double R = reach_long_[k].load(std::memory_order_relaxed);
+  if (!(R > 0.)) return;
+  long_grid_.collect_within(xk, std::min(R, half_box_min_), (size_t)-1, list);
+  size_t m = n;
+  for (size_t c = n; c < list.n; ++c) {
+    list.e[c] = long_entry_[list.e[c]];
+    const bool keep = list.e[c] != k;
+    list.move(m, c);
+    m += keep;
+  }
+  list.n = m;
 }
 
 double Hydro::equation_of_state(const std::vector<double> &u,
@@ -318,6 +378,7 @@ void Hydro::forces_impl(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
     s.balsara = out.balsara[j];
     s.pfr2 = out.P[j] * out.f[j] / (rho * rho);
     s.m_over_rho = m[j] / rho;
+    s.fv = s_.visc_grad_h ? out.f[j] : 1.;
   }
 
 #pragma omp parallel if (threads)
@@ -329,12 +390,11 @@ void Hydro::forces_impl(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
       const ForceSource &si = sources_[k];
       const double hi = h[i], inv_Hi = si.inv_H, inv_hi_d1 = si.inv_h_d1;
       const double Hi2 = si.H2;
-      const double rhoi = si.rho, ci = si.c, bi = si.balsara, pi = si.pfr2;
+      const double rhoi = si.rho, ci = si.c, bi = si.balsara, pi = si.pfr2, fvi = si.fv;
       const Vec3 &vi = si.v;
       double ax = 0., ay = 0., az = 0., du = 0., hdt = 0., vsig = 2. * ci;
-      list.clear();
-      grid_.collect_within(x[i], std::max(gam * hi, reach_[k].load(std::memory_order_relaxed)),
-                           k, list);
+      collect_force_candidates(
+          k, x[i], std::max(gam * hi, reach_[k].load(std::memory_order_relaxed)), list);
       /* Branch-free: a candidate outside both supports has zero kernel
        * gradients and is kept out of v_sig by the mask. */
       for (size_t n = 0; n < list.n; ++n) {
@@ -353,7 +413,7 @@ void Hydro::forces_impl(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
         const double vs = ci + sj.c - beta * mu;
         const double rho_ij = 0.5 * (rhoi + sj.rho);
         const double visc = -0.25 * vs * mu * (bi + sj.balsara) / rho_ij;
-        const double visc_acc = 0.5 * visc * (wi_dr + wj_dr) * r_inv;
+        const double visc_acc = 0.5 * visc * (fvi * wi_dr + sj.fv * wj_dr) * r_inv;
         const double acc = (pi * wi_dr + sj.pfr2 * wj_dr) * r_inv + visc_acc;
         const double mj = sj.m;
         ax -= mj * acc * dx[0];

@@ -7,9 +7,11 @@
  * f_i = 1 / (1 + h_i / (d rho_i) d rho_i / d h_i); velocity divergence and curl.
  * equation_of_state(): P and c_s of every particle from the configured EoS
  * for its MaterialID.  forces(): the grad-h equation of motion and du/dt of
- * Price (2012), eqs. 43-45, with Monaghan viscosity (v_sig = c_i + c_j -
- * beta mu_ij, beta = 3) and the Balsara switch, as in SWIFT's
- * hydro/Planetary.  Every loop over particles is OpenMP-parallel (schedule
+ * Price (2012), eqs. 43-45, with Monaghan viscosity and the Balsara switch
+ * as in SWIFT's hydro/Planetary: v_sig = c_i + c_j - beta mu_ij (beta = 4),
+ * Pi_ij = -(1/4) v_sig mu_ij (B_i + B_j) / rho_ij, convolved with
+ * (f_i grad W_i + f_j grad W_j) / 2 (SWIFT's f_ij, which is 1 / Omega_i
+ * for equal masses).  Every loop over particles is OpenMP-parallel (schedule
  * dynamic); each particle accumulates only its own sums, so results do not
  * depend on the thread count or the schedule. */
 #ifndef EOSKIT_SPH_HYDRO_HPP
@@ -37,6 +39,11 @@ inline double omp_min_work = 1e5;
 inline bool use_threads_for(double work) { return work >= omp_min_work; }
 inline bool use_threads_for_particles(size_t N) { return use_threads_for(16. * (double)N); }
 
+/* A particle whose h exceeds this times the median h is "long" in the force
+ * search (see Hydro::reach_).  3: both sides of a Sod tube (h ratio 2) are
+ * short.  A variable so that tests can turn the split off (infinity). */
+inline double long_h_ratio = 3.;
+
 struct SphSettings {
   KernelType kernel = KernelType::wendland_c2;
   double eta = 1.2348;          /* SPH:resolution_eta */
@@ -45,7 +52,10 @@ struct SphSettings {
   double h_max = std::numeric_limits<double>::infinity(); /* SPH:h_max */
   double h_min = 0.;            /* absolute; from SPH:h_min_ratio */
   double alpha = 1.5;           /* SPH:viscosity_alpha */
-  double beta = 3.;             /* v_sig = c_i + c_j - beta mu_ij */
+  double beta = 4.;             /* v_sig = c_i + c_j - beta mu_ij (SPH:viscosity_beta;
+                                   SWIFT's planetary scheme compiles in 4) */
+  bool visc_grad_h = true;      /* the viscous term's kernel gradients carry f_i, f_j
+                                   (SPH:viscosity_grad_h; SWIFT's planetary scheme) */
   int max_h_iterations = 50;    /* SPH:max_ghost_iterations */
 };
 
@@ -91,6 +101,9 @@ class Hydro {
    * particles; `which` receives the limiting particle. */
   double timestep(const std::vector<double> &h, const HydroFields &f, size_t *which) const;
 
+  /* Particles of the last density() that are long (see reach_). */
+  size_t num_long() const { return long_.size(); }
+
   /* Statistics of the last density(): mean and maximum h iterations. */
   double mean_h_iterations() const { return mean_iter_; }
   int max_h_iterations_used() const { return max_iter_; }
@@ -106,6 +119,7 @@ class Hydro {
     Vec3 v;
     double inv_H, inv_h_d1, H2; /* 1/H, 1/h^(d+1), H^2 (H = kernel_gamma h) */
     double m, c, rho, balsara, pfr2, m_over_rho; /* pfr2 = P f / rho^2 */
+    double fv; /* f in the viscous term (1 without SPH:viscosity_grad_h) */
   };
   template <class K>
   void density_impl(const std::vector<Vec3> &x, const std::vector<Vec3> &v,
@@ -116,14 +130,31 @@ class Hydro {
                    const std::vector<double> &m, const std::vector<double> &h,
                    HydroFields &out) const;
 
+  /* After the density loop: sorts long_ and grids the long particles. */
+  void build_long_grid(const std::vector<Vec3> &x, const std::vector<double> &h);
+  /* The force pairs of entry k whose partner is long: the normal
+   * candidates (long ones dropped) within `radius`, then the long ones
+   * within reach_long_[k], translated to grid_ entries. */
+  void collect_force_candidates(size_t k, const Vec3 &xk, double radius,
+                                NeighbourList &list) const;
+
   SphSettings s_;
   Domain domain_;
   Kernel kernel_;
   CellGrid grid_;
   double half_box_min_ = std::numeric_limits<double>::infinity();
-  /* Force search radius: max(H_i, H_j over every j that has i within H_j). */
-  std::unique_ptr<std::atomic<double>[]> reach_;
+  /* Force search radius of each entry: max(H_i, H_j over every short j
+   * that has i within H_j).  A "long" particle (h > long_h_ratio times the
+   * median h) does not widen it: the long ones sit in their own grid, and
+   * reach_long_ is the radius searched there (0: no long j reaches i).
+   * Otherwise one ejected particle at h_max would make every particle it
+   * touches search its whole support. */
+  std::unique_ptr<std::atomic<double>[]> reach_, reach_long_;
   size_t reach_size_ = 0;
+  std::vector<size_t> long_;           /* grid_ entries of the long ones, sorted */
+  std::vector<unsigned char> is_long_; /* per grid_ entry (when long_ is not empty) */
+  CellGrid long_grid_;
+  std::vector<size_t> long_entry_;     /* long_grid_ entry -> grid_ entry */
   std::vector<double> sorted_m_; /* masses and velocities in entry order */
   std::vector<Vec3> sorted_v_;
   mutable std::vector<ForceSource> sources_;

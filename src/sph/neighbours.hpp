@@ -33,6 +33,14 @@ struct NeighbourList {
   std::vector<double> dx, dy, dz, r2;
   size_t n = 0;
   void clear() { n = 0; }
+  /* Entry `from` into slot `to` (compacting a list in place, to <= from). */
+  void move(size_t to, size_t from) {
+    e[to] = e[from];
+    dx[to] = dx[from];
+    dy[to] = dy[from];
+    dz[to] = dz[from];
+    r2[to] = r2[from];
+  }
   /* Room for k more entries. */
   void reserve_more(size_t k) {
     if (n + k <= e.size()) return;
