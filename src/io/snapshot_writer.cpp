@@ -263,7 +263,7 @@ CellLayout cell_layout(const ParticleSet &p, const SimHeader &h, const Parameter
   for (int d = 0; d < 3; ++d) {
     mn[d] = std::numeric_limits<double>::infinity();
     mx[d] = -mn[d];
-    inside = inside && h.box[d] > 0.;
+    inside = inside && h.box[d] > 0. && std::isfinite(h.box[d]);
   }
   for (size_t i = 0; i < n; ++i)
     for (int d = 0; d < 3; ++d) {
@@ -282,7 +282,7 @@ CellLayout cell_layout(const ParticleSet &p, const SimHeader &h, const Parameter
       ext[d] = mx[d] - mn[d];
     } else {
       c.origin[d] = n > 0 && std::isfinite(mn[d]) ? mn[d] : 0.;
-      ext[d] = h.box[d] > 0. ? h.box[d] : 1.;
+      ext[d] = h.box[d] > 0. && std::isfinite(h.box[d]) ? h.box[d] : 1.;
     }
   }
   const double ext_max = std::max({ext[0], ext[1], ext[2]});
