@@ -293,6 +293,7 @@ TEST(SnapshotInterrupt, SigtermRemovesTheUnfinishedFileOnly) {
   if (child == 0) {
     std::FILE *e = std::freopen(log.c_str(), "w", stderr);
     (void)e;
+    std::signal(SIGTERM, SIG_DFL);
     const eoskit::io::InterruptCleanup cleanup("eoskit sph");
     const eoskit::io::UnfinishedFile unfinished(tmp);
     std::raise(SIGTERM);
@@ -325,6 +326,9 @@ TEST(SnapshotInterrupt, SigtermRemovesTheUnfinishedFileOnly) {
   if (third == 0) {
     std::FILE *e = std::freopen(log.c_str(), "w", stderr);
     (void)e;
+    /* A test run in the background inherits SIGINT ignored, which the guard
+     * rightly leaves alone (nohup); this case is about the default. */
+    std::signal(SIGINT, SIG_DFL);
     const eoskit::io::InterruptCleanup cleanup("eoskit sph");
     std::raise(SIGINT);
     _exit(0);
