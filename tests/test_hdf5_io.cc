@@ -255,7 +255,7 @@ TEST(Hdf5Snapshot, ParticlesAreWrittenBySwiftsTopLevelCells) {
     for (int d = 0; d < 3; ++d) x[d] = box[d] * U(rng) * (d == 2 ? 0.5 : 1.);
   for (bool periodic : {true, false}) {
     SCOPED_TRACE(periodic ? "periodic" : "open, particles outside the header's box");
-    SimHeader h{{box[0], box[1], box[2]}, 3, 0.5};
+    SimHeader h{{box[0], box[1], box[2]}, EOSKIT_HYDRO_DIMENSION, 0.5};
     h.periodic = periodic;
     if (!periodic) p.x[7][0] = -4.; /* outside: the cells cover the bounding box */
     const Parameters params = Parameters::from_string(
