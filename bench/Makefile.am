@@ -86,7 +86,7 @@ bench-gravity: eoskit_gravity_bench$(EXEEXT)
 # `make -C bench bench-impact SWIFT=PATH [PARTICLES=N] [TIME_END=T] [THREADS=K]
 # [TOGETHER=1]`, PATH a
 # SWIFT binary built with planetary hydro and EoS.  Never part of check.
-EXTRA_DIST += impact/compare_swift.sh impact/remnant.py examples/compare_swift.sh
+EXTRA_DIST += impact/compare_swift.sh impact/remnant.py examples/compare_swift.sh swift_common.sh
 bench-impact:
 	@if test -z '$(SWIFT)'; then \
 	  echo "make bench-impact SWIFT=PATH (a SWIFT binary built --with-hydro=planetary --with-equation-of-state=planetary)"; \

@@ -25,6 +25,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
 ex=$top/examples
+. "$here/../swift_common.sh"
 swift="" eoskit="" threads=1 work="" examples=sod3d,sod3d_large,giant
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -50,15 +51,14 @@ mkdir -p "$work"
 work=$(cd "$work" && pwd)
 
 now() { date +%s.%N; }
-since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }'; }
 # row CODE DIR WALL N: one line of the table from the run's logs.
 row() {
   local steps updates
   if [ "$1" = SWIFT ]; then
-    steps=$(awk '!/^#/ && NF > 8 { s++ } END { print s + 0 }' "$2"/timesteps*.txt)
-    updates=$(awk '!/^#/ && NF > 8 { u += $8 } END { printf "%.0f", u }' "$2"/timesteps*.txt)
+    steps=$(swift_steps "$2")
+    updates=$(swift_updates "$2")
   else
-    steps=$(awk -F: '/^  steps/ { split($2, a, " "); print a[1] }' "$2/run.log")
+    steps=$(eoskit_steps "$2/run.log")
     updates=$(awk -v s="$steps" -v n="$4" 'BEGIN { printf "%.0f", s * n }')
   fi
   printf '| %s | %s s | %s | %.3g |' "$1" "$3" "$steps" \
@@ -79,11 +79,11 @@ both() {
   t0=$(now)
   (cd "$d/swift" && "$swift" "$@" --threads="$threads" "$p" >run.log 2>&1) ||
     { tail -n 20 "$d/swift/run.log"; die "SWIFT failed on $name (log: $d/swift/run.log)"; }
-  swift_wall=$(since "$t0")
+  swift_wall=$(elapsed_since "$t0")
   t0=$(now)
   (cd "$d/eoskit" && "$eoskit" sph "$p" --threads "$threads" >run.log 2>&1) ||
     { tail -n 20 "$d/eoskit/run.log"; die "eoskit sph failed on $name (log: $d/eoskit/run.log)"; }
-  eoskit_wall=$(since "$t0")
+  eoskit_wall=$(elapsed_since "$t0")
 }
 
 sod() { # sod NAME NX NT

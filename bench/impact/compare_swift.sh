@@ -23,6 +23,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
+. "$here/../swift_common.sh"
 swift="" eoskit="" n=2e4 t_end=8000 threads=2 work="" together=0
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -100,9 +101,6 @@ EOF
 cp params.yml swift/params.yml
 sed 's/^\(  viscosity_alpha: .*\)$/\1\n  kernel:           cubic_spline/' params.yml >eoskit/params.yml
 
-wall() { # seconds since $1 (date +%s.%N)
-  awk -v a="$1" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }'
-}
 run_swift() {
   (cd swift && "$swift" --hydro --self-gravity --threads="$threads" params.yml >swift.log 2>&1) ||
     { tail -n 20 swift/swift.log; echo "SWIFT failed (log: $work/swift/swift.log)" >&2; return 1; }
@@ -116,25 +114,24 @@ echo "=== eoskit: $eoskit sph --threads $threads"
 if [ "$together" = 1 ]; then
   echo "    (the two at the same time)"
   t0=$(date +%s.%N)
-  { if run_swift; then echo 0; else echo 1; fi >swift/rc; wall "$t0" >swift/wall; } &
-  { if run_eoskit; then echo 0; else echo 1; fi >eoskit/rc; wall "$t0" >eoskit/wall; } &
+  { if run_swift; then echo 0; else echo 1; fi >swift/rc; elapsed_since "$t0" >swift/wall; } &
+  { if run_eoskit; then echo 0; else echo 1; fi >eoskit/rc; elapsed_since "$t0" >eoskit/wall; } &
   wait
   [ "$(cat swift/rc)" = 0 ] && [ "$(cat eoskit/rc)" = 0 ] || die "a run failed (above)"
   swift_wall=$(cat swift/wall) eoskit_wall=$(cat eoskit/wall)
 else
   t0=$(date +%s.%N)
   run_swift || die "SWIFT failed"
-  swift_wall=$(wall "$t0")
+  swift_wall=$(elapsed_since "$t0")
   t0=$(date +%s.%N)
   run_eoskit || die "eoskit sph failed"
-  eoskit_wall=$(wall "$t0")
+  eoskit_wall=$(elapsed_since "$t0")
 fi
 
-# SWIFT's timesteps file: column 8 (Time-bins fills two) is the particles updated
-# in the step; eoskit prints its rate in the summary.
-swift_steps=$(awk '!/^#/ && NF > 8 { s++ } END { print s + 0 }' swift/timesteps*.txt)
-swift_updates=$(awk '!/^#/ && NF > 8 { u += $8 } END { printf "%.0f", u }' swift/timesteps*.txt)
-eoskit_steps=$(awk -F: '/^  steps/ { split($2, a, " "); print a[1] }' eoskit/eoskit.log)
+# eoskit prints its rate in the summary.
+swift_steps=$(swift_steps swift)
+swift_updates=$(swift_updates swift)
+eoskit_steps=$(eoskit_steps eoskit/eoskit.log)
 eoskit_ups=$(awk '/particle-updates/ { print $3 }' eoskit/eoskit.log)
 last() { ls "$1"/impact_*.hdf5 | sort | tail -n 1; }
 printf '\n| code | wall [s] | steps | particle-updates/s |\n|---|---|---|---|\n'
